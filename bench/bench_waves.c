@@ -1,9 +1,11 @@
 /* Benchmark of the wave field: the elevation at 400 points (10 pontoons of 40 deck cells) for
- * 3 hours at 10 Hz by the FFT path, and at 1600 points; time and peak memory, one core.
+ * 3 hours at 10 Hz by the FFT path, and at 1600 points; CPU time and peak memory, one core.
  * Target (issue 3): 400 points within 2 s; memory linear in points and bounded in duration.
- * Each case is run twice: the whole record in one block (output memory points x samples), and
- * in blocks of 18000 rows (30 min; output memory points x 18000, but one FFT per point per
- * block). Peak memory (getrusage) is monotone over the run, so the blocked runs go first. */
+ * Blocked runs (output memory points x rows; one transform over the repeat period per point per
+ * block, so time grows with duration x blocks) in 30-minute and 1-hour blocks, a 6-hour record
+ * in 30-minute blocks (memory unchanged but for the repeat period's scratch), then whole
+ * records (output memory points x samples). Peak memory (getrusage) is monotone over the run,
+ * so the smaller runs go first. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -20,6 +22,14 @@ static double now(void) {
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* CPU seconds of this process: the figure judged, as other work on the machine inflates the
+ * wall time. */
+static double cpu(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 /* Peak resident memory so far [MiB]. */
 static double peak_mib(void) {
     struct rusage ru;
@@ -27,9 +37,10 @@ static double peak_mib(void) {
     return (double)ru.ru_maxrss / 1024.0;
 }
 
-/* Generates the record at `points` cells in blocks of `rows` samples; returns seconds. */
+/* Generates the record at `points` cells in blocks of `rows` samples; returns CPU seconds and
+ * the wall seconds in *wall. */
 static double run(const fbWaves* waves, int pontoons, int cells, long samples, long rows, double dt,
-                  double* checksum) {
+                  double* checksum, double* wall) {
     int n = pontoons * cells;
     double* x = malloc((size_t)n * sizeof *x);
     double* y = malloc((size_t)n * sizeof *y);
@@ -42,7 +53,7 @@ static double run(const fbWaves* waves, int pontoons, int cells, long samples, l
     }
     double* out = malloc((size_t)rows * (size_t)n * sizeof *out);
     fbWaveField* field = NULL;
-    double t0 = now(), sum = 0.0;
+    double t0 = now(), c0 = cpu(), sum = 0.0;
     if (!x || !y || !out ||
         fb_wave_field_create(waves, n, x, y, NULL, 0, &field, NULL, 0) != FB_OK) {
         fprintf(stderr, "bench_waves: setup failed\n");
@@ -56,7 +67,8 @@ static double run(const fbWaves* waves, int pontoons, int cells, long samples, l
         }
         sum += out[(size_t)(count - 1) * (size_t)n];
     }
-    double elapsed = now() - t0;
+    double elapsed = cpu() - c0;
+    *wall = now() - t0;
     *checksum = sum;
     fb_wave_field_destroy(field);
     free(out);
@@ -80,29 +92,55 @@ int main(void) {
            "points, 3 h at 10 Hz (%ld samples), one core\n",
            c.count, fb_waves_repeat_period(waves), fb_waves_fft_size(waves, dt), samples);
 
-    /* Blocked runs first (bounded output memory), then whole records. */
+    /* Blocked runs first (bounded output memory), then whole records; the 6-hour blocked run
+     * shows the memory staying put when the duration doubles (only the repeat period's
+     * scratch and the component list grow). */
     struct {
         int pontoons;
         long rows;
-    } cases[4] = {{10, 18000}, {40, 18000}, {10, samples}, {40, samples}};
-    double t400 = 0.0, t1600 = 0.0, m_base = peak_mib();
-    for (int i = 0; i < 4; i++) {
-        double checksum;
-        double t = run(waves, cases[i].pontoons, 40, samples, cases[i].rows, dt, &checksum);
+        int hours;
+    } cases[] = {{10, 18000, 3}, {10, 18000, 6},   {10, 36000, 3},
+                 {40, 18000, 3}, {10, samples, 3}, {40, samples, 3}};
+    const int count = (int)(sizeof cases / sizeof cases[0]);
+    double t_block = 0.0, t_hour = 0.0, t400 = 0.0, t1600 = 0.0, m_base = peak_mib();
+    for (int i = 0; i < count; i++) {
+        double checksum, wall;
+        const fbWaves* w = waves;
+        fbWaves* longer = NULL;
+        long n_samples = samples;
+        if (cases[i].hours != 3) {
+            n_samples = (long)cases[i].hours * 36000 + 1;
+            if (fb_waves_create(&def, 9.81, cases[i].hours * 3600.0, def.ramp, &longer, msg,
+                                sizeof msg) != FB_OK) {
+                fprintf(stderr, "bench_waves: %s\n", msg);
+                return 1;
+            }
+            w = longer;
+        }
+        double t = run(w, cases[i].pontoons, 40, n_samples, cases[i].rows, dt, &checksum, &wall);
         int n = cases[i].pontoons * 40;
-        printf("  %4d points, blocks of %6ld rows: %7.3f s (%6.2f us per point-hour), peak "
-               "memory %7.1f MiB (started at %.1f), checksum %.6f\n",
-               n, cases[i].rows, t, 1e6 * t / n / 3.0, peak_mib(), m_base, checksum);
+        printf("  %4d points, %d h, blocks of %6ld rows: %7.3f s CPU (%.3f s wall; %7.1f us per "
+               "point-hour), peak memory %7.1f MiB (started at %.1f), checksum %.6f\n",
+               n, cases[i].hours, cases[i].rows, t, wall, 1e6 * t / n / cases[i].hours, peak_mib(),
+               m_base, checksum);
+        fb_waves_destroy(longer);
+        if (i == 0) {
+            t_block = t;
+        }
         if (i == 2) {
+            t_hour = t;
+        }
+        if (i == 4) {
             t400 = t;
         }
-        if (i == 3) {
+        if (i == 5) {
             t1600 = t;
         }
     }
-    printf("  whole records: 1600 / 400 points time ratio %.2f (4 = linear); target 400 points "
-           "within 2 s: %s\n",
-           t1600 / t400, t400 <= 2.0 ? "met" : "NOT met");
+    printf("  whole records: 1600 / 400 points time ratio %.2f (4 = linear)\n", t1600 / t400);
+    printf("  target: 400 points x 3 h within 2 s with memory bounded in duration: in 30-minute "
+           "blocks %.3f s (%s), in 1-hour blocks %.3f s (%s)\n",
+           t_block, t_block <= 2.0 ? "met" : "NOT met", t_hour, t_hour <= 2.0 ? "met" : "NOT met");
     fb_waves_destroy(waves);
     return 0;
 }

@@ -67,6 +67,7 @@ typedef struct SeaState {
 struct fbWaves {
     int count;
     double *a, *w, *k, *beta, *e; /* components */
+    double *cb, *sb;              /* cos and sin of beta, once */
     long* m;                      /* grid index w = m dw, or -1 off the grid */
     double g, depth, ramp, T_rep, dw;
     fbStretching stretching;
@@ -85,6 +86,12 @@ struct fbWaveField {
     double* nu;      /* n * count, or NULL */
     double *Ar, *Ai; /* STEP: complex amplitude at each point, n * count */
     double *c, *s;   /* STEP: cos, sin of w_j t, count each */
+    /* Records: the transform of rec_M points, its input and output scratch, kept from call to
+     * call so that a long record made block by block plans and allocates once. */
+    long rec_M;
+    fftw_plan rec_plan;
+    fftw_complex* rec_X;
+    double* rec_y;
 };
 
 /* ---------------------------------------------------------------------------------------------
@@ -847,6 +854,16 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
     if (m->count == 0) {
         m->w_lo = m->w_hi = 0.0;
     }
+    m->cb = malloc((size_t)(m->count > 0 ? m->count : 1) * sizeof *m->cb);
+    m->sb = malloc((size_t)(m->count > 0 ? m->count : 1) * sizeof *m->sb);
+    if (m->cb == NULL || m->sb == NULL) {
+        fb_waves_destroy(m);
+        return FB_ERR_NOMEM;
+    }
+    for (int j = 0; j < m->count; j++) {
+        m->cb[j] = cos(m->beta[j]);
+        m->sb[j] = sin(m->beta[j]);
+    }
 
     /* Realised m0, optional exact scaling, the largest frequency and grid index. */
     for (int j = 0; j < m->count; j++) {
@@ -879,6 +896,8 @@ void fb_waves_destroy(fbWaves* waves) {
     free(waves->w);
     free(waves->k);
     free(waves->beta);
+    free(waves->cb);
+    free(waves->sb);
     free(waves->e);
     free(waves->m);
     free(waves);
@@ -1064,8 +1083,8 @@ fbStatus fb_wave_field_create(const fbWaves* waves, int n, const double* x, cons
         ok = f->Ar && f->Ai && f->c && f->s;
         for (int i = 0; ok && i < n; i++) {
             for (size_t j = 0; j < J; j++) {
-                double phi = waves->e[j] - waves->k[j] * (x[i] * cos(waves->beta[j]) +
-                                                          y[i] * sin(waves->beta[j]));
+                double phi =
+                    waves->e[j] - waves->k[j] * (x[i] * waves->cb[j] + y[i] * waves->sb[j]);
                 double a = waves->a[j] * (f->nu ? f->nu[(size_t)i * J + j] : 1.0);
                 f->Ar[(size_t)i * J + j] = a * cos(phi);
                 f->Ai[(size_t)i * J + j] = a * sin(phi);
@@ -1080,10 +1099,24 @@ fbStatus fb_wave_field_create(const fbWaves* waves, int n, const double* x, cons
     return FB_OK;
 }
 
+/* Frees a field's record scratch (plan and buffers). */
+static void record_scratch_free(fbWaveField* field) {
+    if (field->rec_plan != NULL) {
+        fftw_destroy_plan(field->rec_plan);
+    }
+    fftw_free(field->rec_X);
+    fftw_free(field->rec_y);
+    field->rec_plan = NULL;
+    field->rec_X = NULL;
+    field->rec_y = NULL;
+    field->rec_M = 0;
+}
+
 void fb_wave_field_destroy(fbWaveField* field) {
     if (field == NULL) {
         return;
     }
+    record_scratch_free(field);
     free(field->x);
     free(field->y);
     free(field->nu);
@@ -1190,7 +1223,7 @@ void fb_wave_field_kinematics(fbWaveField* field, double t, const double* z, dou
             double S = Ar[j] * field->s[j] + Ai[j] * field->c[j]; /* a sin(theta) */
             double w = m->w[j], Fc, Fs;
             depth_factors(m->k[j], ze, h, &Fc, &Fs);
-            double cb = cos(m->beta[j]), sb = sin(m->beta[j]);
+            double cb = m->cb[j], sb = m->sb[j];
             double uh = w * Fc * C, ah = -w * w * Fc * S;
             u[0] += uh * cb;
             u[1] += uh * sb;
@@ -1233,8 +1266,7 @@ static double direct_sum(const fbWaveField* f, int i, double t, int off_grid_onl
             continue;
         }
         double a = m->a[j] * (f->nu ? f->nu[(size_t)i * J + j] : 1.0);
-        z += a * cos(m->w[j] * t -
-                     m->k[j] * (f->x[i] * cos(m->beta[j]) + f->y[i] * sin(m->beta[j])) + m->e[j]);
+        z += a * cos(m->w[j] * t - m->k[j] * (f->x[i] * m->cb[j] + f->y[i] * m->sb[j]) + m->e[j]);
     }
     return z;
 }
@@ -1260,9 +1292,11 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
         return FB_OK;
     }
 
-    /* Without an FFT grid for this dt: direct summation. */
+    /* Without an FFT grid for this dt, or for a block so short that summing costs less than
+     * one transform per point (J cosines a sample against about 5 M log2 M flops): direct
+     * summation. */
     long M = fb_waves_fft_size(m, dt);
-    if (M == 0 || m->m_max >= M / 2) {
+    if (M == 0 || m->m_max >= M / 2 || (double)samples * (double)J < 0.5 * (double)M) {
         for (int s = 0; s < samples; s++) {
             double t = t0 + s * dt, r = fb_waves_ramp_factor(m, t);
             for (int i = 0; i < n; i++) {
@@ -1279,21 +1313,27 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
     enum { GROUP = 16 };
     size_t half = (size_t)M / 2 + 1;
     size_t stride = ((size_t)M + 7) / 8 * 8; /* 64-byte aligned outputs, as the plan's */
-    fftw_complex* X = fftw_malloc(half * sizeof *X);
-    double* y = fftw_malloc((size_t)GROUP * stride * sizeof *y);
-    double* ramp = malloc((size_t)samples * sizeof *ramp);
-    if (X == NULL || y == NULL || ramp == NULL) {
-        fftw_free(X);
-        fftw_free(y);
-        free(ramp);
-        return FB_ERR_NOMEM;
+    if (field->rec_M != M) {
+        record_scratch_free(field);
+        field->rec_X = fftw_malloc(half * sizeof *field->rec_X);
+        field->rec_y = fftw_malloc((size_t)GROUP * stride * sizeof *field->rec_y);
+        if (field->rec_X == NULL || field->rec_y == NULL) {
+            record_scratch_free(field);
+            return FB_ERR_NOMEM;
+        }
+        field->rec_plan = fftw_plan_dft_c2r_1d((int)M, field->rec_X, field->rec_y, FFTW_ESTIMATE);
+        if (field->rec_plan == NULL) {
+            record_scratch_free(field);
+            return fb_fail(FB_ERR_NOMEM, msg, msg_size, "FFTW could not plan %ld points", M);
+        }
+        field->rec_M = M;
     }
-    fftw_plan plan = fftw_plan_dft_c2r_1d((int)M, X, y, FFTW_ESTIMATE);
-    if (plan == NULL) {
-        fftw_free(X);
-        fftw_free(y);
-        free(ramp);
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "FFTW could not plan %ld points", M);
+    fftw_complex* X = field->rec_X;
+    double* y = field->rec_y;
+    fftw_plan plan = field->rec_plan;
+    double* ramp = malloc((size_t)samples * sizeof *ramp);
+    if (ramp == NULL) {
+        return FB_ERR_NOMEM;
     }
     int has_off_grid = 0;
     for (size_t j = 0; j < J; j++) {
@@ -1315,9 +1355,8 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
                 if (m->m[j] < 0) {
                     continue;
                 }
-                double phi =
-                    m->e[j] + m->w[j] * t0 -
-                    m->k[j] * (field->x[i] * cos(m->beta[j]) + field->y[i] * sin(m->beta[j]));
+                double phi = m->e[j] + m->w[j] * t0 -
+                             m->k[j] * (field->x[i] * m->cb[j] + field->y[i] * m->sb[j]);
                 double a = 0.5 * m->a[j] * (field->nu ? field->nu[(size_t)i * J + j] : 1.0);
                 X[m->m[j]][0] += a * cos(phi);
                 X[m->m[j]][1] += a * sin(phi);
@@ -1326,9 +1365,9 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
         }
 
         /* The block, row by row; off-grid components (regular waves) summed directly. */
-        for (int s = 0; s < samples; s++) {
+        long q = 0; /* s modulo M */
+        for (int s = 0; s < samples; s++, q = q + 1 == M ? 0 : q + 1) {
             double* row = out + (size_t)s * (size_t)n + (size_t)i0;
-            long q = s % M;
             for (int g = 0; g < g_count; g++) {
                 double v = y[(size_t)g * stride + (size_t)q];
                 if (has_off_grid && ramp[s] > 0.0) {
@@ -1338,9 +1377,6 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
             }
         }
     }
-    fftw_destroy_plan(plan);
-    fftw_free(X);
-    fftw_free(y);
     free(ramp);
     return FB_OK;
 }

@@ -500,6 +500,30 @@ static void test_fft_equals_step(void** state) {
         }
     }
     assert_true(worst < 1e-9 * 2.1);
+    /* The same record block after block (the field keeps its transform between calls; the
+     * one-sample block is summed directly), then at another dt (a new transform): the same
+     * values within 1e-9 Hs. */
+    const int blocks[4] = {1000, 1000, 1199, 1};
+    double* part = malloc((size_t)1200 * n * sizeof *part);
+    double worst_block = 0.0;
+    for (int b = 0, s0 = 0; b < 4; s0 += blocks[b], b++) {
+        assert_int_equal(fb_wave_field_record(f, t0 + s0 * dt, dt, blocks[b], part, NULL, 0),
+                         FB_OK);
+        for (int q = 0; q < blocks[b] * n; q++) {
+            worst_block = fmax(worst_block, fabs(part[q] - rec[(size_t)s0 * n + q]));
+        }
+    }
+    assert_true(worst_block < 1e-9 * 2.1);
+    assert_true(fb_waves_fft_size(w, 2.0 * dt) > 0);
+    assert_int_equal(fb_wave_field_record(f, t0, 2.0 * dt, 1200, part, NULL, 0), FB_OK);
+    double worst_dt = 0.0;
+    for (int s = 0; s < 1200; s++) {
+        for (int i = 0; i < n; i++) {
+            worst_dt = fmax(worst_dt, fabs(part[s * n + i] - rec[(size_t)2 * s * n + i]));
+        }
+    }
+    assert_true(worst_dt < 1e-9 * 2.1);
+    free(part);
     /* The ramp: zero at -T_ramp, half at -T_ramp/2, and the record starts from rest. */
     assert_true(rec[0] == 0.0 && fabs(fb_waves_ramp_factor(w, -0.5 * def.ramp) - 0.5) < 1e-15);
     free(rec);
