@@ -264,11 +264,12 @@ FB_API void fb_wave_field_kinematics(fbWaveField* field, double t, const double*
 
 /** Elevation records at every point: out[s * n + i] [m] at t0 + s dt, s = 0..samples-1 (time
  * major), by one inverse FFT over the repeat period per point (FFTW, planned with
- * FFTW_ESTIMATE). Memory: the caller's block plus one repeat period of scratch; call it block
- * after block for long records. When T_rep / dt is not a whole number the components are
- * summed directly instead (same values, slower). Returns FB_ERR_INVALID when dt exceeds
- * fb_waves_max_dt or samples < 1, FB_ERR_NOMEM. Not to be called from two threads at once (the
- * FFTW planner is not thread-safe). */
+ * FFTW_ESTIMATE). Memory: the caller's block plus 16 repeat periods of scratch, kept in the field
+ * (with the plan) from call to call; call it block after block for long records (each block
+ * costs one transform per point). When T_rep / dt is not a whole number, or the block is so
+ * short that summing is cheaper, the components are summed directly instead (same values). Returns
+ * FB_ERR_INVALID when dt exceeds fb_waves_max_dt or samples < 1, FB_ERR_NOMEM. Not to be called
+ * from two threads at once (the FFTW planner is not thread-safe). */
 FB_API fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samples,
                                      double* out, char* msg, size_t msg_size);
 
