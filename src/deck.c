@@ -320,6 +320,7 @@ void fb_deck_loads(const fbDeck* deck, const fbDeckInput* in, fbDeckLoads* out, 
     out->dMy = dMy;
     out->chi_max = chi_max;
     out->H_max = H_max;
+    out->exceedance = H_max;
     out->clearance_min = clearance_min;
     out->wet_cells = wet;
     out->cut_cells = cut;

@@ -211,7 +211,7 @@ void fb_run_stats_add(fbRunStats* r, const fbSimSample* s) {
     for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
         channel_add(&r->ch[c], v[c]);
     }
-    fb_events_update(&r->exceedance, s->t, s->deck.H_max);
+    fb_events_update(&r->exceedance, s->t, s->deck.exceedance);
     if (s->deck.H_max > r->H_max) {
         r->H_max = s->deck.H_max;
         r->H_max_t = s->t;

@@ -834,11 +834,12 @@ void fb_swe_state_counters(const fbSweState* st, double* t, long* substeps, long
 
 /* ---- The scheme ------------------------------------------------------------------------ */
 
+/* Without branches (the signs of film slopes are unpredictable): s is 1 or -1 when a and b have
+ * one sign, 0 when they differ or one is zero; the result equals the branching form exactly. */
 static inline double minmod(double a, double b) {
-    if (a * b <= 0.0) {
-        return 0.0;
-    }
-    return fabs(a) < fabs(b) ? a : b;
+    double fa = fabs(a), fb = fabs(b);
+    double s = copysign(0.5, a) + copysign(0.5, b);
+    return s * (fa < fb ? fa : fb);
 }
 
 /* Elevation of the water outside above the deck edge at probe k [m]: alpha nu zeta - z_p - s0
@@ -895,15 +896,18 @@ static void reconstruct(const fbSwe* s, fbSweState* st, const double* h, const d
             if (second) {
                 int w = (m & 1u) && i - 1 >= lo, e = (m & 2u) && i + 1 <= hi;
                 int so = (m & 4u) && i >= slo && i <= shi, no = (m & 8u) && i >= nlo && i <= nhi;
-                int kw = k - 1, ke = k + 1, ks = k - nx, kn = k + nx;
-                shx = minmod(w ? hk - h[kw] : 0.0, e ? h[ke] - hk : 0.0);
-                sex = minmod(w ? ek - pe[kw] : 0.0, e ? pe[ke] - ek : 0.0);
-                sux = minmod(w ? uk - pu[kw] : 0.0, e ? pu[ke] - uk : 0.0);
-                svx = minmod(w ? vk - pv[kw] : 0.0, e ? pv[ke] - vk : 0.0);
-                shy = minmod(so ? hk - h[ks] : 0.0, no ? h[kn] - hk : 0.0);
-                sey = minmod(so ? ek - pe[ks] : 0.0, no ? pe[kn] - ek : 0.0);
-                suy = minmod(so ? uk - pu[ks] : 0.0, no ? pu[kn] - uk : 0.0);
-                svy = minmod(so ? vk - pv[ks] : 0.0, no ? pv[kn] - vk : 0.0);
+                /* A closed or inactive side takes the cell itself (a zero difference): index
+                 * selects and no loads under conditions, so the loop has no branches. */
+                int kw = w ? k - 1 : k, ke = e ? k + 1 : k, ks = so ? k - nx : k;
+                int kn = no ? k + nx : k;
+                shx = minmod(hk - h[kw], h[ke] - hk);
+                sex = minmod(ek - pe[kw], pe[ke] - ek);
+                sux = minmod(uk - pu[kw], pu[ke] - uk);
+                svx = minmod(vk - pv[kw], pv[ke] - vk);
+                shy = minmod(hk - h[ks], h[kn] - hk);
+                sey = minmod(ek - pe[ks], pe[kn] - ek);
+                suy = minmod(uk - pu[ks], pu[kn] - uk);
+                svy = minmod(vk - pv[ks], pv[kn] - vk);
             }
             /* x faces: r[0..7] = h, eta, u (normal), v (tangential) at west, east; y faces:
              * r[8..15] at south, north with v normal and u tangential. */
@@ -1504,6 +1508,7 @@ void fb_swe_loads(const fbSwe* s, const fbSweState* st, const fbDeckInput* in, f
     symmetrise(out->tangent);
     symmetrise(out->corr_tangent);
     out->chi_max = chi_max;
+    out->exceedance = chi_max - s->s0;
     out->clearance_min = clearance_min;
 }
 

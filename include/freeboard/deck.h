@@ -111,7 +111,10 @@ typedef struct fbDeckLoads {
     double Fz, Mx, My;    /* water-on-deck loads [N, N m], eqs. 6 and 8, right-handed */
     double dFz, dMx, dMy; /* restoring correction [N, N m], eq. 12: bottoms out of the water */
     double chi_max;       /* largest upwell over cells [m], eq. 3 */
-    double H_max;         /* largest freeboard exceedance over cells with deck area [m], eq. 5 */
+    double H_max;         /* largest freeboard exceedance over cells with deck area [m], eq. 5
+                             (the shallow-water model: the largest depth on deck) */
+    double exceedance;    /* the water outside above the freeboard [m]: H_max; the shallow-water
+                             model: max chi - s0 over the edge points (< 0: below the edge) */
     double clearance_min; /* smallest deck height above still water, s0 + z_p [m] */
     int wet_cells;        /* cells with deck area and H > 0 */
     int cut_cells;        /* wet cells with g + zdd_p < 0, whose load is set to zero */

@@ -56,8 +56,8 @@ typedef struct fbChannelStats {
 /** Statistics of a run's recorded samples. */
 typedef struct fbRunStats {
     fbChannelStats ch[FB_RUN_CHANNELS];
-    fbEvents exceedance;     /* H_max > 0 */
-    double H_max, H_max_t;   /* largest exceedance [m] and its time [s] */
+    fbEvents exceedance;     /* deck.exceedance > 0: water outside above the freeboard */
+    double H_max, H_max_t;   /* largest H_max [m] (the shallow-water model: depth) and its time */
     double Fz_min, Fz_min_t; /* most negative deck force [N] and its time */
     fbEvents submerged;      /* lowest deck clearance < 0 */
     double clearance_min, clearance_min_t;
