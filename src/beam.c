@@ -1248,8 +1248,9 @@ void fb_beam_element_info(const fbBeam* beam, int e, int nodes[2], double* lengt
 /* Shares of a mode's kinetic energy phi^T M phi by direction: each dof's part phi_i (M phi)_i,
  * translations split into horizontal and vertical, rotations projected on the node's axis t
  * (torsion), the horizontal normal z x t (vertical bending) and z (horizontal). */
-static void mode_shares(const fbBeam* beam, const double* phi, const double* mphi,
-                        double share[3]) {
+fbBeamDirection fb_beam_mode_shares(const fbBeam* beam, const double* phi, const double* mphi,
+                                    double share[3]) {
+    assert(beam != NULL && beam->finished && phi != NULL && mphi != NULL && share != NULL);
     double e[3] = {0, 0, 0};
     for (int i = 0; i < beam->node_count; ++i) {
         if (beam->master[i] >= 0) {
@@ -1270,9 +1271,12 @@ static void mode_shares(const fbBeam* beam, const double* phi, const double* mph
         e[FB_BEAM_HORIZONTAL] += dot3(p + 3, z) * dot3(m + 3, z);
     }
     double total = e[0] + e[1] + e[2];
+    int best = 0;
     for (int k = 0; k < 3; ++k) {
         share[k] = total != 0.0 ? e[k] / total : 0.0;
+        best = share[k] > share[best] ? k : best;
     }
+    return (fbBeamDirection)best;
 }
 
 fbStatus fb_beam_modes(const fbBeam* beam, const fbBeamBand* K, const fbBeamBand* M, int count,
@@ -1322,14 +1326,7 @@ fbStatus fb_beam_modes(const fbBeam* beam, const fbBeamBand* K, const fbBeamBand
         modes[r].omega = sqrt(lam);
         modes[r].period = lam > 0 ? 2.0 * FB_PI / modes[r].omega : INFINITY;
         fb_beam_band_multiply(M, phi, work);
-        mode_shares(beam, phi, work, modes[r].share);
-        int best = 0;
-        for (int k = 1; k < 3; ++k) {
-            if (modes[r].share[k] > modes[r].share[best]) {
-                best = k;
-            }
-        }
-        modes[r].direction = (fbBeamDirection)best;
+        modes[r].direction = fb_beam_mode_shares(beam, phi, work, modes[r].share);
     }
     if (shapes != NULL) {
         memcpy(shapes, z, nn * (size_t)count * sizeof(double));

@@ -71,6 +71,7 @@ struct fbSim {
     double rho, g;
     double draft, length, beam;
     double M[36];        /* rigid-body mass + constant added mass */
+    double A[36];        /* the added mass in M (WAMIT's, the case's, or the CFD rule's) */
     double B[36];        /* potential damping + linear viscous damping */
     double C[36];        /* hydrostatic + external stiffness */
     double F_static[6];  /* buoyancy minus weight at eta = 0 */
@@ -515,6 +516,7 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
     for (int i = 0; i < 36; ++i) {
         s->M[i] += added[i];
     }
+    memcpy(s->A, added, sizeof s->A);
 
     /* Viscous loads. */
     s->drag_area[0] = pontoon->length * pontoon->draft;
@@ -655,6 +657,10 @@ void fb_sim_matrices(const fbSim* sim, double mass[36], double damping[36], doub
     memcpy(mass, sim->M, sizeof sim->M);
     memcpy(damping, sim->B, sizeof sim->B);
     memcpy(stiffness, sim->C, sizeof sim->C);
+}
+
+void fb_sim_added_mass(const fbSim* sim, double added_mass[36]) {
+    memcpy(added_mass, sim->A, sizeof sim->A);
 }
 
 double fb_sim_dt(const fbSim* sim) {

@@ -233,6 +233,15 @@ FB_API void fb_beam_element_info(const fbBeam* beam, int e, int nodes[2], double
 FB_API fbStatus fb_beam_modes(const fbBeam* beam, const fbBeamBand* K, const fbBeamBand* M,
                               int count, fbBeamMode* modes, double* shapes);
 
+/** The shares of a shape's kinetic energy by direction, as fb_beam_modes names its modes: each
+ * dof's part phi_i (M phi)_i, translations split into horizontal and vertical, rotations
+ * projected on the node's axis (torsion), its horizontal normal (vertical) and z (horizontal).
+ * phi is a reduced vector, mphi = M phi with the mass band in use; share receives three values
+ * (by fbBeamDirection) summing to 1, or zeros for a zero shape. Returns the direction of the
+ * largest share. Finished models only. */
+FB_API fbBeamDirection fb_beam_mode_shares(const fbBeam* beam, const double* phi,
+                                           const double* mphi, double share[3]);
+
 /* ---------------------------------------------------------------------------------------------
  * The bridge builder.
  */

@@ -155,6 +155,11 @@ FB_API const fbDeck* fb_sim_deck(const fbSim* sim);
 FB_API void fb_sim_matrices(const fbSim* sim, double mass[36], double damping[36],
                             double stiffness[36]);
 
+/** The added mass inside fb_sim_matrices' mass [kg, kg m, kg m^2]: the case's constant
+ * hydro.added_mass, or WAMIT's A_inf (radiation memory) or A(w) (constant coefficients), with the
+ * CFD rule's or a coefficients file's values in their directions. */
+FB_API void fb_sim_added_mass(const fbSim* sim, double added_mass[36]);
+
 /** The time step [s]. */
 FB_API double fb_sim_dt(const fbSim* sim);
 
