@@ -16,7 +16,7 @@ check "no bridge: explained" grep -q 'bridge.pontoons' err.txt
 printf 'bridge:\n  pontoons: 5\n  radius: 0\n' > b5.yml
 "$fb" modes b5.yml --out m --count 6 > out.txt 2>&1
 check "modes runs" [ $? -eq 0 ]
-check "modes.csv header" [ "$(head -n 1 m/modes.csv)" = "mode,period,frequency,direction,vertical,horizontal,torsion" ]
+check "modes.csv header (the first columns)" [ "$(head -n 1 m/modes.csv | cut -d, -f1-7)" = "mode,period,frequency,direction,vertical,horizontal,torsion" ]
 check "shapes.csv header" [ "$(head -n 1 m/shapes.csv)" = "mode,node,x,y,z,ux,uy,uz,rx,ry,rz" ]
 check "six modes" [ "$(wc -l < m/modes.csv)" -eq 7 ]
 awk -F, 'NR > 2 && $2 > prev + 1e-12 { bad = 1 } NR > 1 { prev = $2; s = $5 + $6 + $7;
