@@ -71,6 +71,43 @@ static fbStatus bs_fail(fbStatus status, char* msg, size_t msg_size, const char*
     return status;
 }
 
+/* Checks the moorings: each at a pontoon of the bridge, with a finite symmetric stiffness (to
+ * the relative tolerance of fb_beam_add_spring). */
+static fbStatus moorings_check(const fbBridgeSimDef* def, char* msg, size_t msg_size) {
+    if (def->mooring_count < 0 || def->mooring_count > FB_BRIDGE_MAX_MOORINGS) {
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "bridge.moorings: must count 0 to %d, got %d",
+                       FB_BRIDGE_MAX_MOORINGS, def->mooring_count);
+    }
+    for (int i = 0; i < def->mooring_count; ++i) {
+        const fbBridgeMooring* mo = def->moorings + i;
+        if (mo->pontoon < 0 || mo->pontoon >= def->bridge.pontoon_count) {
+            return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                           "bridge.moorings[%d].pontoon: must be a pontoon index from 0 to %d, "
+                           "got %d",
+                           i, def->bridge.pontoon_count - 1, mo->pontoon);
+        }
+        double big = 0.0;
+        int finite = 1;
+        for (int k = 0; k < 36; ++k) {
+            finite = finite && isfinite(mo->stiffness[k]);
+            big = fmax(big, fabs(mo->stiffness[k]));
+        }
+        int symmetric = finite;
+        for (int r = 0; r < 6 && symmetric; ++r) {
+            for (int c = 0; c < r; ++c) {
+                symmetric = symmetric &&
+                            fabs(mo->stiffness[6 * r + c] - mo->stiffness[6 * c + r]) <= 1e-9 * big;
+            }
+        }
+        if (!symmetric) {
+            return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                           "bridge.moorings[%d].stiffness: must be a finite symmetric 6x6 matrix",
+                           i);
+        }
+    }
+    return FB_OK;
+}
+
 /* G = Q^T A Q with Q = diag(R, R): a body-frame 6x6 matrix in the global frame. */
 static void rotate_block(const double R[9], const double A[36], double G[36]) {
     double Q[36];
@@ -174,6 +211,10 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
         return bs_fail(FB_ERR_INVALID, msg, msg_size,
                        "bridge.rayleigh: the coefficients must be finite and >= 0");
     }
+    fbStatus st = moorings_check(def, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
+    }
     fbBridgeSim* m = calloc(1, sizeof *m);
     if (!m) {
         return FB_ERR_NOMEM;
@@ -183,7 +224,7 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
     m->g = water->gravity;
 
     /* The structure. */
-    fbStatus st = fb_bridge_create(&def->bridge, &m->bridge, msg, msg_size);
+    st = fb_bridge_create(&def->bridge, &m->bridge, msg, msg_size);
     if (st != FB_OK) {
         free(m);
         return st;
@@ -277,6 +318,14 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
         fb_beam_band_add_block(beam, m->C, node, G);
         rotate_block(m->R + 9 * p, Cb, G);
         fb_beam_band_add_block(beam, m->K, node, G);
+    }
+
+    /* The moorings: body-frame springs at their pontoons' body nodes. */
+    for (int i = 0; i < def->mooring_count; ++i) {
+        const fbBridgeMooring* mo = def->moorings + i;
+        double G[36];
+        rotate_block(m->R + 9 * mo->pontoon, mo->stiffness, G);
+        fb_beam_band_add_block(beam, m->K, br->pontoons[mo->pontoon].body_node, G);
     }
 
     /* Generalised-alpha constants (Chung and Hulbert 1993), as the single-pontoon solver. */

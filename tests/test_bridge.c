@@ -330,6 +330,196 @@ static void test_two_pontoon_static(void** state) {
     fb_bridge_sim_destroy(m);
 }
 
+/* ---- Moorings at chosen pontoons -------------------------------------------------------- */
+
+/* Solves the n x n system a x = b in place (Gauss elimination, partial pivoting; b becomes x). */
+static void solve_small(int n, double* a, double* b) {
+    for (int c = 0; c < n; ++c) {
+        int p = c;
+        for (int i = c + 1; i < n; ++i) {
+            if (fabs(a[n * i + c]) > fabs(a[n * p + c])) {
+                p = i;
+            }
+        }
+        for (int j = 0; j < n; ++j) {
+            double t = a[n * c + j];
+            a[n * c + j] = a[n * p + j];
+            a[n * p + j] = t;
+        }
+        double t = b[c];
+        b[c] = b[p];
+        b[p] = t;
+        for (int i = c + 1; i < n; ++i) {
+            double f = a[n * i + c] / a[n * c + c];
+            for (int j = c; j < n; ++j) {
+                a[n * i + j] -= f * a[n * c + j];
+            }
+            b[i] -= f * b[c];
+        }
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        for (int j = i + 1; j < n; ++j) {
+            b[i] -= a[n * i + j] * b[j];
+        }
+        b[i] /= a[n * i + i];
+    }
+}
+
+/* The two-pontoon bridge of test_two_pontoon_static with a heave mooring k_m = k / 2 at the
+ * second pontoon only (p02): the pontoons' heave stiffnesses differ, so the symmetric split no
+ * longer applies and the hand solution is the 4 x 4 system of the one span between them (heave
+ * w and slope theta at each pontoon; the free overhangs carry nothing):
+ *   EI / s^3 [12, 6s, -12, 6s; 6s, 4s^2, -6s, 2s^2; -12, -6s, 12, -6s; 6s, 2s^2, -6s, 4s^2]
+ *     + diag(k, k_t, k + k_m, k_t),   load (P, 0, 0, 0).
+ * The heave of each pontoon within 1e-6 of itself (observed to 9 digits), with the mooring and
+ * without it; the mooring takes a third off p02's heave. */
+static void test_mooring_static(void** state) {
+    (void)state;
+    Case c = make_case();
+    straight(&c, 2, 125.0);
+    fbBridgeDef* b = &c.bridge.bridge;
+    b->ends[0] = b->ends[1] = FB_BRIDGE_END_SPRING;
+    memset(b->end_springs, 0, sizeof b->end_springs);
+    b->zones[0].GAy = b->zones[0].GAz = 0.0;
+    c.body.springs[0] = c.body.springs[7] = 1e3;
+    c.body.springs[35] = 1e3;
+    fbBridgeSim* m0 = make_bridge(&c, NULL);
+    double Mp[36], Bp[36], Cp[36];
+    fb_sim_matrices(fb_bridge_sim_pontoon(m0, 0), Mp, Bp, Cp);
+    const double k = Cp[14], kt = Cp[28], km = 0.5 * k, EI = b->zones[0].EIy, s = 125.0, P = 1e6;
+    c.bridge.mooring_count = 1;
+    memset(&c.bridge.moorings[0], 0, sizeof c.bridge.moorings[0]);
+    c.bridge.moorings[0].pontoon = 1;
+    c.bridge.moorings[0].stiffness[14] = km;
+    fbBridgeSim* m1 = make_bridge(&c, NULL);
+
+    /* By hand, with and without the mooring. */
+    double w[2][2];
+    for (int moored = 0; moored < 2; ++moored) {
+        const double e = EI / (s * s * s);
+        double a[16] = {12 * e,    6 * s * e,     -12 * e,    6 * s * e,
+                        6 * s * e, 4 * s * s * e, -6 * s * e, 2 * s * s * e,
+                        -12 * e,   -6 * s * e,    12 * e,     -6 * s * e,
+                        6 * s * e, 2 * s * s * e, -6 * s * e, 4 * s * s * e};
+        double f[4] = {P, 0.0, 0.0, 0.0};
+        a[0] += k;
+        a[5] += kt;
+        a[10] += k + (moored ? km : 0.0);
+        a[15] += kt;
+        solve_small(4, a, f);
+        w[moored][0] = -f[0];
+        w[moored][1] = -f[2];
+    }
+
+    /* The models. */
+    double loads[12] = {0};
+    loads[2] = -P;
+    for (int moored = 0; moored < 2; ++moored) {
+        fbBridgeSim* m = moored ? m1 : m0;
+        const fbBridge* br = fb_bridge_sim_bridge(m);
+        int n = fb_beam_dof_count(br->beam);
+        double* u = calloc((size_t)n, sizeof *u);
+        assert_int_equal(fb_bridge_sim_static(m, loads, u), FB_OK);
+        double a0[6], a1[6];
+        fb_beam_node_motion(br->beam, u, br->pontoons[0].body_node, a0);
+        fb_beam_node_motion(br->beam, u, br->pontoons[1].body_node, a1);
+        print_message("mooring %s: w0 %.9g m (hand %.9g), w1 %.9g m (hand %.9g)\n",
+                      moored ? "at p02" : "none", a0[2], w[moored][0], a1[2], w[moored][1]);
+        assert_true(fabs(a0[2] - w[moored][0]) < 1e-6 * fabs(w[moored][0]));
+        assert_true(fabs(a1[2] - w[moored][1]) < 1e-6 * fabs(w[moored][1]));
+        free(u);
+    }
+    /* The mooring holds p02 up: its heave drops by about a third. */
+    assert_true(fabs(w[1][1]) < 0.7 * fabs(w[0][1]));
+    fb_bridge_sim_destroy(m0);
+    fb_bridge_sim_destroy(m1);
+}
+
+/* A full 6x6 mooring in the body frame of a pontoon on a curved bridge with its own heading
+ * offset: the global stiffness gains exactly Q^T K_m Q at its body node, so for any displacement
+ * u, u^T (K_moored - K) u = u_b^T K_m u_b with u_b = Q u(body node) (within 1e-9 of the largest
+ * term). A mooring at a pontoon that does not exist is refused with its index named. */
+static void test_mooring_body_frame(void** state) {
+    (void)state;
+    Case c = make_case();
+    fbBridgeDef* b = &c.bridge.bridge;
+    b->pontoon_count = 3;
+    b->length = 500.0;
+    b->radius = 800.0;
+    b->zone_end[0] = 500.0;
+    b->heading_offset[1] = 35.0;
+    fbBridgeSim* m0 = make_bridge(&c, NULL);
+    double Km[36];
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
+            Km[6 * i + j] = 1e8 / (1.0 + i + j) + (i == j ? 1e9 * (i + 1) : 0.0); /* Hilbert-like */
+        }
+    }
+    c.bridge.mooring_count = 1;
+    c.bridge.moorings[0].pontoon = 1;
+    memcpy(c.bridge.moorings[0].stiffness, Km, sizeof Km);
+    fbBridgeSim* m1 = make_bridge(&c, NULL);
+    const fbBridge* br = fb_bridge_sim_bridge(m1);
+    const int n = fb_beam_dof_count(br->beam);
+    double *u = calloc((size_t)n, sizeof *u), *y0 = calloc((size_t)n, sizeof *y0),
+           *y1 = calloc((size_t)n, sizeof *y1);
+    unsigned long r = 12345u;
+    for (int i = 0; i < n; ++i) {
+        r = r * 6364136223846793005u + 1442695040888963407u;
+        u[i] = (double)(r >> 11) / 9007199254740992.0 - 0.5;
+    }
+    fb_beam_band_multiply(fb_bridge_sim_stiffness(m0), u, y0);
+    fb_beam_band_multiply(fb_bridge_sim_stiffness(m1), u, y1);
+    double q = 0.0, scale = 0.0;
+    for (int i = 0; i < n; ++i) {
+        q += u[i] * (y1[i] - y0[i]);
+        scale += fabs(u[i] * y1[i]);
+    }
+    double ug[6], ub[6];
+    fb_beam_node_motion(br->beam, u, br->pontoons[1].body_node, ug);
+    double h = br->pontoons[1].heading * PI / 180.0;
+    const double R[9] = {sin(h), -cos(h), 0.0, cos(h), sin(h), 0.0, 0.0, 0.0, 1.0};
+    for (int g = 0; g < 2; ++g) {
+        for (int i = 0; i < 3; ++i) {
+            ub[3 * g + i] =
+                R[3 * i] * ug[3 * g] + R[3 * i + 1] * ug[3 * g + 1] + R[3 * i + 2] * ug[3 * g + 2];
+        }
+    }
+    double expect = 0.0;
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
+            expect += ub[i] * Km[6 * i + j] * ub[j];
+        }
+    }
+    print_message("mooring in the body frame (heading %.3f deg): u^T dK u %.12g, u_b^T K_m u_b "
+                  "%.12g\n",
+                  br->pontoons[1].heading, q, expect);
+    assert_true(fabs(q - expect) <= 1e-9 * scale);
+    free(u);
+    free(y0);
+    free(y1);
+    fb_bridge_sim_destroy(m0);
+    fb_bridge_sim_destroy(m1);
+
+    /* At a pontoon that does not exist. */
+    c.bridge.moorings[0].pontoon = 3;
+    fbBridgeSim* bad = NULL;
+    char msg[256] = "";
+    assert_int_equal(fb_bridge_sim_create(&c.bridge, &c.pontoon, &c.deck, &c.model, &c.water,
+                                          &c.body, &c.sim, NULL, &bad, msg, sizeof msg),
+                     FB_ERR_INVALID);
+    assert_null(bad);
+    assert_string_equal(msg, "bridge.moorings[0].pontoon: must be a pontoon index from 0 to 2, "
+                             "got 3");
+    c.bridge.moorings[0].pontoon = 0;
+    c.bridge.moorings[0].stiffness[1] += 1.0e3;
+    assert_int_equal(fb_bridge_sim_create(&c.bridge, &c.pontoon, &c.deck, &c.model, &c.water,
+                                          &c.body, &c.sim, NULL, &bad, msg, sizeof msg),
+                     FB_ERR_INVALID);
+    assert_string_equal(msg, "bridge.moorings[0].stiffness: must be a finite symmetric 6x6 "
+                             "matrix");
+}
+
 /* ---- Energy of undamped free vibration --------------------------------------------------- */
 
 /* A straight bridge of three pontoons, fixed ends, no structural or hydrodynamic damping, no
@@ -424,6 +614,8 @@ int main(void) {
         cmocka_unit_test(test_one_pontoon),
         cmocka_unit_test(test_phase),
         cmocka_unit_test(test_two_pontoon_static),
+        cmocka_unit_test(test_mooring_static),
+        cmocka_unit_test(test_mooring_body_frame),
         cmocka_unit_test(test_energy),
         cmocka_unit_test(test_nu_heading_per_pontoon),
     };

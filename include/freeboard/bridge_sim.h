@@ -31,9 +31,24 @@
 extern "C" {
 #endif
 
+/** Most moorings of a bridge definition. */
+#define FB_BRIDGE_MAX_MOORINGS 32
+
+/** A mooring at one pontoon: a linear 6x6 spring to the ground at the pontoon's body origin (plan
+ * centre in the still waterline), in the pontoon's body frame (x across it, y along its long
+ * axis, z up; rotated to the global frame by its heading). */
+typedef struct fbBridgeMooring {
+    int pontoon;          /* index of the pontoon, 0 .. pontoon_count - 1 (0 is channel p01) */
+    double stiffness[36]; /* [N/m, N, N m/rad], row-major, symmetric, finite */
+} fbBridgeMooring;
+
 /** The bridge model's definition besides the pontoon type (which is given as for one pontoon). */
 typedef struct fbBridgeSimDef {
-    fbBridgeDef bridge;      /* girder, pontoon stations and headings, columns, ends */
+    fbBridgeDef bridge; /* girder, pontoon stations and headings, columns, ends */
+    int mooring_count;  /* moorings in use, [0, FB_BRIDGE_MAX_MOORINGS]; default 0 */
+    fbBridgeMooring moorings[FB_BRIDGE_MAX_MOORINGS]; /* springs at chosen pontoons, added to the
+                                body springs that act at every pontoon (body->springs); several at
+                                one pontoon add up */
     double rayleigh[2];      /* structural damping C = rayleigh[0] M + rayleigh[1] K of the girder
                                 and columns (not the pontoons) [1/s, s], each >= 0; default 0
                                 (fb_beam_rayleigh gives them from two damping ratios) */
@@ -50,12 +65,14 @@ typedef struct fbBridgeSim fbBridgeSim;
 
 /** Builds the model: the bridge of def (fb_bridge_create, then finished), one single-pontoon model
  * per pontoon (pontoon, deck, model, water, body as for fb_sim_create, each at its body node's
- * position and heading; body->springs act at every pontoon, e.g. mooring), the global bands and the
+ * position and heading; body->springs act at every pontoon, def->moorings at their pontoons on
+ * top of them), the global bands and the
  * factored iteration matrix. sim gives the run (duration, dt, output, ramp, rho_inf, tolerance,
  * iterations, deck coupling, current); its position, heading, dofs and initial motion are not
  * used (the bridge starts at rest, or from fb_bridge_sim_state_set). waves (may be NULL) must
  * outlive the model. Not supported: the radiation memory (use constant coefficients), the
- * shallow-water deck model (FB_ERR_INVALID with a sentence). */
+ * shallow-water deck model (FB_ERR_INVALID with a sentence). A mooring at a pontoon that does not
+ * exist, or with a non-finite or non-symmetric stiffness, is FB_ERR_INVALID naming it. */
 FB_API fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pontoon,
                                      const fbDeckDef* deck, const fbDeckModelDef* model,
                                      const fbWaterDef* water, const fbBodyDef* body,
@@ -76,7 +93,8 @@ FB_API int fb_bridge_sim_pontoon_count(const fbBridgeSim* model);
 
 /** The global bands [SI] (owned; not factored): mass M (girder + pontoon mass and added mass),
  * damping C (Rayleigh of the girder + pontoon damping), stiffness K (girder + hydrostatics and
- * springs). The damping's and stiffness's pontoon blocks are the linear ones (no drag, no deck). */
+ * springs, and the moorings). The damping's and stiffness's pontoon blocks are the linear ones
+ * (no drag, no deck). */
 FB_API const fbBeamBand* fb_bridge_sim_mass(const fbBridgeSim* model);
 FB_API const fbBeamBand* fb_bridge_sim_damping(const fbBridgeSim* model);
 FB_API const fbBeamBand* fb_bridge_sim_stiffness(const fbBridgeSim* model);
