@@ -31,6 +31,7 @@ _Static_assert(sizeof(fbDirectionRule) == sizeof(int), "fbDirectionRule must be 
 _Static_assert(sizeof(fbAmplitudes) == sizeof(int), "fbAmplitudes must be int-sized");
 _Static_assert(sizeof(fbStretching) == sizeof(int), "fbStretching must be int-sized");
 _Static_assert(sizeof(fbAGamma) == sizeof(int), "fbAGamma must be int-sized");
+_Static_assert(sizeof(fbBridgeEnd) == sizeof(int), "fbBridgeEnd must be int-sized");
 /* The waves table reads sea-state keys through fbWaveDef: its sea state must come first. */
 _Static_assert(offsetof(fbWaveDef, sea) == 0, "fbWaveDef.sea must be its first member");
 
@@ -1019,6 +1020,8 @@ static fbStatus dofs_check(const fbKeySpec* spec, const void* base, char* msg, s
     { 0.0, INFINITY, 1, 0 }
 #define ANY                                                                                        \
     { -INFINITY, INFINITY, 0, 0 }
+#define NON_NEGATIVE                                                                               \
+    { 0.0, INFINITY, 0, 0 }
 #define UP_TO(hi)                                                                                  \
     { 0.0, (hi), 1, 0 }
 
@@ -1816,77 +1819,487 @@ static const fbKeyTable springs_table = {"External springs standing in for the b
                                          springs_keys, 1, NULL, NULL};
 
 /* bridge: pontoons of the case's type on a girder (beam.h, bridge_sim.h). */
-static const char* const end_names[] = {
-    [FB_BRIDGE_END_FIXED] = "fixed", [FB_BRIDGE_END_PINNED] = "pinned"};
-static const fbKeySpec girder_keys[] = {
-    {.name = "EA",
-     .kind = FB_KEY_NUMBER,
-     .offset = offsetof(fbBeamSection, EA),
-     .unit = "N",
-     .unit_word = "N",
-     .help = "axial stiffness",
-     .range = POSITIVE},
-    {.name = "EIy",
-     .kind = FB_KEY_NUMBER,
-     .offset = offsetof(fbBeamSection, EIy),
-     .unit = "N m^2",
-     .unit_word = "N m^2",
-     .help = "vertical bending stiffness",
-     .range = POSITIVE},
-    {.name = "EIz",
-     .kind = FB_KEY_NUMBER,
-     .offset = offsetof(fbBeamSection, EIz),
-     .unit = "N m^2",
-     .unit_word = "N m^2",
-     .help = "horizontal bending stiffness",
-     .range = POSITIVE},
-    {.name = "GJ",
-     .kind = FB_KEY_NUMBER,
-     .offset = offsetof(fbBeamSection, GJ),
-     .unit = "N m^2",
-     .unit_word = "N m^2",
-     .help = "torsional stiffness",
-     .range = POSITIVE},
-    {.name = "mass",
-     .kind = FB_KEY_NUMBER,
-     .offset = offsetof(fbBeamSection, mass),
-     .unit = "kg/m",
-     .unit_word = "kg/m",
-     .help = "mass per metre",
-     .range = {0.0, INFINITY, 0, 0}},
-    {.name = "polar",
-     .kind = FB_KEY_NUMBER,
-     .offset = offsetof(fbBeamSection, polar),
-     .unit = "kg m^2/m",
-     .unit_word = "kg m^2/m",
-     .help = "rotational mass per metre",
-     .range = {0.0, INFINITY, 0, 0}},
-    {.name = "GAy",
-     .kind = FB_KEY_NUMBER,
-     .offset = offsetof(fbBeamSection, GAy),
-     .unit = "N",
-     .unit_word = "N",
-     .help = "horizontal shear stiffness; 0 = none",
-     .range = {0.0, INFINITY, 0, 0}},
-    {.name = "GAz",
-     .kind = FB_KEY_NUMBER,
-     .offset = offsetof(fbBeamSection, GAz),
-     .unit = "N",
-     .unit_word = "N",
-     .help = "vertical shear stiffness; 0 = none",
-     .range = {0.0, INFINITY, 0, 0}},
-};
-static const fbKeyTable girder_table = {"The girder's section (one zone along the bridge).",
-                                        girder_keys, 8, NULL, NULL};
+static const char* const end_names[] = {[FB_BRIDGE_END_FIXED] = "fixed",
+                                        [FB_BRIDGE_END_PINNED] = "pinned",
+                                        [FB_BRIDGE_END_SPRING] = "spring"};
+/* bridge.columns: the value of fbBridgeDef.rigid_columns (0 beam elements, 1 rigid links). */
+static const char* const column_kind_names[] = {"beam", "rigid"};
+
 static int bridge_given(const void* base) {
     return ((const fbBridgeSimDef*)base)->bridge.pontoon_count > 0;
 }
+
+/* The girder's length in use: bridge.length, or 125 m per span when it is 0 (as
+ * fb_case_resolve_bridge resolves it). */
+static double bridge_length(const fbBridgeSimDef* b) {
+    return b->bridge.length > 0.0 ? b->bridge.length : 125.0 * (b->bridge.pontoon_count + 1);
+}
+
+/* One section over the whole girder (`girder:`, no `zones:`): a single zone whose end is 0, set
+ * to the length by fb_case_resolve_bridge. */
+static int bridge_one_girder(const void* base) {
+    const fbBridgeDef* d = &((const fbBridgeSimDef*)base)->bridge;
+    return d->zone_count == 1 && d->zone_end[0] == 0.0;
+}
+
+static int bridge_girder_applies(const void* base) {
+    return bridge_given(base) && bridge_one_girder(base);
+}
+
+static int bridge_start_is_spring(const void* base) {
+    const fbBridgeSimDef* b = base;
+    return bridge_given(base) && b->bridge.ends[0] == FB_BRIDGE_END_SPRING;
+}
+
+static int bridge_end_is_spring(const void* base) {
+    const fbBridgeSimDef* b = base;
+    return bridge_given(base) && b->bridge.ends[1] == FB_BRIDGE_END_SPRING;
+}
+
+static int bridge_columns_are_beams(const void* base) {
+    return bridge_given(base) && !((const fbBridgeSimDef*)base)->bridge.rigid_columns;
+}
+
+/* 1 if a 6x6 matrix is symmetric to the relative tolerance of fb_beam_add_spring (1e-9 of its
+ * largest entry). */
+static int symmetric36(const double m[36]) {
+    double big = 0.0;
+    for (int i = 0; i < 36; i++) {
+        big = fmax(big, fabs(m[i]));
+    }
+    for (int i = 0; i < 6; i++) {
+        for (int j = 0; j < i; j++) {
+            if (!(fabs(m[6 * i + j] - m[6 * j + i]) <= 1e-9 * big)) {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+/* Entries given of a per-pontoon array (stations, heights): up to its last non-zero one. */
+static int given_count(const double* v) {
+    int n = FB_BRIDGE_MAX_PONTOONS;
+    while (n > 0 && v[n - 1] == 0.0) {
+        n--;
+    }
+    return n;
+}
+
+/* bridge.stations, bridge.heights, bridge.headings: one number per pontoon into the
+ * double[FB_BRIDGE_MAX_PONTOONS] at spec->offset of fbBridgeSimDef (the rest zero); the count
+ * must be bridge.pontoons (read before: it comes first in the table). */
+static fbStatus per_pontoon_read(fbCaseReader* reader, const fbKeySpec* spec, const fbYamlNode* key,
+                                 const fbYamlNode* value, void* base, const char* path) {
+    const int P = ((const fbBridgeSimDef*)base)->bridge.pontoon_count;
+    double tmp[FB_BRIDGE_MAX_PONTOONS] = {0};
+    char need[128], got[80];
+    if (value->kind != FB_YAML_SEQUENCE) {
+        return report(reader, FB_ERR_PARSE, key->line, key->column, path,
+                      "must be a list of numbers, one per pontoon, got %s",
+                      got_text(value, got, sizeof got));
+    }
+    if ((int)value->count != P) {
+        return report(reader, FB_ERR_INVALID, key->line, key->column, path,
+                      "must list one number per pontoon: %d for bridge.pontoons %d",
+                      (int)value->count, P);
+    }
+    requirement(spec, need, sizeof need);
+    for (int i = 0; i < P; i++) {
+        const fbYamlNode* item = fb_yaml_item(value, (size_t)i);
+        if (fb_yaml_double(item, &tmp[i]) != FB_OK) {
+            return report(reader, FB_ERR_PARSE, item->line, item->column, path,
+                          "item %d must be %s, got %s", i + 1, need,
+                          got_text(item, got, sizeof got));
+        }
+        if (!in_range(tmp[i], spec->range)) {
+            return report(reader, FB_ERR_INVALID, item->line, item->column, path,
+                          "item %d must be %s, got %s", i + 1, need, item->text);
+        }
+    }
+    memcpy(field_double(base, spec->offset), tmp, sizeof tmp);
+    return FB_OK;
+}
+
+/* The same, or one number for every pontoon (bridge.headings). */
+static fbStatus per_pontoon_or_all_read(fbCaseReader* reader, const fbKeySpec* spec,
+                                        const fbYamlNode* key, const fbYamlNode* value, void* base,
+                                        const char* path) {
+    if (value->kind != FB_YAML_SCALAR) {
+        return per_pontoon_read(reader, spec, key, value, base, path);
+    }
+    double v;
+    fbStatus status =
+        read_number_in_range(reader, spec, key, value, path, " (all pontoons), or a list", &v);
+    if (status == FB_OK) {
+        double* field = field_double(base, spec->offset);
+        for (int i = 0; i < FB_BRIDGE_MAX_PONTOONS; i++) {
+            field[i] = v;
+        }
+    }
+    return status;
+}
+
+/* Writes the first `count` numbers as a flow sequence. */
+static void format_numbers(const double* v, int count, char* buf, size_t size) {
+    size_t n = (size_t)snprintf(buf, size, "[");
+    char num[48];
+    for (int i = 0; i < count && n < size; i++) {
+        n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
+                              fb_case_format_number(v[i], num, sizeof num));
+    }
+    if (n < size) {
+        snprintf(buf + n, size - n, "]");
+    }
+}
+
+/* Stations and heights: left out when all zero (the defaults: equal spacing, the profile). */
+static int per_pontoon_format(const fbKeySpec* spec, const void* base, char* buf, size_t size) {
+    const double* v = cfield_double(base, spec->offset);
+    if (given_count(v) == 0) {
+        return 0;
+    }
+    format_numbers(v, ((const fbBridgeSimDef*)base)->bridge.pontoon_count, buf, size);
+    return 1;
+}
+
+/* Headings: one number when they are all the same. */
+static int per_pontoon_or_all_format(const fbKeySpec* spec, const void* base, char* buf,
+                                     size_t size) {
+    const double* v = cfield_double(base, spec->offset);
+    const int P = ((const fbBridgeSimDef*)base)->bridge.pontoon_count;
+    int same = 1;
+    for (int i = 1; i < P; i++) {
+        same = same && v[i] == v[0];
+    }
+    if (same) {
+        fb_case_format_number(v[0], buf, size);
+    } else {
+        format_numbers(v, P, buf, size);
+    }
+    return 1;
+}
+
+/* A per-pontoon array given for another number of pontoons. */
+static fbStatus per_pontoon_count_check(const fbKeySpec* spec, const double* v, int P, char* msg,
+                                        size_t msg_size, char* field, size_t field_size) {
+    int n = given_count(v);
+    set_field(field, field_size, spec->name);
+    if (n != 0 && n != P) {
+        snprintf(msg, msg_size, "must list one number per pontoon: %d for bridge.pontoons %d", n,
+                 P);
+        return FB_ERR_INVALID;
+    }
+    return FB_OK;
+}
+
+/* bridge.stations: increasing, strictly inside (0, length). */
+static fbStatus stations_check(const fbKeySpec* spec, const void* base, char* msg, size_t msg_size,
+                               char* field, size_t field_size) {
+    const fbBridgeSimDef* b = base;
+    const double* v = cfield_double(base, spec->offset);
+    const int P = b->bridge.pontoon_count;
+    const double L = bridge_length(b);
+    char a[48], c[48], l[48];
+    if (per_pontoon_count_check(spec, v, P, msg, msg_size, field, field_size) != FB_OK) {
+        return FB_ERR_INVALID;
+    }
+    for (int i = 0; given_count(v) > 0 && i < P; i++) {
+        double prev = i == 0 ? 0.0 : v[i - 1];
+        if (!(v[i] > prev) || !(v[i] < L)) {
+            snprintf(field, field_size, "%s[%d]", spec->name, i);
+            snprintf(msg, msg_size,
+                     "must increase strictly inside (0, %s m), the girder's length: got %s after "
+                     "%s",
+                     plain_number(L, l, sizeof l), plain_number(v[i], a, sizeof a),
+                     plain_number(prev, c, sizeof c));
+            return FB_ERR_INVALID;
+        }
+    }
+    return FB_OK;
+}
+
+/* bridge.heights: above the column foot (the pontoon deck plus half the girder's depth). */
+static fbStatus heights_check(const fbKeySpec* spec, const void* base, char* msg, size_t msg_size,
+                              char* field, size_t field_size) {
+    const fbBridgeDef* d = &((const fbBridgeSimDef*)base)->bridge;
+    const double* v = cfield_double(base, spec->offset);
+    const double low = d->deck_height + 0.5 * d->girder_depth;
+    char a[48], l[48];
+    if (per_pontoon_count_check(spec, v, d->pontoon_count, msg, msg_size, field, field_size) !=
+        FB_OK) {
+        return FB_ERR_INVALID;
+    }
+    for (int i = 0; given_count(v) > 0 && i < d->pontoon_count; i++) {
+        if (!(v[i] > low) || !isfinite(v[i])) {
+            snprintf(field, field_size, "%s[%d]", spec->name, i);
+            snprintf(msg, msg_size,
+                     "must be above the column's foot: more than the pontoon deck plus half the "
+                     "girder's depth, %s m, got %s",
+                     plain_number(low, l, sizeof l), plain_number(v[i], a, sizeof a));
+            return FB_ERR_INVALID;
+        }
+    }
+    return FB_OK;
+}
+
+/* bridge.headings: finite. */
+static fbStatus headings_check(const fbKeySpec* spec, const void* base, char* msg, size_t msg_size,
+                               char* field, size_t field_size) {
+    const double* v = cfield_double(base, spec->offset);
+    const int P = ((const fbBridgeSimDef*)base)->bridge.pontoon_count;
+    for (int i = 0; i < P; i++) {
+        if (check_number_in_range(spec, v[i], "", msg, msg_size) != FB_OK) {
+            snprintf(field, field_size, "%s[%d]", spec->name, i);
+            return FB_ERR_INVALID;
+        }
+    }
+    return FB_OK;
+}
+
+/* bridge.moorings[i].pontoon: a pontoon by its number 1, 2, ... (as the channels p01, p02),
+ * stored as its index from 0. */
+static fbStatus pontoon_number_read(fbCaseReader* reader, const fbKeySpec* spec,
+                                    const fbYamlNode* key, const fbYamlNode* value, void* base,
+                                    const char* path) {
+    char got[80];
+    int n;
+    if (fb_yaml_int(value, &n) != FB_OK || n < 1) {
+        return report(reader, fb_yaml_int(value, &n) != FB_OK ? FB_ERR_PARSE : FB_ERR_INVALID,
+                      key->line, key->column, path,
+                      "must be a pontoon number (1 for p01, 2 for p02, ...), got %s",
+                      got_text(value, got, sizeof got));
+    }
+    *field_int(base, spec->offset) = n - 1;
+    return FB_OK;
+}
+
+static int pontoon_number_format(const fbKeySpec* spec, const void* base, char* buf, size_t size) {
+    snprintf(buf, size, "%d", *cfield_int(base, spec->offset) + 1);
+    return 1;
+}
+
+static fbStatus pontoon_number_check(const fbKeySpec* spec, const void* base, char* msg,
+                                     size_t msg_size, char* field, size_t field_size) {
+    int v = *cfield_int(base, spec->offset);
+    set_field(field, field_size, spec->name);
+    if (v < 0) {
+        snprintf(msg, msg_size, "must be a pontoon number of at least 1, got %d", v + 1);
+        return FB_ERR_INVALID;
+    }
+    return FB_OK;
+}
+
+static const fbKeySpecial stations_special = {per_pontoon_read, per_pontoon_format, stations_check,
+                                              "one per pontoon, increasing inside (0, length)"};
+static const fbKeySpecial heights_special = {per_pontoon_read, per_pontoon_format, heights_check,
+                                             "one per pontoon"};
+static const fbKeySpecial headings_special = {per_pontoon_or_all_read, per_pontoon_or_all_format,
+                                              headings_check, "one number, or one per pontoon"};
+static const fbKeySpecial pontoon_number_special = {pontoon_number_read, pontoon_number_format,
+                                                    pontoon_number_check, "1 to bridge.pontoons"};
+
+/* The keys of a beam section (fbBeamSection), for the girder, its zones and the columns. */
+#define SECTION_KEYS                                                                               \
+    {.name = "EA",                                                                                 \
+     .kind = FB_KEY_NUMBER,                                                                        \
+     .offset = offsetof(fbBeamSection, EA),                                                        \
+     .unit = "N",                                                                                  \
+     .unit_word = "N",                                                                             \
+     .help = "axial stiffness",                                                                    \
+     .range = POSITIVE},                                                                           \
+        {.name = "EIy",                                                                            \
+         .kind = FB_KEY_NUMBER,                                                                    \
+         .offset = offsetof(fbBeamSection, EIy),                                                   \
+         .unit = "N m^2",                                                                          \
+         .unit_word = "N m^2",                                                                     \
+         .help = "bending stiffness about y' (the girder's vertical bending)",                     \
+         .range = POSITIVE},                                                                       \
+        {.name = "EIz",                                                                            \
+         .kind = FB_KEY_NUMBER,                                                                    \
+         .offset = offsetof(fbBeamSection, EIz),                                                   \
+         .unit = "N m^2",                                                                          \
+         .unit_word = "N m^2",                                                                     \
+         .help = "bending stiffness about z' (the girder's horizontal bending)",                   \
+         .range = POSITIVE},                                                                       \
+        {.name = "GJ",                                                                             \
+         .kind = FB_KEY_NUMBER,                                                                    \
+         .offset = offsetof(fbBeamSection, GJ),                                                    \
+         .unit = "N m^2",                                                                          \
+         .unit_word = "N m^2",                                                                     \
+         .help = "torsional stiffness",                                                            \
+         .range = POSITIVE},                                                                       \
+        {.name = "mass",                                                                           \
+         .kind = FB_KEY_NUMBER,                                                                    \
+         .offset = offsetof(fbBeamSection, mass),                                                  \
+         .unit = "kg/m",                                                                           \
+         .unit_word = "kg/m",                                                                      \
+         .help = "mass per metre",                                                                 \
+         .range = NON_NEGATIVE},                                                                   \
+        {.name = "polar",                                                                          \
+         .kind = FB_KEY_NUMBER,                                                                    \
+         .offset = offsetof(fbBeamSection, polar),                                                 \
+         .unit = "kg m^2/m",                                                                       \
+         .unit_word = "kg m^2/m",                                                                  \
+         .help = "rotational mass per metre",                                                      \
+         .range = NON_NEGATIVE},                                                                   \
+        {.name = "GAy",                                                                            \
+         .kind = FB_KEY_NUMBER,                                                                    \
+         .offset = offsetof(fbBeamSection, GAy),                                                   \
+         .unit = "N",                                                                              \
+         .unit_word = "N",                                                                         \
+         .help = "shear stiffness along y' (with EIz); 0 = none",                                  \
+         .range = NON_NEGATIVE},                                                                   \
+    {                                                                                              \
+        .name = "GAz", .kind = FB_KEY_NUMBER, .offset = offsetof(fbBeamSection, GAz), .unit = "N", \
+        .unit_word = "N", .help = "shear stiffness along z' (with EIy); 0 = none",                 \
+        .range = NON_NEGATIVE                                                                      \
+    }
+
+static const fbKeySpec section_keys[] = {SECTION_KEYS};
+static const fbKeyTable girder_table = {
+    "The girder's section along the whole bridge (or bridge.zones for sections that vary).",
+    section_keys, 8, NULL, NULL};
+static const fbKeyTable column_section_table = {
+    "The columns' section (bridge.columns: beam); local x' down the column, z' along the girder.",
+    section_keys, 8, NULL, NULL};
+
+/* bridge.zones[i]: a section and the arc length where its zone ends, gathered from the
+ * side-by-side arrays fbBridgeDef.zones and .zone_end (the section first, so that the section
+ * keys' offsets serve it). */
+typedef struct bridgeZone {
+    fbBeamSection section;
+    double end; /* [m] */
+} bridgeZone;
+_Static_assert(offsetof(bridgeZone, section) == 0, "bridgeZone.section must come first");
+_Static_assert(sizeof(bridgeZone) <= FB_CASE_MAX_ITEM, "bridgeZone must fit an fbCaseItem");
+
+static void zone_get(const void* base, int i, void* item) {
+    const fbBridgeDef* d = &((const fbBridgeSimDef*)base)->bridge;
+    bridgeZone* z = item;
+    z->section = d->zones[i];
+    z->end = d->zone_end[i];
+}
+
+static void zone_put(void* base, int i, const void* item) {
+    fbBridgeDef* d = &((fbBridgeSimDef*)base)->bridge;
+    const bridgeZone* z = item;
+    d->zones[i] = z->section;
+    d->zone_end[i] = z->end;
+}
+
+/* A new zone starts from the default girder's section. */
+static void zone_init(void* item) {
+    bridgeZone* z = item;
+    z->section = fb_beam_section_girder();
+    z->end = 0.0;
+}
+
+static const fbKeySpec zone_keys[] = {
+    {.name = "end",
+     .kind = FB_KEY_NUMBER,
+     .offset = offsetof(bridgeZone, end),
+     .required = 1,
+     .unit = "m",
+     .unit_word = "metres",
+     .help = "arc length from the start where the zone ends",
+     .range = POSITIVE},
+    SECTION_KEYS,
+};
+static const fbKeyTable zone_table = {NULL, zone_keys, 9, NULL, NULL};
+
+/* bridge.moorings[i]: a spring at one pontoon. */
+static const fbKeySpec mooring_keys[] = {
+    {.name = "pontoon",
+     .kind = FB_KEY_SPECIAL,
+     .offset = offsetof(fbBridgeMooring, pontoon),
+     .required = 1,
+     .help = "the pontoon's number, 1 for p01",
+     .special = &pontoon_number_special},
+    {.name = "stiffness",
+     .kind = FB_KEY_SPECIAL,
+     .offset = offsetof(fbBridgeMooring, stiffness),
+     .required = 1,
+     .help = "[N/m, N m/rad] in the pontoon's body frame: six numbers or six rows of six",
+     .special = &matrix_special},
+};
+static const fbKeyTable mooring_table = {NULL, mooring_keys, 2, NULL, NULL};
+
+/* bridge: the rules across its keys. */
+static fbStatus bridge_cross(const void* base, char* msg, size_t msg_size, char* field,
+                             size_t field_size) {
+    const fbBridgeSimDef* b = base;
+    const fbBridgeDef* d = &b->bridge;
+    const double L = bridge_length(b);
+    char a[48], c[48];
+    if (d->pontoon_count <= 0) {
+        return FB_OK;
+    }
+
+    /* Spring ends: symmetric stiffness. */
+    for (int k = 0; k < 2; k++) {
+        if (d->ends[k] == FB_BRIDGE_END_SPRING && !symmetric36(d->end_springs[k])) {
+            set_field(field, field_size, k == 0 ? "start_spring" : "end_spring");
+            snprintf(msg, msg_size, "must be a symmetric 6x6 matrix");
+            return FB_ERR_INVALID;
+        }
+    }
+
+    /* Zones: increasing ends, the last at or beyond the girder's end. */
+    if (!bridge_one_girder(base)) {
+        if (d->zone_count < 1) {
+            set_field(field, field_size, "zones");
+            snprintf(msg, msg_size, "must list 1 to %d zones, got none", FB_BRIDGE_MAX_ZONES);
+            return FB_ERR_INVALID;
+        }
+        for (int z = 0; z < d->zone_count; z++) {
+            double prev = z == 0 ? 0.0 : d->zone_end[z - 1];
+            if (!(d->zone_end[z] > prev)) {
+                snprintf(field, field_size, "zones[%d].end", z);
+                snprintf(msg, msg_size, "must increase along the girder: got %s m after %s m",
+                         plain_number(d->zone_end[z], a, sizeof a),
+                         plain_number(prev, c, sizeof c));
+                return FB_ERR_INVALID;
+            }
+        }
+        double last = d->zone_end[d->zone_count - 1];
+        if (last < L) {
+            snprintf(field, field_size, "zones[%d].end", d->zone_count - 1);
+            snprintf(msg, msg_size,
+                     "the zones must cover the girder: the last ends at %s m, before the girder's "
+                     "end at %s m",
+                     plain_number(last, a, sizeof a), plain_number(L, c, sizeof c));
+            return FB_ERR_INVALID;
+        }
+    }
+
+    /* Moorings: at pontoons of the bridge, symmetric. */
+    for (int i = 0; i < b->mooring_count; i++) {
+        const fbBridgeMooring* m = &b->moorings[i];
+        if (m->pontoon >= d->pontoon_count) {
+            snprintf(field, field_size, "moorings[%d].pontoon", i);
+            snprintf(msg, msg_size,
+                     "must be a pontoon number from 1 to %d (bridge.pontoons), got %d",
+                     d->pontoon_count, m->pontoon + 1);
+            return FB_ERR_INVALID;
+        }
+        if (!symmetric36(m->stiffness)) {
+            snprintf(field, field_size, "moorings[%d].stiffness", i);
+            snprintf(msg, msg_size, "must be a symmetric 6x6 matrix");
+            return FB_ERR_INVALID;
+        }
+    }
+    return FB_OK;
+}
+
+#define BRIDGE_KEY .applies = bridge_given, .applies_text = "bridge.pontoons > 0"
 static const fbKeySpec bridge_keys[] = {
     {.name = "pontoons",
      .kind = FB_KEY_INT,
      .offset = offsetof(fbBridgeSimDef, bridge.pontoon_count),
      .required = 1,
-     .help = "number of pontoons, equally spaced along the girder; 0 = one pontoon, no bridge",
+     .help = "number of pontoons (at bridge.stations, or equally spaced); 0 = one pontoon, no "
+             "bridge",
      .range = {0, FB_BRIDGE_MAX_PONTOONS, 0, 0}},
     {.name = "length",
      .kind = FB_KEY_NUMBER,
@@ -1895,8 +2308,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit_word = "metres",
      .help = "girder length between the abutments; 0 = 125 m x (pontoons + 1)",
      .range = {0.0, INFINITY, 0, 0},
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     BRIDGE_KEY},
     {.name = "radius",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbBridgeSimDef, bridge.radius),
@@ -1904,8 +2316,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit_word = "metres",
      .help = "plan radius of the girder: 0 straight, > 0 turning left, < 0 right",
      .range = ANY,
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     BRIDGE_KEY},
     {.name = "direction",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbBridgeSimDef, bridge.direction),
@@ -1913,15 +2324,51 @@ static const fbKeySpec bridge_keys[] = {
      .unit_word = "degrees",
      .help = "direction of the girder at its start, from +x towards +y",
      .range = ANY,
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     BRIDGE_KEY},
+    {.name = "stations",
+     .kind = FB_KEY_SPECIAL,
+     .offset = offsetof(fbBridgeSimDef, bridge.stations),
+     .unit = "m",
+     .unit_word = "metres",
+     .help = "arc length of each pontoon from the start; absent = equally spaced",
+     .range = POSITIVE,
+     .special = &stations_special,
+     BRIDGE_KEY},
+    {.name = "headings",
+     .kind = FB_KEY_SPECIAL,
+     .offset = offsetof(fbBridgeSimDef, bridge.heading_offset),
+     .unit = "deg",
+     .unit_word = "degrees",
+     .help = "each pontoon's long axis from the girder's horizontal normal (0: across it)",
+     .range = ANY,
+     .special = &headings_special,
+     BRIDGE_KEY},
+    {.name = "heights",
+     .kind = FB_KEY_SPECIAL,
+     .offset = offsetof(fbBridgeSimDef, bridge.heights),
+     .unit = "m",
+     .unit_word = "metres",
+     .help = "height of the girder's axis above still water at each pontoon; absent = the\n"
+             "default profile, 14 + 22 (1 - s / 1500 m) for s < 1500 m, else 14",
+     .range = POSITIVE,
+     .special = &heights_special,
+     BRIDGE_KEY},
+    {.name = "end_heights",
+     .kind = FB_KEY_SPECIAL,
+     .offset = offsetof(fbBridgeSimDef, bridge.end_heights),
+     .unit = "m",
+     .unit_word = "metres",
+     .help = "height of the girder's axis at the abutments, [start, end]",
+     .range = ANY,
+     .max_count = 2,
+     .special = &vector_special,
+     BRIDGE_KEY},
     {.name = "elements_per_span",
      .kind = FB_KEY_INT,
      .offset = offsetof(fbBridgeSimDef, bridge.elements_per_span),
      .help = "girder elements between pontoons",
      .range = {4, 1000, 0, 0},
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     BRIDGE_KEY},
     {.name = "girder_depth",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbBridgeSimDef, bridge.girder_depth),
@@ -1929,24 +2376,37 @@ static const fbKeySpec bridge_keys[] = {
      .unit_word = "metres",
      .help = "depth of the box girder",
      .range = POSITIVE,
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     BRIDGE_KEY},
     {.name = "start",
      .kind = FB_KEY_CHOICE,
      .offset = offsetof(fbBridgeSimDef, bridge.ends[0]),
-     .help = "end condition at the first abutment",
+     .help = "end condition at the first abutment (spring: bridge.start_spring)",
      .choices = end_names,
-     .choice_count = 2,
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     .choice_count = 3,
+     BRIDGE_KEY},
+    {.name = "start_spring",
+     .kind = FB_KEY_SPECIAL,
+     .offset = offsetof(fbBridgeSimDef, bridge.end_springs[0]),
+     .required = 1,
+     .help = "the first abutment's springs [N/m, N m/rad], global frame",
+     .special = &matrix_special,
+     .applies = bridge_start_is_spring,
+     .applies_text = "bridge.start: spring"},
     {.name = "end",
      .kind = FB_KEY_CHOICE,
      .offset = offsetof(fbBridgeSimDef, bridge.ends[1]),
-     .help = "end condition at the second abutment",
+     .help = "end condition at the second abutment (spring: bridge.end_spring)",
      .choices = end_names,
-     .choice_count = 2,
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     .choice_count = 3,
+     BRIDGE_KEY},
+    {.name = "end_spring",
+     .kind = FB_KEY_SPECIAL,
+     .offset = offsetof(fbBridgeSimDef, bridge.end_springs[1]),
+     .required = 1,
+     .help = "the second abutment's springs [N/m, N m/rad], global frame",
+     .special = &matrix_special,
+     .applies = bridge_end_is_spring,
+     .applies_text = "bridge.end: spring"},
     {.name = "rayleigh",
      .kind = FB_KEY_SPECIAL,
      .offset = offsetof(fbBridgeSimDef, rayleigh),
@@ -1954,19 +2414,68 @@ static const fbKeySpec bridge_keys[] = {
      .range = {0.0, INFINITY, 0, 0},
      .max_count = 2,
      .special = &vector_special,
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     BRIDGE_KEY},
     {.name = "girder",
      .kind = FB_KEY_TABLE,
      .offset = offsetof(fbBridgeSimDef, bridge.zones[0]),
      .table = &girder_table,
-     .applies = bridge_given,
-     .applies_text = "bridge.pontoons > 0"},
+     .applies = bridge_girder_applies,
+     .applies_text = "bridge.pontoons > 0 without bridge.zones"},
+    {.name = "zones",
+     .kind = FB_KEY_LIST,
+     .help = "Instead of girder: sections that vary along the bridge, at most 8, each to the arc\n"
+             "length `end` [m] (increasing, the last >= length; an element takes the zone of its\n"
+             "midpoint), the girder's keys as in girder: (default the girder's estimates):\n"
+             "  - {end: 1500.0, EIy: 1.2e12, mass: 18000.0}\n"
+             "  - {end: 4875.0}",
+     .table = &zone_table,
+     .count_offset = offsetof(fbBridgeSimDef, bridge.zone_count),
+     .stride = sizeof(bridgeZone),
+     .max_count = FB_BRIDGE_MAX_ZONES,
+     .item_init = zone_init,
+     .item_get = zone_get,
+     .item_put = zone_put,
+     .omit = bridge_one_girder,
+     BRIDGE_KEY},
+    {.name = "columns",
+     .kind = FB_KEY_CHOICE,
+     .offset = offsetof(fbBridgeSimDef, bridge.rigid_columns),
+     .help = "columns from girder to pontoon deck: rigid links, or beam elements (bridge.column)",
+     .choices = column_kind_names,
+     .choice_count = 2,
+     BRIDGE_KEY},
+    {.name = "column",
+     .kind = FB_KEY_TABLE,
+     .offset = offsetof(fbBridgeSimDef, bridge.column),
+     .table = &column_section_table,
+     .applies = bridge_columns_are_beams,
+     .applies_text = "bridge.columns: beam"},
+    {.name = "column_elements",
+     .kind = FB_KEY_INT,
+     .offset = offsetof(fbBridgeSimDef, bridge.column_elements),
+     .help = "beam elements per column",
+     .range = {1, 100, 0, 0},
+     .applies = bridge_columns_are_beams,
+     .applies_text = "bridge.columns: beam"},
+    {.name = "moorings",
+     .kind = FB_KEY_LIST,
+     .offset = offsetof(fbBridgeSimDef, moorings),
+     .help = "Moorings as linear springs at chosen pontoons, at most 32: the pontoon's number (1\n"
+             "for p01) and its 6x6 stiffness at the body origin in the body frame (x across the\n"
+             "pontoon, y along it), added to springs.stiffness (which acts at every pontoon):\n"
+             "  - {pontoon: 10, stiffness: [2.0e5, 4.0e5, 0.0, 0.0, 0.0, 0.0]}",
+     .table = &mooring_table,
+     .count_offset = offsetof(fbBridgeSimDef, mooring_count),
+     .stride = sizeof(fbBridgeMooring),
+     .max_count = FB_BRIDGE_MAX_MOORINGS,
+     BRIDGE_KEY},
 };
+#undef BRIDGE_KEY
+static const char* const bridge_exclusive[] = {"girder", "zones", NULL};
 static const fbKeyTable bridge_table = {
     "A floating bridge of pontoons of the type above on a girder (absent or pontoons 0: one\n"
     "pontoon on springs). Defaults: the Bjornafjorden estimates of docs/theory.md.",
-    bridge_keys, 10, NULL, NULL};
+    bridge_keys, 21, bridge_exclusive, bridge_cross};
 
 /* The top level. */
 static const fbKeySpec case_keys[] = {
@@ -2069,7 +2578,8 @@ static fbStatus check_table(const fbKeyTable* table, const void* base, const cha
         const fbKeySpec* spec = &table->keys[k];
         fbStatus status = FB_OK;
         join_path(where, where_size, path, spec->name);
-        if (spec->applies != NULL && !spec->applies(base)) {
+        if ((spec->applies != NULL && !spec->applies(base)) ||
+            (spec->omit != NULL && spec->omit(base))) {
             continue;
         }
         switch (spec->kind) {
@@ -2119,10 +2629,14 @@ static fbStatus check_table(const fbKeyTable* table, const void* base, const cha
                     status = FB_ERR_INVALID;
                 }
                 for (int i = 0; status == FB_OK && i < count; i++) {
+                    fbCaseItem staging;
+                    const void* item = (const char*)base + spec->offset + (size_t)i * spec->stride;
+                    if (spec->item_get != NULL) {
+                        spec->item_get(base, i, staging.bytes);
+                        item = staging.bytes;
+                    }
                     index_path(sub, sizeof sub, path, spec->name, (size_t)i);
-                    status = check_table(
-                        spec->table, (const char*)base + spec->offset + (size_t)i * spec->stride,
-                        sub, msg, msg_size, where, where_size);
+                    status = check_table(spec->table, item, sub, msg, msg_size, where, where_size);
                 }
                 break;
             }
@@ -2301,19 +2815,31 @@ static fbStatus read_value(fbCaseReader* reader, const fbKeySpec* spec, const fb
                 return report(reader, FB_ERR_INVALID, extra->line, extra->column, path,
                               "at most %d items, got %zu", spec->max_count, count);
             }
-            char* items = (char*)base + spec->offset;
-            memset(items, 0, (size_t)spec->max_count * spec->stride);
+            /* Items are read in place, or into a private item copied back by item_put. */
+            char* items = spec->item_put == NULL ? (char*)base + spec->offset : NULL;
+            fbCaseItem staging;
+            assert(items != NULL || spec->stride <= sizeof staging);
+            if (items != NULL) {
+                memset(items, 0, (size_t)spec->max_count * spec->stride);
+            }
             *field_int(base, spec->count_offset) = (int)count;
             for (size_t i = 0; i < count; i++) {
-                const fbYamlNode* item = fb_yaml_item(value, i);
+                const fbYamlNode* node = fb_yaml_item(value, i);
+                void* item =
+                    items != NULL ? (void*)(items + i * spec->stride) : (void*)staging.bytes;
+                if (items == NULL) {
+                    memset(item, 0, spec->stride);
+                }
                 if (spec->item_init != NULL) {
-                    spec->item_init(items + i * spec->stride);
+                    spec->item_init(item);
                 }
                 index_path(sub, sizeof sub, path, "", i);
-                fbStatus status =
-                    read_table(reader, spec->table, item, item, items + i * spec->stride, sub);
+                fbStatus status = read_table(reader, spec->table, node, node, item, sub);
                 if (status != FB_OK) {
                     return status;
+                }
+                if (items == NULL) {
+                    spec->item_put(base, (int)i, item);
                 }
             }
             return FB_OK;
@@ -2471,6 +2997,10 @@ void fb_case_resolve_bridge(fbCaseDef* def) {
     if (b->length <= 0.0) {
         b->length = 125.0 * (b->pontoon_count + 1);
     }
+    /* One section (girder:, no zones:) over the whole girder. */
+    if (b->zone_count == 1 && b->zone_end[0] == 0.0) {
+        b->zone_end[0] = b->length;
+    }
     /* In a bridge the girder is the bridge: the single pontoon's default springs (which stand in
      * for it) are not moorings, so left at their default they are dropped. */
     fbBodyDef defaults = fb_body_def_default();
@@ -2512,6 +3042,7 @@ fbCaseDef fb_case_def_default(void) {
     def.bridge = fb_bridge_sim_def_default();
     def.bridge.bridge.pontoon_count = 0; /* one pontoon unless a bridge is asked for */
     def.bridge.bridge.length = 0.0;      /* 125 m x (pontoons + 1) */
+    def.bridge.bridge.zone_end[0] = 0.0; /* the girder: section over the whole length */
     return def;
 }
 

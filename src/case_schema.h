@@ -74,7 +74,27 @@ struct fbKeySpec {
     const fbKeySpecial* special;      /* SPECIAL */
     void (*item_init)(void* item);    /* LIST: fills a new item with its defaults before it is
                                          read (NULL: zeros) */
+    /* LIST whose items are not one array in the struct (the bridge's zones: zone_end[] and
+     * zones[] side by side): item i is copied out of the struct at `base` into an item of
+     * `stride` bytes (at most FB_CASE_MAX_ITEM) by item_get, read, checked and written there,
+     * and copied back by item_put. NULL, NULL: the items are the array at `offset`. */
+    void (*item_get)(const void* base, int i, void* item);
+    void (*item_put)(void* base, int i, const void* item);
+    /* NULL, or 1 when the key's value is implied by the others (bridge.zones holding the one
+     * section of bridge.girder): the writer leaves it out and the checks pass it by (its
+     * values are checked through the key that gives them). A list's counterpart of a special's
+     * format returning 0. */
+    int (*omit)(const void* base);
 };
+
+/** Largest item of a LIST read through item_get and item_put [bytes]. */
+#define FB_CASE_MAX_ITEM 512
+
+/** Storage for one such item. */
+typedef union fbCaseItem {
+    max_align_t align;
+    unsigned char bytes[FB_CASE_MAX_ITEM];
+} fbCaseItem;
 
 /** The keys of one mapping. */
 struct fbKeyTable {

@@ -157,14 +157,15 @@ static void key_comment(const fbKeySpec* spec, const void* default_base, int wit
  * case, for the comments (NULL when there is none, as for list items). */
 static void write_table(caseWriter* w, const fbKeyTable* table, const void* base,
                         const void* default_base, int indent) {
-    char value[256], comment[512];
+    char value[4096], comment[512];
 
     for (int k = 0; k < table->key_count; k++) {
         const fbKeySpec* spec = &table->keys[k];
         const char* field = (const char*)base + spec->offset;
         const char* default_field =
             default_base != NULL ? (const char*)default_base + spec->offset : NULL;
-        if (spec->applies != NULL && !spec->applies(base)) {
+        if ((spec->applies != NULL && !spec->applies(base)) ||
+            (spec->omit != NULL && spec->omit(base))) {
             continue;
         }
         switch (spec->kind) {
@@ -186,8 +187,13 @@ static void write_table(caseWriter* w, const fbKeyTable* table, const void* base
                 }
                 fprintf(w->stream, "%*s%s:%s\n", indent, "", spec->name, count ? "" : " []");
                 for (int i = 0; i < count; i++) {
+                    fbCaseItem staging;
                     const void* item = field + (size_t)i * spec->stride;
                     const fbKeyTable* sub = spec->table;
+                    if (spec->item_get != NULL) {
+                        spec->item_get(base, i, staging.bytes);
+                        item = staging.bytes;
+                    }
                     fprintf(w->stream, "%*s- {", indent + 2, "");
                     int first = 1;
                     for (int j = 0; j < sub->key_count; j++) {

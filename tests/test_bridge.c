@@ -520,6 +520,154 @@ static void test_mooring_body_frame(void** state) {
                              "matrix");
 }
 
+/* ---- Bridge keys of case files: the same models ------------------------------------------ */
+
+/* A bridge model from case-file text (resolved as freeboard modes and simulate resolve it). */
+static fbBridgeSim* bridge_from_yaml(const char* text) {
+    fbCaseDef def;
+    char msg[512] = "";
+    if (fb_case_load_string(text, strlen(text), "case.yml", &def, msg, sizeof msg) != FB_OK) {
+        fail_msg("%s", msg);
+    }
+    fb_case_resolve_bridge(&def);
+    fbBridgeSim* m = NULL;
+    if (fb_bridge_sim_create(&def.bridge, &def.pontoon, &def.deck, &def.model, &def.water,
+                             &def.body, &def.sim, NULL, &m, msg, sizeof msg) != FB_OK) {
+        fail_msg("fb_bridge_sim_create: %s", msg);
+    }
+    return m;
+}
+
+/* 1 if two bands hold the same numbers, bit for bit. */
+static int band_same(const fbBeamBand* a, const fbBeamBand* b) {
+    return a->n == b->n && a->kd == b->kd &&
+           memcmp(a->ab, b->ab, (size_t)(a->kd + 1) * (size_t)a->n * sizeof(double)) == 0;
+}
+
+/* Explicit stations at the default spacing, and zones that all have the single girder's
+ * section, build exactly (bit for bit) the same bridge as the defaults: the same mass and
+ * stiffness bands. Different zones do change the stiffness. */
+static void test_case_stations_zones_exact(void** state) {
+    (void)state;
+    const char* plain = "bridge:\n  pontoons: 3\n  radius: 1000\n  girder: {EIy: 1.5e12}\n";
+    const char* stations = "bridge:\n  pontoons: 3\n  radius: 1000\n  girder: {EIy: 1.5e12}\n"
+                           "  stations: [125, 250, 375]\n";
+    const char* zones = "bridge:\n  pontoons: 3\n  radius: 1000\n  zones:\n"
+                        "    - {end: 140, EIy: 1.5e12}\n    - {end: 260, EIy: 1.5e12}\n"
+                        "    - {end: 500, EIy: 1.5e12}\n";
+    const char* other = "bridge:\n  pontoons: 3\n  radius: 1000\n  zones:\n"
+                        "    - {end: 140, EIy: 1.5e12}\n    - {end: 260, EIy: 3.0e12}\n"
+                        "    - {end: 500, EIy: 1.5e12}\n";
+    fbBridgeSim* a = bridge_from_yaml(plain);
+    fbBridgeSim* b = bridge_from_yaml(stations);
+    fbBridgeSim* c = bridge_from_yaml(zones);
+    fbBridgeSim* d = bridge_from_yaml(other);
+    assert_true(band_same(fb_bridge_sim_stiffness(a), fb_bridge_sim_stiffness(b)));
+    assert_true(band_same(fb_bridge_sim_mass(a), fb_bridge_sim_mass(b)));
+    assert_true(band_same(fb_bridge_sim_stiffness(a), fb_bridge_sim_stiffness(c)));
+    assert_true(band_same(fb_bridge_sim_mass(a), fb_bridge_sim_mass(c)));
+    assert_false(band_same(fb_bridge_sim_stiffness(a), fb_bridge_sim_stiffness(d)));
+    assert_true(band_same(fb_bridge_sim_mass(a), fb_bridge_sim_mass(d)));
+    fb_bridge_sim_destroy(a);
+    fb_bridge_sim_destroy(b);
+    fb_bridge_sim_destroy(c);
+    fb_bridge_sim_destroy(d);
+}
+
+/* Spring ends of 1e17 [N/m, N m/rad] on every dof against fixed ends (a straight three-pontoon
+ * bridge with beam columns): the static motions of every pontoon under a load in each direction
+ * at each pontoon agree within 1e-5 of the largest, and the ten lowest periods within 1e-5
+ * relative (observed 1.6e-6 and 1.4e-6). The difference is the springs' flexibility: it scales
+ * as 1 / k (1.6e-5 at 1e16, 1.6e-7 at 1e18 for the static motions); beyond 1e17 the periods stop
+ * improving, the eigen-solver's round-off on the stiffness's spread taking over. */
+static void test_case_spring_end_is_fixed(void** state) {
+    (void)state;
+    const char* fixed = "bridge:\n  pontoons: 3\n  radius: 0\n  columns: beam\n";
+    const char* spring = "bridge:\n  pontoons: 3\n  radius: 0\n  columns: beam\n"
+                         "  start: spring\n  start_spring: [1e17, 1e17, 1e17, 1e17, 1e17, 1e17]\n"
+                         "  end: spring\n  end_spring: [1e17, 1e17, 1e17, 1e17, 1e17, 1e17]\n";
+    fbBridgeSim* a = bridge_from_yaml(fixed);
+    fbBridgeSim* b = bridge_from_yaml(spring);
+    const fbBridge* ba = fb_bridge_sim_bridge(a);
+    const fbBridge* bb = fb_bridge_sim_bridge(b);
+    const int na = fb_beam_dof_count(ba->beam), nb = fb_beam_dof_count(bb->beam);
+    assert_int_equal(nb, na + 12); /* the ends' dofs are free, on springs */
+    double* ua = calloc((size_t)na, sizeof *ua);
+    double* ub = calloc((size_t)nb, sizeof *ub);
+    double worst = 0.0;
+    for (int p = 0; p < 3; ++p) {
+        for (int k = 0; k < 6; ++k) {
+            double loads[18] = {0};
+            loads[6 * p + k] = k < 3 ? 1e6 : 1e8;
+            assert_int_equal(fb_bridge_sim_static(a, loads, ua), FB_OK);
+            assert_int_equal(fb_bridge_sim_static(b, loads, ub), FB_OK);
+            double big = 0.0, diff = 0.0;
+            for (int q = 0; q < 3; ++q) {
+                double ma[6], mb[6];
+                fb_beam_node_motion(ba->beam, ua, ba->pontoons[q].body_node, ma);
+                fb_beam_node_motion(bb->beam, ub, bb->pontoons[q].body_node, mb);
+                for (int i = 0; i < 6; ++i) {
+                    big = fmax(big, fabs(ma[i]));
+                    diff = fmax(diff, fabs(ma[i] - mb[i]));
+                }
+            }
+            worst = fmax(worst, diff / big);
+        }
+    }
+    fbBeamMode modes_a[10], modes_b[10];
+    assert_int_equal(fb_beam_modes(ba->beam, fb_bridge_sim_stiffness(a), fb_bridge_sim_mass(a), 10,
+                                   modes_a, NULL),
+                     FB_OK);
+    assert_int_equal(fb_beam_modes(bb->beam, fb_bridge_sim_stiffness(b), fb_bridge_sim_mass(b), 10,
+                                   modes_b, NULL),
+                     FB_OK);
+    double worst_period = 0.0;
+    for (int r = 0; r < 10; ++r) {
+        worst_period =
+            fmax(worst_period, fabs(modes_a[r].period - modes_b[r].period) / modes_a[r].period);
+    }
+    print_message("spring ends of 1e17 against fixed ends: static %.3g, periods %.3g relative\n",
+                  worst, worst_period);
+    assert_true(worst <= 1e-5);
+    assert_true(worst_period <= 1e-5);
+    free(ua);
+    free(ub);
+    fb_bridge_sim_destroy(a);
+    fb_bridge_sim_destroy(b);
+}
+
+/* bridge.moorings from a case file reach the model at their pontoon: a heave spring k_m at
+ * p02 (pontoon index 1) and a vertical load f there. With g the unmoored heave flexibility at
+ * that point (w_0 = g f), the mooring adds k_m t t^T to K for the same vector t that carries the
+ * load, so (Sherman-Morrison) the moored heave is exactly w = f / (1 / g + k_m): within 1e-9. */
+static void test_case_mooring(void** state) {
+    (void)state;
+    const char* plain = "bridge:\n  pontoons: 3\n  radius: 0\n";
+    const char* moored = "bridge:\n  pontoons: 3\n  radius: 0\n  moorings:\n"
+                         "    - {pontoon: 2, stiffness: [0, 0, 1e7, 0, 0, 0]}\n";
+    fbBridgeSim* a = bridge_from_yaml(plain);
+    fbBridgeSim* b = bridge_from_yaml(moored);
+    const fbBridge* br = fb_bridge_sim_bridge(b);
+    const int n = fb_beam_dof_count(br->beam);
+    double *ua = calloc((size_t)n, sizeof *ua), *ubv = calloc((size_t)n, sizeof *ubv);
+    double loads[18] = {0};
+    loads[6 * 1 + 2] = 1e6;
+    assert_int_equal(fb_bridge_sim_static(a, loads, ua), FB_OK);
+    assert_int_equal(fb_bridge_sim_static(b, loads, ubv), FB_OK);
+    double ma[6], mb[6];
+    fb_beam_node_motion(br->beam, ua, br->pontoons[1].body_node, ma);
+    fb_beam_node_motion(br->beam, ubv, br->pontoons[1].body_node, mb);
+    double expect = 1e6 / (1e6 / ma[2] + 1e7);
+    print_message("mooring from a case at p02: heave %.12g m, unmoored %.12g m, by hand %.12g m\n",
+                  mb[2], ma[2], expect);
+    assert_true(fabs(mb[2] - expect) < 1e-9 * expect);
+    assert_true(mb[2] < ma[2]);
+    free(ua);
+    free(ubv);
+    fb_bridge_sim_destroy(a);
+    fb_bridge_sim_destroy(b);
+}
+
 /* ---- Energy of undamped free vibration --------------------------------------------------- */
 
 /* A straight bridge of three pontoons, fixed ends, no structural or hydrodynamic damping, no
@@ -616,6 +764,9 @@ int main(void) {
         cmocka_unit_test(test_two_pontoon_static),
         cmocka_unit_test(test_mooring_static),
         cmocka_unit_test(test_mooring_body_frame),
+        cmocka_unit_test(test_case_stations_zones_exact),
+        cmocka_unit_test(test_case_spring_end_is_fixed),
+        cmocka_unit_test(test_case_mooring),
         cmocka_unit_test(test_energy),
         cmocka_unit_test(test_nu_heading_per_pontoon),
     };

@@ -113,8 +113,8 @@ static void expect_error_prefix(const char* text, fbStatus status, const char* p
     assert_true(strncmp(msg, prefix, strlen(prefix)) == 0);
 }
 
-/* Writes a case and loads it back. */
-static void round_trip(const fbCaseDef* def, int comments) {
+/* Writes a case and loads it back into *back. */
+static void write_and_load(const fbCaseDef* def, int comments, fbCaseDef* back) {
     FILE* f = tmpfile();
     assert_non_null(f);
     assert_int_equal(fb_case_write(f, def, comments), FB_OK);
@@ -126,15 +126,19 @@ static void round_trip(const fbCaseDef* def, int comments) {
     assert_int_equal(fread(text, 1, (size_t)size, f), (size_t)size);
     fclose(f);
 
-    fbCaseDef back;
     char msg[512] = "";
-    fbStatus status =
-        fb_case_load_string(text, (size_t)size, "written.yml", &back, msg, sizeof msg);
+    fbStatus status = fb_case_load_string(text, (size_t)size, "written.yml", back, msg, sizeof msg);
     if (status != FB_OK) {
         print_error("%.*s\n%s\n", (int)size, text, msg);
     }
     free(text);
     assert_int_equal(status, FB_OK);
+}
+
+/* Writes a case and loads it back: the same case. */
+static void round_trip(const fbCaseDef* def, int comments) {
+    fbCaseDef back;
+    write_and_load(def, comments, &back);
     assert_case_equal(&back, def);
 }
 
@@ -663,6 +667,307 @@ static void test_write_comments_read_well(void** state) {
     assert_true(draft_seen);
 }
 
+/* ---- bridge: keys ---- */
+
+/* Compares two beam sections exactly. */
+static void assert_section_equal(const fbBeamSection* a, const fbBeamSection* b) {
+    assert_memory_equal(a, b, sizeof *a);
+}
+
+/* Compares the bridges of two cases on what is in use. */
+static void assert_bridge_equal(const fbBridgeSimDef* a, const fbBridgeSimDef* b) {
+    const fbBridgeDef *x = &a->bridge, *y = &b->bridge;
+    assert_int_equal(x->pontoon_count, y->pontoon_count);
+    int P = x->pontoon_count;
+    assert_true(x->length == y->length && x->radius == y->radius && x->direction == y->direction);
+    for (int i = 0; i < P; i++) {
+        assert_true(x->stations[i] == y->stations[i]);
+        assert_true(x->heading_offset[i] == y->heading_offset[i]);
+        assert_true(x->heights[i] == y->heights[i]);
+    }
+    assert_true(x->end_heights[0] == y->end_heights[0] && x->end_heights[1] == y->end_heights[1]);
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(x->ends[k], y->ends[k]);
+        if (x->ends[k] == FB_BRIDGE_END_SPRING) {
+            assert_memory_equal(x->end_springs[k], y->end_springs[k], sizeof x->end_springs[k]);
+        }
+    }
+    assert_int_equal(x->elements_per_span, y->elements_per_span);
+    assert_true(x->girder_depth == y->girder_depth);
+    assert_int_equal(x->zone_count, y->zone_count);
+    for (int z = 0; z < x->zone_count; z++) {
+        assert_true(x->zone_end[z] == y->zone_end[z]);
+        assert_section_equal(&x->zones[z], &y->zones[z]);
+    }
+    assert_int_equal(x->rigid_columns, y->rigid_columns);
+    if (!x->rigid_columns) {
+        assert_section_equal(&x->column, &y->column);
+        assert_int_equal(x->column_elements, y->column_elements);
+    }
+    assert_true(a->rayleigh[0] == b->rayleigh[0] && a->rayleigh[1] == b->rayleigh[1]);
+    assert_int_equal(a->mooring_count, b->mooring_count);
+    for (int i = 0; i < a->mooring_count; i++) {
+        assert_int_equal(a->moorings[i].pontoon, b->moorings[i].pontoon);
+        assert_memory_equal(a->moorings[i].stiffness, b->moorings[i].stiffness,
+                            sizeof a->moorings[i].stiffness);
+    }
+}
+
+/* Writes a bridge case and loads it back: the same bridge, with and without comments. */
+static void bridge_round_trip(const fbCaseDef* def) {
+    for (int comments = 0; comments < 2; comments++) {
+        fbCaseDef back;
+        write_and_load(def, comments, &back);
+        assert_bridge_equal(&back.bridge, &def->bridge);
+    }
+}
+
+/* Every bridge key given: its value in the definition, and the definition through the writer. */
+static const char bridge_yaml[] = "bridge:\n"
+                                  "  pontoons: 3\n"
+                                  "  length: 600\n"
+                                  "  radius: 0\n"
+                                  "  stations: [100, 250.5, 480]\n"
+                                  "  headings: [0, 15, -10.25]\n"
+                                  "  heights: [20, 18, 16]\n"
+                                  "  end_heights: [22, 15]\n"
+                                  "  start: spring\n"
+                                  "  start_spring: [1e12, 2e12, 3e12, 4e13, 5e13, 6e13]\n"
+                                  "  end: pinned\n"
+                                  "  columns: beam\n"
+                                  "  column: {EA: 1.0e11, EIy: 5.0e11}\n"
+                                  "  column_elements: 3\n"
+                                  "  zones:\n"
+                                  "    - {end: 200, EIy: 1.0e12}\n"
+                                  "    - {end: 600, mass: 17000}\n"
+                                  "  moorings:\n"
+                                  "    - {pontoon: 2, stiffness: [1e5, 2e5, 0, 0, 0, 3e7]}\n"
+                                  "    - pontoon: 3\n"
+                                  "      stiffness:\n"
+                                  "        - [1e5, 1e3, 0, 0, 0, 0]\n"
+                                  "        - [1e3, 2e5, 0, 0, 0, 7.5e4]\n"
+                                  "        - [0, 0, 0, 0, 0, 0]\n"
+                                  "        - [0, 0, 0, 0, 0, 0]\n"
+                                  "        - [0, 0, 0, 0, 0, 0]\n"
+                                  "        - [0, 7.5e4, 0, 0, 0, 3e7]\n";
+
+static void test_bridge_keys(void** state) {
+    (void)state;
+    fbCaseDef def;
+    char msg[512] = "";
+    fbStatus status = load(bridge_yaml, &def, msg, sizeof msg);
+    if (status != FB_OK) {
+        print_error("%s\n", msg);
+    }
+    assert_int_equal(status, FB_OK);
+    const fbBridgeDef* b = &def.bridge.bridge;
+    const fbBeamSection girder = fb_beam_section_girder(), column = fb_beam_section_column();
+    assert_int_equal(b->pontoon_count, 3);
+    assert_true(b->stations[0] == 100.0 && b->stations[1] == 250.5 && b->stations[2] == 480.0);
+    assert_true(b->stations[3] == 0.0);
+    assert_true(b->heading_offset[1] == 15.0 && b->heading_offset[2] == -10.25);
+    assert_true(b->heights[0] == 20.0 && b->heights[2] == 16.0);
+    assert_true(b->end_heights[0] == 22.0 && b->end_heights[1] == 15.0);
+    assert_int_equal(b->ends[0], FB_BRIDGE_END_SPRING);
+    assert_true(b->end_springs[0][7] == 2e12 && b->end_springs[0][35] == 6e13);
+    assert_true(b->end_springs[0][1] == 0.0);
+    assert_int_equal(b->ends[1], FB_BRIDGE_END_PINNED);
+    assert_int_equal(b->rigid_columns, 0);
+    assert_true(b->column.EA == 1.0e11 && b->column.EIy == 5.0e11);
+    assert_true(b->column.EIz == column.EIz && b->column.mass == column.mass);
+    assert_int_equal(b->column_elements, 3);
+    /* Zones: each from the default girder, with its own keys. */
+    assert_int_equal(b->zone_count, 2);
+    assert_true(b->zone_end[0] == 200.0 && b->zone_end[1] == 600.0);
+    assert_true(b->zones[0].EIy == 1.0e12 && b->zones[0].EA == girder.EA);
+    assert_true(b->zones[1].mass == 17000.0 && b->zones[1].EIy == girder.EIy);
+    /* Moorings: pontoon numbers from 1, indices from 0. */
+    assert_int_equal(def.bridge.mooring_count, 2);
+    assert_int_equal(def.bridge.moorings[0].pontoon, 1);
+    assert_true(def.bridge.moorings[0].stiffness[7] == 2e5);
+    assert_true(def.bridge.moorings[0].stiffness[35] == 3e7);
+    assert_int_equal(def.bridge.moorings[1].pontoon, 2);
+    assert_true(def.bridge.moorings[1].stiffness[1] == 1e3 &&
+                def.bridge.moorings[1].stiffness[6] == 1e3);
+    assert_true(def.bridge.moorings[1].stiffness[11] == 7.5e4);
+    bridge_round_trip(&def);
+
+    /* Resolved (as simulate writes it): the zones, the length; then headings all the same are
+     * one number, for every pontoon. */
+    fb_case_resolve_bridge(&def);
+    bridge_round_trip(&def);
+    static const char one_heading[] = "bridge: {pontoons: 4, headings: 12.5}\n";
+    assert_int_equal(load(one_heading, &def, msg, sizeof msg), FB_OK);
+    for (int i = 0; i < FB_BRIDGE_MAX_PONTOONS; i++) {
+        assert_true(def.bridge.bridge.heading_offset[i] == 12.5);
+    }
+    bridge_round_trip(&def);
+}
+
+/* Left out: equal spacing (stations zero), the default profile (heights zero), one girder
+ * section over the whole length (a single zone ending at 0 until resolved), rigid columns,
+ * fixed ends, no moorings. The default bridge through the writer; a resolved single girder
+ * reaches the length. */
+static void test_bridge_defaults(void** state) {
+    (void)state;
+    fbCaseDef def;
+    char msg[512] = "";
+    assert_int_equal(
+        load("bridge:\n  pontoons: 5\n  girder: {EIy: 2.0e12}\n", &def, msg, sizeof msg), FB_OK);
+    const fbBridgeDef* b = &def.bridge.bridge;
+    for (int i = 0; i < FB_BRIDGE_MAX_PONTOONS; i++) {
+        assert_true(b->stations[i] == 0.0 && b->heights[i] == 0.0 && b->heading_offset[i] == 0.0);
+    }
+    assert_int_equal(b->zone_count, 1);
+    assert_true(b->zone_end[0] == 0.0);
+    assert_true(b->zones[0].EIy == 2.0e12);
+    assert_int_equal(b->rigid_columns, 1);
+    assert_int_equal(b->ends[0], FB_BRIDGE_END_FIXED);
+    assert_int_equal(def.bridge.mooring_count, 0);
+    bridge_round_trip(&def);
+    fb_case_resolve_bridge(&def);
+    assert_true(b->length == 750.0 && b->zone_end[0] == 750.0);
+    bridge_round_trip(&def);
+
+    /* The example's bridge: 38 pontoons, every default. */
+    def = fb_case_def_default();
+    def.bridge.bridge.pontoon_count = 38;
+    bridge_round_trip(&def);
+}
+
+/* Each bad value: its key and place, and a sentence. */
+#define BRIDGE3 "bridge:\n  pontoons: 3\n  radius: 0\n"
+static void test_bridge_errors(void** state) {
+    (void)state;
+    /* Stations: count, order, inside the girder. */
+    expect_error(BRIDGE3 "  stations: [100, 250]\n", FB_ERR_INVALID,
+                 "case.yml:4:3: bridge.stations: must list one number per pontoon: 2 for "
+                 "bridge.pontoons 3");
+    expect_error(BRIDGE3 "  stations: [100, 50, 400]\n", FB_ERR_INVALID,
+                 "case.yml:4:19: bridge.stations[1]: must increase strictly inside (0, 500 m), "
+                 "the girder's length: got 50 after 100");
+    expect_error(BRIDGE3 "  stations: [100, 100, 400]\n", FB_ERR_INVALID,
+                 "case.yml:4:19: bridge.stations[1]: must increase strictly inside (0, 500 m), "
+                 "the girder's length: got 100 after 100");
+    expect_error(BRIDGE3 "  length: 400\n  stations: [100, 250, 400]\n", FB_ERR_INVALID,
+                 "case.yml:5:24: bridge.stations[2]: must increase strictly inside (0, 400 m), "
+                 "the girder's length: got 400 after 250");
+    expect_error(BRIDGE3 "  stations: [100, -1, 400]\n", FB_ERR_INVALID,
+                 "case.yml:4:19: bridge.stations: item 2 must be a positive number of metres, got "
+                 "-1");
+    expect_error(BRIDGE3 "  stations: 100\n", FB_ERR_PARSE,
+                 "case.yml:4:3: bridge.stations: must be a list of numbers, one per pontoon, got "
+                 "100");
+    /* Headings and heights: count; heights above the column's foot. */
+    expect_error(BRIDGE3 "  headings: [1, 2]\n", FB_ERR_INVALID,
+                 "case.yml:4:3: bridge.headings: must list one number per pontoon: 2 for "
+                 "bridge.pontoons 3");
+    expect_error(BRIDGE3 "  headings: [1, 2, x]\n", FB_ERR_PARSE,
+                 "case.yml:4:20: bridge.headings: item 3 must be a finite number of degrees, got "
+                 "the text 'x'");
+    expect_error(BRIDGE3 "  heights: [20, 20, 20, 20]\n", FB_ERR_INVALID,
+                 "case.yml:4:3: bridge.heights: must list one number per pontoon: 4 for "
+                 "bridge.pontoons 3");
+    expect_error(BRIDGE3 "  heights: [20, 5, 20]\n", FB_ERR_INVALID,
+                 "case.yml:4:17: bridge.heights[1]: must be above the column's foot: more than "
+                 "the pontoon deck plus half the girder's depth, 5.5 m, got 5");
+    expect_error(BRIDGE3 "  end_heights: [20]\n", FB_ERR_PARSE,
+                 "case.yml:4:3: bridge.end_heights: must be a sequence of 2 numbers, got a "
+                 "sequence of another length");
+    /* Spring ends: the matrix is required, applies only to a spring end, is symmetric. */
+    expect_error(BRIDGE3 "  start: spring\n", FB_ERR_PARSE,
+                 "case.yml:1:1: bridge: missing required key 'start_spring'");
+    expect_error(BRIDGE3 "  end: spring\n", FB_ERR_PARSE,
+                 "case.yml:1:1: bridge: missing required key 'end_spring'");
+    expect_error(BRIDGE3 "  end_spring: [1, 1, 1, 1, 1, 1]\n", FB_ERR_PARSE,
+                 "case.yml:4:3: bridge.end_spring: does not apply here: only for bridge.end: "
+                 "spring");
+    expect_error(BRIDGE3 "  start: spring\n  start_spring: [[1, 2, 0, 0, 0, 0], [0, 1, 0, 0, 0, "
+                         "0], [0, 0, 1, 0, 0, 0], [0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 1, 0], [0, 0, "
+                         "0, 0, 0, 1]]\n",
+                 FB_ERR_INVALID,
+                 "case.yml:5:3: bridge.start_spring: must be a symmetric 6x6 matrix");
+    expect_error(BRIDGE3 "  start: elastic\n", FB_ERR_INVALID,
+                 "case.yml:4:3: bridge.start: must be fixed, pinned or spring, got 'elastic'");
+    /* Columns. */
+    expect_error(BRIDGE3 "  column_elements: 3\n", FB_ERR_PARSE,
+                 "case.yml:4:3: bridge.column_elements: does not apply here: only for "
+                 "bridge.columns: beam");
+    expect_error(BRIDGE3 "  columns: beam\n  column: {EA: 0}\n", FB_ERR_INVALID,
+                 "case.yml:5:12: bridge.column.EA: must be a positive number of N, got 0");
+    /* Zones: covering the girder, increasing, each with its end, not with girder:. */
+    expect_error(BRIDGE3 "  zones:\n    - {end: 200}\n    - {end: 400}\n", FB_ERR_INVALID,
+                 "case.yml:6:8: bridge.zones[1].end: the zones must cover the girder: the last "
+                 "ends at 400 m, before the girder's end at 500 m");
+    expect_error(BRIDGE3 "  zones:\n    - {end: 300}\n    - {end: 200}\n    - {end: 500}\n",
+                 FB_ERR_INVALID,
+                 "case.yml:6:8: bridge.zones[1].end: must increase along the girder: got 200 m "
+                 "after 300 m");
+    expect_error(BRIDGE3 "  zones:\n    - {EIy: 1e12}\n", FB_ERR_PARSE,
+                 "case.yml:5:7: bridge.zones[0]: missing required key 'end'");
+    expect_error(BRIDGE3 "  zones: []\n", FB_ERR_INVALID,
+                 "case.yml:4:3: bridge.zones: must list 1 to 8 zones, got none");
+    expect_error(BRIDGE3 "  girder: {EA: 1e11}\n  zones:\n    - {end: 600}\n", FB_ERR_PARSE,
+                 "case.yml:5:3: bridge.zones: give either girder or zones, not both");
+    expect_error(BRIDGE3 "  zones:\n    - {end: 600, EIz: -1}\n", FB_ERR_INVALID,
+                 "case.yml:5:18: bridge.zones[0].EIz: must be a positive number of N m^2, got -1");
+    /* Moorings: at a pontoon of the bridge, with a stiffness. */
+    expect_error(BRIDGE3 "  moorings:\n    - {pontoon: 4, stiffness: [1, 1, 0, 0, 0, 1]}\n",
+                 FB_ERR_INVALID,
+                 "case.yml:5:8: bridge.moorings[0].pontoon: must be a pontoon number from 1 to 3 "
+                 "(bridge.pontoons), got 4");
+    expect_error(BRIDGE3 "  moorings:\n    - {pontoon: 0, stiffness: [1, 1, 0, 0, 0, 1]}\n",
+                 FB_ERR_INVALID,
+                 "case.yml:5:8: bridge.moorings[0].pontoon: must be a pontoon number (1 for p01, "
+                 "2 for p02, ...), got 0");
+    expect_error(BRIDGE3 "  moorings:\n    - {pontoon: 1}\n", FB_ERR_PARSE,
+                 "case.yml:5:7: bridge.moorings[0]: missing required key 'stiffness'");
+    expect_error(BRIDGE3 "  moorings:\n    - {pontoon: 1, stiffness: [1, -1, 0, 0, 0, 1]}\n",
+                 FB_ERR_INVALID,
+                 "case.yml:5:20: bridge.moorings[0].stiffness: diagonal entry 2 must be >= 0, got "
+                 "-1");
+    /* Not without a bridge. */
+    expect_error("bridge:\n  pontoons: 0\n  stations: [1]\n", FB_ERR_PARSE,
+                 "case.yml:3:3: bridge.stations: does not apply here: only for bridge.pontoons > "
+                 "0");
+}
+
+/* Setting bridge keys one at a time (sweeps): the same reading and checks; a later change of
+ * the pontoons that leaves the stations short is named. */
+static void test_bridge_set(void** state) {
+    (void)state;
+    fbCaseDef def = fb_case_def_default();
+    char msg[256] = "";
+    assert_int_equal(fb_case_set(&def, "bridge.pontoons", "3", msg, sizeof msg), FB_OK);
+    assert_int_equal(fb_case_set(&def, "bridge.stations", "[100, 200, 300]", msg, sizeof msg),
+                     FB_OK);
+    assert_int_equal(fb_case_set(&def, "bridge.moorings",
+                                 "[{pontoon: 3, stiffness: [1e5, 1e5, 0, 0, 0, 1e7]}]", msg,
+                                 sizeof msg),
+                     FB_OK);
+    assert_int_equal(def.bridge.moorings[0].pontoon, 2);
+    assert_int_equal(
+        fb_case_set(&def, "bridge.zones", "[{end: 250}, {end: 500, EIy: 1e12}]", msg, sizeof msg),
+        FB_OK);
+    assert_int_equal(def.bridge.bridge.zone_count, 2);
+    assert_int_equal(fb_case_set(&def, "bridge.girder.EA", "1e11", msg, sizeof msg), FB_ERR_PARSE);
+    assert_string_equal(msg, "bridge.girder: does not apply here: only for bridge.pontoons > 0 "
+                             "without bridge.zones");
+    assert_int_equal(fb_case_set(&def, "bridge.pontoons", "4", msg, sizeof msg), FB_ERR_INVALID);
+    assert_string_equal(msg, "bridge.stations: must list one number per pontoon: 3 for "
+                             "bridge.pontoons 4");
+    assert_int_equal(def.bridge.bridge.pontoon_count, 3);
+    assert_int_equal(fb_case_set(&def, "bridge.pontoons", "2", msg, sizeof msg), FB_ERR_INVALID);
+    assert_string_equal(msg, "bridge.stations: must list one number per pontoon: 3 for "
+                             "bridge.pontoons 2");
+
+    /* fb_case_validate names the key of a definition made in code. */
+    def.bridge.bridge.end_springs[1][1] = 1.0;
+    def.bridge.bridge.ends[1] = FB_BRIDGE_END_SPRING;
+    assert_int_equal(fb_case_validate(&def, msg, sizeof msg), FB_ERR_INVALID);
+    assert_string_equal(msg, "bridge.end_spring: must be a symmetric 6x6 matrix");
+}
+
 /* ---- the YAML tree ---- */
 
 static void test_yaml_numbers(void** state) {
@@ -740,6 +1045,10 @@ int main(void) {
         cmocka_unit_test(test_round_trip_grid_columns_table),
         cmocka_unit_test(test_write_refuses_invalid),
         cmocka_unit_test(test_write_comments_read_well),
+        cmocka_unit_test(test_bridge_keys),
+        cmocka_unit_test(test_bridge_defaults),
+        cmocka_unit_test(test_bridge_errors),
+        cmocka_unit_test(test_bridge_set),
         cmocka_unit_test(test_yaml_numbers),
         cmocka_unit_test(test_yaml_find_and_marks),
     };

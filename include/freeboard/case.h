@@ -78,9 +78,11 @@ FB_API fbStatus fb_case_set(fbCaseDef* def, const char* dotted_key, const char* 
  * "waves.direction"); NULL for an unknown key or one without a unit. Static storage. */
 FB_API const char* fb_case_key_unit(const char* dotted_key);
 
-/** Resolves the bridge's automatic values: a length of 0 becomes 125 m x (pontoons + 1), and
+/** Resolves the bridge's automatic values: a length of 0 becomes 125 m x (pontoons + 1), the one
+ * section of `bridge.girder` (a single zone ending at 0) reaches that length, and
  * `springs.stiffness` left at the single pontoon's default (which stands in for the bridge) is
- * dropped: in a bridge, springs are moorings at every pontoon. */
+ * dropped: in a bridge, springs are moorings at every pontoon (`bridge.moorings` adds springs at
+ * chosen pontoons on top of them). Call it before building the bridge (fb_bridge_sim_create). */
 FB_API void fb_case_resolve_bridge(fbCaseDef* def);
 
 /** Writes a case as YAML that fb_case_load reads back to the same definition. With `comments`
