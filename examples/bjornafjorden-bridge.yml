@@ -20,10 +20,18 @@ bridge:
   # Curved in plan (public descriptions); R = 5000 m is freeboard's estimate.
   radius: 5000.0
   direction: 0.0
+  # The pontoons equally spaced (no bridge.stations), each with its long axis across the girder
+  # (headings 0). The girder's axis follows the default profile (no bridge.heights): 14 m above
+  # still water along the floating part, rising over the first 1500 m to 36 m at the start, the
+  # approach to the cable-stayed span over the navigation channel (1.5 % grade).
+  headings: 0.0
+  end_heights: [36.0, 14.0]
   # At least four elements per span (issue 6).
   elements_per_span: 4
   # A steel box girder about 4 m deep (public descriptions).
   girder_depth: 4.0
+  # End-anchored concept: the abutments carry the transverse loads (fixed; `spring` with
+  # bridge.start_spring / end_spring for abutments of a given stiffness).
   start: fixed
   end: fixed
   # Structural damping: none by default; fb_beam_rayleigh gives a and b from two damping ratios.
@@ -39,8 +47,14 @@ bridge:
     polar: 1.32e6
     GAy: 6.35e10
     GAz: 1.50e10
+  # Columns from the girder's underside to the pontoon deck: short (about 6-30 m) and stiff
+  # against the 125 m spans, so rigid links (`beam` with bridge.column for their flexibility).
+  columns: rigid
 
-# In a bridge, springs are moorings at every pontoon: none here (the concept's moorings at a few
-# pontoons are not modelled by this example).
+# In a bridge, springs.stiffness is a mooring at every pontoon: none here. Moorings at a few
+# pontoons (a side-anchored concept) go in bridge.moorings, e.g.
+#   moorings:
+#     - {pontoon: 10, stiffness: [2.0e5, 4.0e5, 0, 0, 0, 0]}
+# (the end-anchored concept of this example has none).
 springs:
   stiffness: [0, 0, 0, 0, 0, 0]
