@@ -159,9 +159,10 @@ const CliCommand cli_cmd_modes = {
     "freeboard modes CASE.yml [--out DIR] [--count N]",
     "The case needs a bridge (bridge.pontoons > 0). The pontoons enter with their rigid-body\n"
     "mass, their constant added mass (hydro.added_mass: neither A_inf nor A(w) iterated to each\n"
-    "mode's frequency) and their hydrostatic stiffness and springs, at their body nodes. Writes\n"
-    "modes.csv (mode,period,frequency,direction,vertical,horizontal,torsion: the direction with\n"
-    "the largest share of the modal kinetic energy, and the shares) and shapes.csv\n"
+    "mode's frequency) and their hydrostatic stiffness and springs (springs.stiffness at every\n"
+    "pontoon, bridge.moorings at theirs), at their body nodes. Writes modes.csv\n"
+    "(mode,period,frequency,direction,vertical,horizontal,torsion: the direction with the\n"
+    "largest share of the modal kinetic energy, and the shares) and shapes.csv\n"
     "(mode,node,x,y,z,ux,uy,uz,rx,ry,rz at the girder nodes, mass-normalised).",
     modes_options,
     (int)(sizeof modes_options / sizeof modes_options[0]),
