@@ -2995,7 +2995,7 @@ void fb_case_resolve_bridge(fbCaseDef* def) {
         return;
     }
     if (b->length <= 0.0) {
-        b->length = 125.0 * (b->pontoon_count + 1);
+        b->length = bridge_length(&def->bridge);
     }
     /* One section (girder:, no zones:) over the whole girder. */
     if (b->zone_count == 1 && b->zone_end[0] == 0.0) {
