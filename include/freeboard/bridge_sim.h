@@ -46,9 +46,9 @@ typedef struct fbBridgeMooring {
 typedef struct fbBridgeSimDef {
     fbBridgeDef bridge; /* girder, pontoon stations and headings, columns, ends */
     int mooring_count;  /* moorings in use, [0, FB_BRIDGE_MAX_MOORINGS]; default 0 */
-    fbBridgeMooring moorings[FB_BRIDGE_MAX_MOORINGS]; /* springs at chosen pontoons, added to the
-                                body springs that act at every pontoon (body->springs); several at
-                                one pontoon add up */
+    /* Springs at chosen pontoons, added to the body springs that act at every pontoon
+     * (body->springs); several at one pontoon add up. */
+    fbBridgeMooring moorings[FB_BRIDGE_MAX_MOORINGS];
     double rayleigh[2];      /* structural damping C = rayleigh[0] M + rayleigh[1] K of the girder
                                 and columns (not the pontoons) [1/s, s], each >= 0; default 0
                                 (fb_beam_rayleigh gives them from two damping ratios) */
@@ -66,13 +66,13 @@ typedef struct fbBridgeSim fbBridgeSim;
 /** Builds the model: the bridge of def (fb_bridge_create, then finished), one single-pontoon model
  * per pontoon (pontoon, deck, model, water, body as for fb_sim_create, each at its body node's
  * position and heading; body->springs act at every pontoon, def->moorings at their pontoons on
- * top of them), the global bands and the
- * factored iteration matrix. sim gives the run (duration, dt, output, ramp, rho_inf, tolerance,
- * iterations, deck coupling, current); its position, heading, dofs and initial motion are not
- * used (the bridge starts at rest, or from fb_bridge_sim_state_set). waves (may be NULL) must
- * outlive the model. Not supported: the radiation memory (use constant coefficients), the
- * shallow-water deck model (FB_ERR_INVALID with a sentence). A mooring at a pontoon that does not
- * exist, or with a non-finite or non-symmetric stiffness, is FB_ERR_INVALID naming it. */
+ * top of them), the global bands and the factored iteration matrix. sim gives the run (duration,
+ * dt, output, ramp, rho_inf, tolerance, iterations, deck coupling, current); its position, heading,
+ * dofs and initial motion are not used (the bridge starts at rest, or from
+ * fb_bridge_sim_state_set). waves (may be NULL) must outlive the model. Not supported: the
+ * radiation memory (use constant coefficients), the shallow-water deck model (FB_ERR_INVALID with a
+ * sentence). A mooring at a pontoon that does not exist, or with a non-finite or non-symmetric
+ * stiffness, is FB_ERR_INVALID naming it. */
 FB_API fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pontoon,
                                      const fbDeckDef* deck, const fbDeckModelDef* model,
                                      const fbWaterDef* water, const fbBodyDef* body,
