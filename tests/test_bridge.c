@@ -330,6 +330,344 @@ static void test_two_pontoon_static(void** state) {
     fb_bridge_sim_destroy(m);
 }
 
+/* ---- Moorings at chosen pontoons -------------------------------------------------------- */
+
+/* Solves the n x n system a x = b in place (Gauss elimination, partial pivoting; b becomes x). */
+static void solve_small(int n, double* a, double* b) {
+    for (int c = 0; c < n; ++c) {
+        int p = c;
+        for (int i = c + 1; i < n; ++i) {
+            if (fabs(a[n * i + c]) > fabs(a[n * p + c])) {
+                p = i;
+            }
+        }
+        for (int j = 0; j < n; ++j) {
+            double t = a[n * c + j];
+            a[n * c + j] = a[n * p + j];
+            a[n * p + j] = t;
+        }
+        double t = b[c];
+        b[c] = b[p];
+        b[p] = t;
+        for (int i = c + 1; i < n; ++i) {
+            double f = a[n * i + c] / a[n * c + c];
+            for (int j = c; j < n; ++j) {
+                a[n * i + j] -= f * a[n * c + j];
+            }
+            b[i] -= f * b[c];
+        }
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        for (int j = i + 1; j < n; ++j) {
+            b[i] -= a[n * i + j] * b[j];
+        }
+        b[i] /= a[n * i + i];
+    }
+}
+
+/* The two-pontoon bridge of test_two_pontoon_static with a heave mooring k_m = k / 2 at the
+ * second pontoon only (p02): the pontoons' heave stiffnesses differ, so the symmetric split no
+ * longer applies and the hand solution is the 4 x 4 system of the one span between them (heave
+ * w and slope theta at each pontoon; the free overhangs carry nothing):
+ *   EI / s^3 [12, 6s, -12, 6s; 6s, 4s^2, -6s, 2s^2; -12, -6s, 12, -6s; 6s, 2s^2, -6s, 4s^2]
+ *     + diag(k, k_t, k + k_m, k_t),   load (P, 0, 0, 0).
+ * The heave of each pontoon within 1e-6 of itself (observed to 9 digits), with the mooring and
+ * without it; the mooring takes a third off p02's heave. */
+static void test_mooring_static(void** state) {
+    (void)state;
+    Case c = make_case();
+    straight(&c, 2, 125.0);
+    fbBridgeDef* b = &c.bridge.bridge;
+    b->ends[0] = b->ends[1] = FB_BRIDGE_END_SPRING;
+    memset(b->end_springs, 0, sizeof b->end_springs);
+    b->zones[0].GAy = b->zones[0].GAz = 0.0;
+    c.body.springs[0] = c.body.springs[7] = 1e3;
+    c.body.springs[35] = 1e3;
+    fbBridgeSim* m0 = make_bridge(&c, NULL);
+    double Mp[36], Bp[36], Cp[36];
+    fb_sim_matrices(fb_bridge_sim_pontoon(m0, 0), Mp, Bp, Cp);
+    const double k = Cp[14], kt = Cp[28], km = 0.5 * k, EI = b->zones[0].EIy, s = 125.0, P = 1e6;
+    c.bridge.mooring_count = 1;
+    memset(&c.bridge.moorings[0], 0, sizeof c.bridge.moorings[0]);
+    c.bridge.moorings[0].pontoon = 1;
+    c.bridge.moorings[0].stiffness[14] = km;
+    fbBridgeSim* m1 = make_bridge(&c, NULL);
+
+    /* By hand, with and without the mooring. */
+    double w[2][2];
+    for (int moored = 0; moored < 2; ++moored) {
+        const double e = EI / (s * s * s);
+        double a[16] = {12 * e,    6 * s * e,     -12 * e,    6 * s * e,
+                        6 * s * e, 4 * s * s * e, -6 * s * e, 2 * s * s * e,
+                        -12 * e,   -6 * s * e,    12 * e,     -6 * s * e,
+                        6 * s * e, 2 * s * s * e, -6 * s * e, 4 * s * s * e};
+        double f[4] = {P, 0.0, 0.0, 0.0};
+        a[0] += k;
+        a[5] += kt;
+        a[10] += k + (moored ? km : 0.0);
+        a[15] += kt;
+        solve_small(4, a, f);
+        w[moored][0] = -f[0];
+        w[moored][1] = -f[2];
+    }
+
+    /* The models. */
+    double loads[12] = {0};
+    loads[2] = -P;
+    for (int moored = 0; moored < 2; ++moored) {
+        fbBridgeSim* m = moored ? m1 : m0;
+        const fbBridge* br = fb_bridge_sim_bridge(m);
+        int n = fb_beam_dof_count(br->beam);
+        double* u = calloc((size_t)n, sizeof *u);
+        assert_int_equal(fb_bridge_sim_static(m, loads, u), FB_OK);
+        double a0[6], a1[6];
+        fb_beam_node_motion(br->beam, u, br->pontoons[0].body_node, a0);
+        fb_beam_node_motion(br->beam, u, br->pontoons[1].body_node, a1);
+        print_message("mooring %s: w0 %.9g m (hand %.9g), w1 %.9g m (hand %.9g)\n",
+                      moored ? "at p02" : "none", a0[2], w[moored][0], a1[2], w[moored][1]);
+        assert_true(fabs(a0[2] - w[moored][0]) < 1e-6 * fabs(w[moored][0]));
+        assert_true(fabs(a1[2] - w[moored][1]) < 1e-6 * fabs(w[moored][1]));
+        free(u);
+    }
+    /* The mooring holds p02 up: its heave drops by about a third. */
+    assert_true(fabs(w[1][1]) < 0.7 * fabs(w[0][1]));
+    fb_bridge_sim_destroy(m0);
+    fb_bridge_sim_destroy(m1);
+}
+
+/* A full 6x6 mooring in the body frame of a pontoon on a curved bridge with its own heading
+ * offset: the global stiffness gains exactly Q^T K_m Q at its body node, so for any displacement
+ * u, u^T (K_moored - K) u = u_b^T K_m u_b with u_b = Q u(body node) (within 1e-9 of the largest
+ * term). A mooring at a pontoon that does not exist is refused with its index named. */
+static void test_mooring_body_frame(void** state) {
+    (void)state;
+    Case c = make_case();
+    fbBridgeDef* b = &c.bridge.bridge;
+    b->pontoon_count = 3;
+    b->length = 500.0;
+    b->radius = 800.0;
+    b->zone_end[0] = 500.0;
+    b->heading_offset[1] = 35.0;
+    fbBridgeSim* m0 = make_bridge(&c, NULL);
+    double Km[36];
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
+            Km[6 * i + j] = 1e8 / (1.0 + i + j) + (i == j ? 1e9 * (i + 1) : 0.0); /* Hilbert-like */
+        }
+    }
+    c.bridge.mooring_count = 1;
+    c.bridge.moorings[0].pontoon = 1;
+    memcpy(c.bridge.moorings[0].stiffness, Km, sizeof Km);
+    fbBridgeSim* m1 = make_bridge(&c, NULL);
+    const fbBridge* br = fb_bridge_sim_bridge(m1);
+    const int n = fb_beam_dof_count(br->beam);
+    double *u = calloc((size_t)n, sizeof *u), *y0 = calloc((size_t)n, sizeof *y0),
+           *y1 = calloc((size_t)n, sizeof *y1);
+    unsigned long r = 12345u;
+    for (int i = 0; i < n; ++i) {
+        r = r * 6364136223846793005u + 1442695040888963407u;
+        u[i] = (double)(r >> 11) / 9007199254740992.0 - 0.5;
+    }
+    fb_beam_band_multiply(fb_bridge_sim_stiffness(m0), u, y0);
+    fb_beam_band_multiply(fb_bridge_sim_stiffness(m1), u, y1);
+    double q = 0.0, scale = 0.0;
+    for (int i = 0; i < n; ++i) {
+        q += u[i] * (y1[i] - y0[i]);
+        scale += fabs(u[i] * y1[i]);
+    }
+    double ug[6], ub[6];
+    fb_beam_node_motion(br->beam, u, br->pontoons[1].body_node, ug);
+    double h = br->pontoons[1].heading * PI / 180.0;
+    const double R[9] = {sin(h), -cos(h), 0.0, cos(h), sin(h), 0.0, 0.0, 0.0, 1.0};
+    for (int g = 0; g < 2; ++g) {
+        for (int i = 0; i < 3; ++i) {
+            ub[3 * g + i] =
+                R[3 * i] * ug[3 * g] + R[3 * i + 1] * ug[3 * g + 1] + R[3 * i + 2] * ug[3 * g + 2];
+        }
+    }
+    double expect = 0.0;
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
+            expect += ub[i] * Km[6 * i + j] * ub[j];
+        }
+    }
+    print_message("mooring in the body frame (heading %.3f deg): u^T dK u %.12g, u_b^T K_m u_b "
+                  "%.12g\n",
+                  br->pontoons[1].heading, q, expect);
+    assert_true(fabs(q - expect) <= 1e-9 * scale);
+    free(u);
+    free(y0);
+    free(y1);
+    fb_bridge_sim_destroy(m0);
+    fb_bridge_sim_destroy(m1);
+
+    /* At a pontoon that does not exist. */
+    c.bridge.moorings[0].pontoon = 3;
+    fbBridgeSim* bad = NULL;
+    char msg[256] = "";
+    assert_int_equal(fb_bridge_sim_create(&c.bridge, &c.pontoon, &c.deck, &c.model, &c.water,
+                                          &c.body, &c.sim, NULL, &bad, msg, sizeof msg),
+                     FB_ERR_INVALID);
+    assert_null(bad);
+    assert_string_equal(msg, "bridge.moorings[0].pontoon: must be a pontoon index from 0 to 2, "
+                             "got 3");
+    c.bridge.moorings[0].pontoon = 0;
+    c.bridge.moorings[0].stiffness[1] += 1.0e3;
+    assert_int_equal(fb_bridge_sim_create(&c.bridge, &c.pontoon, &c.deck, &c.model, &c.water,
+                                          &c.body, &c.sim, NULL, &bad, msg, sizeof msg),
+                     FB_ERR_INVALID);
+    assert_string_equal(msg, "bridge.moorings[0].stiffness: must be a finite symmetric 6x6 "
+                             "matrix");
+}
+
+/* ---- Bridge keys of case files: the same models ------------------------------------------ */
+
+/* A bridge model from case-file text (resolved as freeboard modes and simulate resolve it). */
+static fbBridgeSim* bridge_from_yaml(const char* text) {
+    fbCaseDef def;
+    char msg[512] = "";
+    if (fb_case_load_string(text, strlen(text), "case.yml", &def, msg, sizeof msg) != FB_OK) {
+        fail_msg("%s", msg);
+    }
+    fb_case_resolve_bridge(&def);
+    fbBridgeSim* m = NULL;
+    if (fb_bridge_sim_create(&def.bridge, &def.pontoon, &def.deck, &def.model, &def.water,
+                             &def.body, &def.sim, NULL, &m, msg, sizeof msg) != FB_OK) {
+        fail_msg("fb_bridge_sim_create: %s", msg);
+    }
+    return m;
+}
+
+/* 1 if two bands hold the same numbers, bit for bit. */
+static int band_same(const fbBeamBand* a, const fbBeamBand* b) {
+    return a->n == b->n && a->kd == b->kd &&
+           memcmp(a->ab, b->ab, (size_t)(a->kd + 1) * (size_t)a->n * sizeof(double)) == 0;
+}
+
+/* Explicit stations at the default spacing, and zones that all have the single girder's
+ * section, build exactly (bit for bit) the same bridge as the defaults: the same mass and
+ * stiffness bands. Different zones do change the stiffness. */
+static void test_case_stations_zones_exact(void** state) {
+    (void)state;
+    const char* plain = "bridge:\n  pontoons: 3\n  radius: 1000\n  girder: {EIy: 1.5e12}\n";
+    const char* stations = "bridge:\n  pontoons: 3\n  radius: 1000\n  girder: {EIy: 1.5e12}\n"
+                           "  stations: [125, 250, 375]\n";
+    const char* zones = "bridge:\n  pontoons: 3\n  radius: 1000\n  zones:\n"
+                        "    - {end: 140, EIy: 1.5e12}\n    - {end: 260, EIy: 1.5e12}\n"
+                        "    - {end: 500, EIy: 1.5e12}\n";
+    const char* other = "bridge:\n  pontoons: 3\n  radius: 1000\n  zones:\n"
+                        "    - {end: 140, EIy: 1.5e12}\n    - {end: 260, EIy: 3.0e12}\n"
+                        "    - {end: 500, EIy: 1.5e12}\n";
+    fbBridgeSim* a = bridge_from_yaml(plain);
+    fbBridgeSim* b = bridge_from_yaml(stations);
+    fbBridgeSim* c = bridge_from_yaml(zones);
+    fbBridgeSim* d = bridge_from_yaml(other);
+    assert_true(band_same(fb_bridge_sim_stiffness(a), fb_bridge_sim_stiffness(b)));
+    assert_true(band_same(fb_bridge_sim_mass(a), fb_bridge_sim_mass(b)));
+    assert_true(band_same(fb_bridge_sim_stiffness(a), fb_bridge_sim_stiffness(c)));
+    assert_true(band_same(fb_bridge_sim_mass(a), fb_bridge_sim_mass(c)));
+    assert_false(band_same(fb_bridge_sim_stiffness(a), fb_bridge_sim_stiffness(d)));
+    assert_true(band_same(fb_bridge_sim_mass(a), fb_bridge_sim_mass(d)));
+    fb_bridge_sim_destroy(a);
+    fb_bridge_sim_destroy(b);
+    fb_bridge_sim_destroy(c);
+    fb_bridge_sim_destroy(d);
+}
+
+/* Spring ends of 1e17 [N/m, N m/rad] on every dof against fixed ends (a straight three-pontoon
+ * bridge with beam columns): the static motions of every pontoon under a load in each direction
+ * at each pontoon agree within 1e-5 of the largest, and the ten lowest periods within 1e-5
+ * relative (observed 1.6e-6 and 1.4e-6). The difference is the springs' flexibility: it scales
+ * as 1 / k (1.6e-5 at 1e16, 1.6e-7 at 1e18 for the static motions); beyond 1e17 the periods stop
+ * improving, the eigen-solver's round-off on the stiffness's spread taking over. */
+static void test_case_spring_end_is_fixed(void** state) {
+    (void)state;
+    const char* fixed = "bridge:\n  pontoons: 3\n  radius: 0\n  columns: beam\n";
+    const char* spring = "bridge:\n  pontoons: 3\n  radius: 0\n  columns: beam\n"
+                         "  start: spring\n  start_spring: [1e17, 1e17, 1e17, 1e17, 1e17, 1e17]\n"
+                         "  end: spring\n  end_spring: [1e17, 1e17, 1e17, 1e17, 1e17, 1e17]\n";
+    fbBridgeSim* a = bridge_from_yaml(fixed);
+    fbBridgeSim* b = bridge_from_yaml(spring);
+    const fbBridge* ba = fb_bridge_sim_bridge(a);
+    const fbBridge* bb = fb_bridge_sim_bridge(b);
+    const int na = fb_beam_dof_count(ba->beam), nb = fb_beam_dof_count(bb->beam);
+    assert_int_equal(nb, na + 12); /* the ends' dofs are free, on springs */
+    double* ua = calloc((size_t)na, sizeof *ua);
+    double* ub = calloc((size_t)nb, sizeof *ub);
+    double worst = 0.0;
+    for (int p = 0; p < 3; ++p) {
+        for (int k = 0; k < 6; ++k) {
+            double loads[18] = {0};
+            loads[6 * p + k] = k < 3 ? 1e6 : 1e8;
+            assert_int_equal(fb_bridge_sim_static(a, loads, ua), FB_OK);
+            assert_int_equal(fb_bridge_sim_static(b, loads, ub), FB_OK);
+            double big = 0.0, diff = 0.0;
+            for (int q = 0; q < 3; ++q) {
+                double ma[6], mb[6];
+                fb_beam_node_motion(ba->beam, ua, ba->pontoons[q].body_node, ma);
+                fb_beam_node_motion(bb->beam, ub, bb->pontoons[q].body_node, mb);
+                for (int i = 0; i < 6; ++i) {
+                    big = fmax(big, fabs(ma[i]));
+                    diff = fmax(diff, fabs(ma[i] - mb[i]));
+                }
+            }
+            worst = fmax(worst, diff / big);
+        }
+    }
+    fbBeamMode modes_a[10], modes_b[10];
+    assert_int_equal(fb_beam_modes(ba->beam, fb_bridge_sim_stiffness(a), fb_bridge_sim_mass(a), 10,
+                                   modes_a, NULL),
+                     FB_OK);
+    assert_int_equal(fb_beam_modes(bb->beam, fb_bridge_sim_stiffness(b), fb_bridge_sim_mass(b), 10,
+                                   modes_b, NULL),
+                     FB_OK);
+    double worst_period = 0.0;
+    for (int r = 0; r < 10; ++r) {
+        worst_period =
+            fmax(worst_period, fabs(modes_a[r].period - modes_b[r].period) / modes_a[r].period);
+    }
+    print_message("spring ends of 1e17 against fixed ends: static %.3g, periods %.3g relative\n",
+                  worst, worst_period);
+    assert_true(worst <= 1e-5);
+    assert_true(worst_period <= 1e-5);
+    free(ua);
+    free(ub);
+    fb_bridge_sim_destroy(a);
+    fb_bridge_sim_destroy(b);
+}
+
+/* bridge.moorings from a case file reach the model at their pontoon: a heave spring k_m at
+ * p02 (pontoon index 1) and a vertical load f there. With g the unmoored heave flexibility at
+ * that point (w_0 = g f), the mooring adds k_m t t^T to K for the same vector t that carries the
+ * load, so (Sherman-Morrison) the moored heave is exactly w = f / (1 / g + k_m): within 1e-9. */
+static void test_case_mooring(void** state) {
+    (void)state;
+    const char* plain = "bridge:\n  pontoons: 3\n  radius: 0\n";
+    const char* moored = "bridge:\n  pontoons: 3\n  radius: 0\n  moorings:\n"
+                         "    - {pontoon: 2, stiffness: [0, 0, 1e7, 0, 0, 0]}\n";
+    fbBridgeSim* a = bridge_from_yaml(plain);
+    fbBridgeSim* b = bridge_from_yaml(moored);
+    const fbBridge* br = fb_bridge_sim_bridge(b);
+    const int n = fb_beam_dof_count(br->beam);
+    double *ua = calloc((size_t)n, sizeof *ua), *ubv = calloc((size_t)n, sizeof *ubv);
+    double loads[18] = {0};
+    loads[6 * 1 + 2] = 1e6;
+    assert_int_equal(fb_bridge_sim_static(a, loads, ua), FB_OK);
+    assert_int_equal(fb_bridge_sim_static(b, loads, ubv), FB_OK);
+    double ma[6], mb[6];
+    fb_beam_node_motion(br->beam, ua, br->pontoons[1].body_node, ma);
+    fb_beam_node_motion(br->beam, ubv, br->pontoons[1].body_node, mb);
+    double expect = 1e6 / (1e6 / ma[2] + 1e7);
+    print_message("mooring from a case at p02: heave %.12g m, unmoored %.12g m, by hand %.12g m\n",
+                  mb[2], ma[2], expect);
+    assert_true(fabs(mb[2] - expect) < 1e-9 * expect);
+    assert_true(mb[2] < ma[2]);
+    free(ua);
+    free(ubv);
+    fb_bridge_sim_destroy(a);
+    fb_bridge_sim_destroy(b);
+}
+
 /* ---- Energy of undamped free vibration --------------------------------------------------- */
 
 /* A straight bridge of three pontoons, fixed ends, no structural or hydrodynamic damping, no
@@ -424,6 +762,11 @@ int main(void) {
         cmocka_unit_test(test_one_pontoon),
         cmocka_unit_test(test_phase),
         cmocka_unit_test(test_two_pontoon_static),
+        cmocka_unit_test(test_mooring_static),
+        cmocka_unit_test(test_mooring_body_frame),
+        cmocka_unit_test(test_case_stations_zones_exact),
+        cmocka_unit_test(test_case_spring_end_is_fixed),
+        cmocka_unit_test(test_case_mooring),
         cmocka_unit_test(test_energy),
         cmocka_unit_test(test_nu_heading_per_pontoon),
     };

@@ -356,7 +356,8 @@ const CliCommand cli_cmd_modes = {
     "natural periods and mode shapes of a floating bridge with its pontoons",
     "freeboard modes CASE.yml [--out DIR] [--count N] [--added-mass CHOICE]",
     "The case needs a bridge (bridge.pontoons > 0). The pontoons enter with their rigid-body\n"
-    "mass, their added mass and their hydrostatic stiffness and springs, at their body nodes.\n"
+    "mass, their added mass, their hydrostatic stiffness and their springs (springs.stiffness at\n"
+    "every pontoon, bridge.moorings at theirs), at their body nodes.\n"
     "The added mass (--added-mass): constant = the case's hydro.added_mass (the default without\n"
     "hydro.wamit); with hydro.wamit (its mass, .hst hydrostatics and .1 added mass) infinite =\n"
     "A_inf, fixed = A(w) at one frequency, iterated = A(w) at each mode's own frequency (the\n"
