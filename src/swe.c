@@ -52,6 +52,14 @@ struct fbSwe {
     double lost_area;   /* deck area of cut cells with no fluid neighbour [m^2] */
     double edge_length; /* sum of edge apertures [m] */
     int fluid_count;
+    /* Inner faces only partly open (ap < len), whose closed part is a wall: their wall terms
+     * are added in a pass of their own, so that the face loops carry no branch on them. */
+    int cut_count;
+    int* cut_lo;            /* the cell on the face's low side */
+    int* cut_hi;            /* ... and on its high side */
+    int *cut_i, *cut_j;     /* the high cell's column and row */
+    unsigned char* cut_dir; /* 0 x face, 1 y face */
+    double* cut_closed;     /* len - ap [m] */
 };
 
 struct fbSweState {
@@ -324,6 +332,12 @@ void fb_swe_destroy(fbSwe* s) {
     free(s->kappa);
     free(s->xtype);
     free(s->xap);
+    free(s->cut_lo);
+    free(s->cut_hi);
+    free(s->cut_dir);
+    free(s->cut_closed);
+    free(s->cut_i);
+    free(s->cut_j);
     free(s->xprobe);
     free(s->ytype);
     free(s->yap);
@@ -478,6 +492,52 @@ static void build_faces(fbSwe* s, const fbPontoonDef* p, const fbDeckModelDef* m
 #undef PHI
 }
 
+/* The list of inner faces with a closed part (see fbSwe.cut_count). */
+static fbStatus build_cut_faces(fbSwe* s) {
+    int nx = s->nx, ny = s->ny;
+    for (int pass = 0; pass < 2; ++pass) {
+        int count = 0;
+        for (int dir = 0; dir < 2; ++dir) {
+            int fnx = dir == 0 ? nx + 1 : nx, fny = dir == 0 ? ny : ny + 1;
+            const unsigned char* type = dir == 0 ? s->xtype : s->ytype;
+            const double* ap = dir == 0 ? s->xap : s->yap;
+            double len = dir == 0 ? s->dy : s->dx;
+            for (int j = 0; j < fny; ++j) {
+                for (int i = 0; i < fnx; ++i) {
+                    int f = i + fnx * j;
+                    if (type[f] != FACE_INNER || !(len - ap[f] > 1e-12 * len)) {
+                        continue;
+                    }
+                    if (pass == 1) {
+                        s->cut_lo[count] = dir == 0 ? (i - 1) + nx * j : i + nx * (j - 1);
+                        s->cut_hi[count] = i + nx * j;
+                        s->cut_i[count] = i;
+                        s->cut_j[count] = j;
+                        s->cut_dir[count] = (unsigned char)dir;
+                        s->cut_closed[count] = len - ap[f];
+                    }
+                    ++count;
+                }
+            }
+        }
+        if (pass == 0) {
+            size_t m = (size_t)(count > 0 ? count : 1);
+            s->cut_count = count;
+            s->cut_lo = malloc(m * sizeof *s->cut_lo);
+            s->cut_hi = malloc(m * sizeof *s->cut_hi);
+            s->cut_dir = malloc(m);
+            s->cut_i = malloc(m * sizeof *s->cut_i);
+            s->cut_j = malloc(m * sizeof *s->cut_j);
+            s->cut_closed = malloc(m * sizeof *s->cut_closed);
+            if (!s->cut_lo || !s->cut_hi || !s->cut_dir || !s->cut_closed || !s->cut_i ||
+                !s->cut_j) {
+                return FB_ERR_NOMEM;
+            }
+        }
+    }
+    return FB_OK;
+}
+
 /* Capacities: fluid cells keep their deck area; cut cells below phi_min give theirs to the
  * fluid neighbour with the most deck (4-neighbours first, then diagonal). */
 static void build_capacities(fbSwe* s) {
@@ -613,6 +673,10 @@ fbStatus fb_swe_create(const fbPontoonDef* pontoon, const fbSweDef* def,
     /* Masks, capacities, faces. */
     build_capacities(s);
     build_faces(s, pontoon, model);
+    if (build_cut_faces(s) != FB_OK) {
+        fb_swe_destroy(s);
+        return fail(msg, msg_size, FB_ERR_NOMEM, "out of memory");
+    }
     if (s->fluid_count == 0) {
         fb_swe_destroy(s);
         return fail(msg, msg_size, FB_ERR_INVALID,
@@ -663,6 +727,10 @@ static fbStatus channel_create(int n, double dx, double gravity, const fbSweDef*
     fbDeckModelDef m = fb_deck_model_def_default();
     build_capacities(s);
     build_faces(s, NULL, &m);
+    if (build_cut_faces(s) != FB_OK) {
+        fb_swe_destroy(s);
+        return FB_ERR_NOMEM;
+    }
     *out = s;
     return FB_OK;
 }
@@ -962,23 +1030,42 @@ static inline void inner_face(const fbSwe* s, const Rates* R, double ap, double 
     double ka = s->kappa[a], kb = s->kappa[b];
     double gl = ka * len * 0.5 * g * hl * hl + ap * (fn - 0.5 * g * hls * hls);
     double gr = kb * len * 0.5 * g * hr * hr + ap * (fn - 0.5 * g * hrs * hrs);
-    double closed = len - ap, swl = 0.0, swr = 0.0;
-    if (closed > 0.0) {
-        if (hl > 0.0) {
-            gl += ka * closed * wall_excess(hl, ul, g, &swl);
-        }
-        if (hr > 0.0) {
-            gr += kb * closed * wall_excess(hr, -ur, g, &swr);
-        }
-    }
     R->m[a] -= ap * fm;
     R->m[b] += ap * fm;
     R->n[a] -= gl;
     R->n[b] += gr;
     R->t[a] -= ap * ft;
     R->t[b] += ap * ft;
-    R->rate[a] += ap * sm + ka * closed * swl;
-    R->rate[b] += ap * sm + kb * closed * swr;
+    R->rate[a] += ap * sm;
+    R->rate[b] += ap * sm;
+}
+
+/* The wall over the closed part of the partly open inner faces whose two cells are active
+ * (those the face loops took): the reaction beyond the cells' own pressure, as at a wall. */
+static void cut_walls(const fbSwe* s, fbSweState* st, const Forcing* f) {
+    const double g = f->g;
+    for (int c = 0; c < s->cut_count; ++c) {
+        int a = s->cut_lo[c], b = s->cut_hi[c], dir = s->cut_dir[c];
+        int i = s->cut_i[c], j = s->cut_j[c]; /* the high cell's column and row */
+        int ja = dir == 0 ? j : j - 1, ia = dir == 0 ? i - 1 : i;
+        if (!active(st, ia, ja) || !active(st, i, j)) {
+            continue;
+        }
+        const double* ra = st->rec + (size_t)REC * a + 8 * dir;
+        const double* rb = st->rec + (size_t)REC * b + 8 * dir;
+        double hl = ra[1], hr = rb[0], closed = s->cut_closed[c];
+        double* n = dir == 0 ? st->rx1 : st->ry1;
+        if (hl > 0.0) {
+            double sw, ka = s->kappa[a];
+            n[a] -= ka * closed * wall_excess(hl, ra[5], g, &sw);
+            st->rate[a] += ka * closed * sw;
+        }
+        if (hr > 0.0) {
+            double sw, kb = s->kappa[b];
+            n[b] += kb * closed * wall_excess(hr, -rb[4], g, &sw);
+            st->rate[b] += kb * closed * sw;
+        }
+    }
 }
 
 /* A wall or edge face of fluid cell c, on the cell's high side (lowside = 1: the face's normal
@@ -1107,6 +1194,8 @@ static void rates(const fbSwe* s, fbSweState* st, const double* h, const double*
                      s->yprobe[fidx], f, er);
         }
     }
+
+    cut_walls(s, st, f);
 
     /* The centred source of the second-order hydrostatic reconstruction: the in-plane body
      * force -g h grad b over the whole cell, scaled with the cell's capacity. */
