@@ -1211,8 +1211,15 @@ static const fbKeySpec swe_keys[] = {
      .offset = offsetof(fbDeckFlowDef, cfl),
      .help = "Courant number of its sub-steps",
      .range = {0.0, 0.5, 1, 0}},
+    {.name = "h_film",
+     .kind = FB_KEY_NUMBER,
+     .offset = offsetof(fbDeckFlowDef, h_film),
+     .unit = "m",
+     .unit_word = "metres",
+     .help = "films thinner than this stay in place (weight counted) until deeper water is near",
+     .range = {1e-6, 0.1, 0, 0}},
 };
-static const fbKeyTable swe_table = {"The shallow-water deck model (model.deck: swe).", swe_keys, 2,
+static const fbKeyTable swe_table = {"The shallow-water deck model (model.deck: swe).", swe_keys, 3,
                                      NULL, NULL};
 
 /* model: the memo's cell model. */

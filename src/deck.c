@@ -29,6 +29,7 @@ fbDeckModelDef fb_deck_model_def_default(void) {
     m.flow = FB_DECK_CELLS;
     m.swe.dx = 0.5;
     m.swe.cfl = 0.45;
+    m.swe.h_film = 1e-3;
     return m;
 }
 

@@ -100,7 +100,7 @@ fbSweDef fb_swe_def_default(void) {
     d.reconstruction = FB_SWE_MUSCL_MINMOD;
     d.edge = FB_SWE_EDGE_OPEN;
     d.h_dry = 1e-6;
-    d.h_film = 1e-4;
+    d.h_film = 1e-3;
     d.phi_min = 0.2;
     d.g_floor = 0.05;
     d.max_substeps = 100000;

@@ -84,6 +84,11 @@ check "swe writes the depth at the largest event" [ "$(head -n 1 swe/deck_depth.
 sed -n '/"baseline"/,$p' swe/summary.json > base_swe
 sed -n '/"baseline"/,$p' cells/summary.json > base_cells
 check "switching model.deck leaves the baseline identical" cmp -s base_swe base_cells
+check "the resolved swe case states h_film" grep -q 'h_film: 0.001' swe/case.resolved.yml
+printf 'model:\n  deck: swe\n  swe:\n    h_film: 0.5\n' > film.yml
+"$fb" simulate film.yml --out film > /dev/null 2> err
+check "an h_film out of range fails" [ $? -ne 0 ]
+check "the h_film error names file, line and key" grep -q 'film.yml:4:.*h_film' err
 
 # A failed run writes nothing that looks complete.
 "$fb" simulate --duration 60 --dt 2.0 --out bad > /dev/null 2> err

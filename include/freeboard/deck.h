@@ -36,8 +36,10 @@ typedef enum fbDeckFlow {
 
 /** The shallow-water model's main parameters (`model.swe:`; the rest at fb_swe_def_default). */
 typedef struct fbDeckFlowDef {
-    double dx;  /* grid spacing [m], [0.01, 10]; default 0.5 */
-    double cfl; /* Courant number of the sub-steps, (0, 0.5]; default 0.45 */
+    double dx;     /* grid spacing [m], [0.01, 10]; default 0.5 */
+    double cfl;    /* Courant number of the sub-steps, (0, 0.5]; default 0.45 */
+    double h_film; /* films thinner than this stay in place, their weight counted, until deeper
+                      water comes within two cells [m], [1e-6, 0.1]; default 1e-3 */
 } fbDeckFlowDef;
 
 /** Parameters of the deck model. */

@@ -50,7 +50,7 @@ typedef struct fbSweDef {
     fbSweEdge edge;                     /* default FB_SWE_EDGE_OPEN */
     double h_dry;     /* depth below which velocities are set to zero [m], [0, 0.1]; default
                          1e-6 */
-    double h_film;    /* depth up to which a cell counts as dry [m], [h_dry, 0.1]; default 1e-4.
+    double h_film;    /* depth up to which a cell counts as dry [m], [h_dry, 0.1]; default 1e-3.
                          Films this thin are left in place (their water stays counted) until
                          deeper water comes within two cells: a drained deck costs nothing. */
     double phi_min;   /* cut cells: a cell with less than this fraction of its area as deck is
@@ -60,7 +60,7 @@ typedef struct fbSweDef {
     int max_substeps; /* most sub-steps in one host step, >= 1; default 100000 */
 } fbSweDef;
 
-/** dx 0.5 m, CFL 0.45, MUSCL with minmod, open edges, h_dry 1e-6 m, h_film 1e-4 m, phi_min 0.2,
+/** dx 0.5 m, CFL 0.45, MUSCL with minmod, open edges, h_dry 1e-6 m, h_film 1e-3 m, phi_min 0.2,
  * g_floor 0.05, at most 100000 sub-steps per host step. */
 FB_API fbSweDef fb_swe_def_default(void);
 
