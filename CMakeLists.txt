@@ -80,6 +80,7 @@ set(FB_SOURCES
   src/api_flat.c
   src/beam.c
   src/bridge_sim.c
+  src/bridge_run.c
 )
 if(FB_CORE_ONLY)
   set(FB_SOURCES src/status.c src/water.c src/frame.c src/geometry.c src/deck.c src/swe.c src/stats.c src/extremes.c

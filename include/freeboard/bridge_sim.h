@@ -31,6 +31,9 @@
 extern "C" {
 #endif
 
+/** Most girder stations for section forces (bridge.force_stations). */
+#define FB_BRIDGE_MAX_STATIONS 256
+
 /** The bridge model's definition besides the pontoon type (which is given as for one pontoon). */
 typedef struct fbBridgeSimDef {
     fbBridgeDef bridge;      /* girder, pontoon stations and headings, columns, ends */
@@ -40,6 +43,10 @@ typedef struct fbBridgeSimDef {
     double nu_sea_direction; /* the sea's direction [deg, towards]: with nu: table and an auto
                                 heading (model nu_heading NaN) each pontoon takes it relative to
                                 its own long axis; NaN (default): none */
+    int force_station_count; /* girder stations for section forces, [0, FB_BRIDGE_MAX_STATIONS];
+                                0 (default): one at each pontoon's girder node */
+    double force_stations[FB_BRIDGE_MAX_STATIONS]; /* their arc lengths from the girder's start
+                                                      [m], each in [0, length] */
 } fbBridgeSimDef;
 
 /** The default: fb_bridge_def_default(), no structural damping. */
@@ -133,6 +140,34 @@ FB_API long fb_bridge_sim_factorisations(const fbBridgeSimState* state);
 
 /** Kinetic plus strain energy of a state, (v^T M v + u^T K u) / 2 [J], with the global bands. */
 FB_API double fb_bridge_sim_energy(const fbBridgeSim* model, const fbBridgeSimState* state);
+
+/* ---------------------------------------------------------------------------------------------
+ * Girder stations: where section forces are taken.
+ */
+
+/** A station along the girder and the girder element that gives its section forces. */
+typedef struct fbBridgeStation {
+    double s;    /* arc length from the girder's start [m] */
+    int element; /* the girder element containing it, 0 .. girder_elements - 1 */
+    double xi;   /* its place in the element by arc length: 0 at the element's first node, 1 at
+                    its second; a station on a girder node takes the element ending there
+                    (xi = 1; the start takes element 0, xi = 0) */
+} fbBridgeStation;
+
+/** The station at arc length s [m] of a bridge: the element containing it (a station within
+ * 1e-9 of the girder's length of a node is put on the node exactly). Returns FB_ERR_INVALID for
+ * s outside [0, length] or not finite. */
+FB_API fbStatus fb_bridge_station_locate(const fbBridge* bridge, double s, fbBridgeStation* out);
+
+/** The station at pontoon p's girder node (the element ending there, xi = 1; s its station). */
+FB_API fbBridgeStation fb_bridge_station_at_pontoon(const fbBridge* bridge, int p);
+
+/** The girder's section forces at a station from a reduced displacement u (fb_beam_dof_count
+ * values): out = {N [N], T [N m], My [N m], Mz [N m]} in the element's frame (fbBeamForces'
+ * signs), interpolated linearly in xi between the element's end values (docs/theory.md, "Girder
+ * section forces at stations"). The bridge's beam model must be finished. */
+FB_API void fb_bridge_station_forces(const fbBridge* bridge, const fbBridgeStation* station,
+                                     const double* u, double out[4]);
 
 #ifdef __cplusplus
 }

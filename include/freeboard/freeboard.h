@@ -27,5 +27,6 @@
 #include <freeboard/sweep.h>
 #include <freeboard/beam.h>
 #include <freeboard/bridge_sim.h>
+#include <freeboard/bridge_run.h>
 
 #endif

@@ -1,0 +1,603 @@
+/* A prepared run of a bridge case, its channels, statistics and summary (bridge_run.h). */
+#include <freeboard/bridge_run.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "yamltree.h"
+
+struct fbBridgeRun {
+    fbCaseDef def; /* resolved */
+    fbWaveTables* tables;
+    fbWaves* waves;
+    fbBridgeSim* sim;
+    fbBridgeSim* baseline;
+    int pontoon_count, station_count;
+    fbBridgeStation* stations; /* station_count */
+};
+
+static const char* const pontoon_channels[FB_BRIDGE_PONTOON_CHANNELS] = {
+    "zeta", "eta1",  "eta2",      "eta3",    "eta4",    "eta5",
+    "eta6", "H_max", "wet_cells", "Fz_deck", "Mx_deck", "My_deck"};
+static const char* const station_channels[FB_BRIDGE_STATION_CHANNELS] = {"N", "T", "My", "Mz"};
+
+const char* fb_bridge_pontoon_channel_name(int c) {
+    return c >= 0 && c < FB_BRIDGE_PONTOON_CHANNELS ? pontoon_channels[c] : NULL;
+}
+
+const char* fb_bridge_station_channel_name(int c) {
+    return c >= 0 && c < FB_BRIDGE_STATION_CHANNELS ? station_channels[c] : NULL;
+}
+
+/* ---- The prepared run ------------------------------------------------------------------- */
+
+void fb_bridge_run_destroy(fbBridgeRun* run) {
+    if (!run) {
+        return;
+    }
+    fb_bridge_sim_destroy(run->baseline);
+    fb_bridge_sim_destroy(run->sim);
+    fb_waves_destroy(run->waves);
+    fb_wave_tables_destroy(run->tables);
+    free(run->stations);
+    free(run);
+}
+
+/* The girder stations: the case's list, or one at each pontoon. */
+static fbStatus place_stations(fbBridgeRun* r, char* msg, size_t msg_size) {
+    const fbBridge* bridge = fb_bridge_sim_bridge(r->sim);
+    const fbBridgeSimDef* b = &r->def.bridge;
+    int n = b->force_station_count > 0 ? b->force_station_count : r->pontoon_count;
+    r->stations = calloc((size_t)n, sizeof *r->stations);
+    if (!r->stations) {
+        return FB_ERR_NOMEM;
+    }
+    r->station_count = n;
+    for (int i = 0; i < n; ++i) {
+        if (b->force_station_count == 0) {
+            r->stations[i] = fb_bridge_station_at_pontoon(bridge, i);
+        } else if (fb_bridge_station_locate(bridge, b->force_stations[i], &r->stations[i]) !=
+                   FB_OK) {
+            snprintf(msg, msg_size,
+                     "bridge.force_stations: item %d (%g m) must lie on the girder, 0 to %g m "
+                     "from its start",
+                     i + 1, b->force_stations[i], b->bridge.length);
+            return FB_ERR_INVALID;
+        }
+    }
+    return FB_OK;
+}
+
+fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, int baseline,
+                              fbBridgeRun** out, char* msg, size_t msg_size, char* warnings,
+                              size_t warnings_size) {
+    *out = NULL;
+    if (warnings && warnings_size) {
+        warnings[0] = '\0';
+    }
+    if (def->bridge.bridge.pontoon_count <= 0) {
+        snprintf(msg, msg_size, "bridge.pontoons: not a bridge case (give bridge.pontoons > 0)");
+        return FB_ERR_INVALID;
+    }
+    fbStatus st = fb_case_validate(def, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
+    }
+    fbBridgeRun* r = calloc(1, sizeof *r);
+    if (!r) {
+        return FB_ERR_NOMEM;
+    }
+    r->def = *def;
+    fbCaseDef* d = &r->def;
+
+    /* The bridge's automatic values; nu: table's period from the sea state, its heading per
+     * pontoon relative to the pontoon's own long axis (bridge_sim); one build-up. */
+    fb_case_resolve_bridge(d);
+    int heading_auto = isnan(d->model.nu_heading);
+    fb_case_resolve_nu(d);
+    if (heading_auto) {
+        d->bridge.nu_sea_direction = d->model.nu_heading + d->sim.heading;
+        d->model.nu_heading = NAN;
+    }
+    d->waves.ramp = d->sim.ramp;
+
+    /* The wave field and the models, with and without deck loads. */
+    st = fb_wave_tables_load(&d->waves, case_path, &r->tables, msg, msg_size);
+    if (st == FB_OK) {
+        st = fb_waves_create(&d->waves, d->water.gravity, d->sim.duration, d->sim.ramp, &r->waves,
+                             msg, msg_size);
+    }
+    if (st == FB_OK && warnings && warnings_size) {
+        fb_waves_warnings(r->waves, warnings, warnings_size);
+    }
+    if (st == FB_OK) {
+        st = fb_bridge_sim_create(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water, &d->body,
+                                  &d->sim, r->waves, &r->sim, msg, msg_size);
+    }
+    if (st == FB_OK && baseline) {
+        fbSimDef bdef = d->sim;
+        bdef.deck = FB_DECK_OFF;
+        st = fb_bridge_sim_create(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water, &d->body,
+                                  &bdef, r->waves, &r->baseline, msg, msg_size);
+    }
+    if (st == FB_OK) {
+        r->pontoon_count = fb_bridge_sim_pontoon_count(r->sim);
+        st = place_stations(r, msg, msg_size);
+    }
+    if (st != FB_OK) {
+        fb_bridge_run_destroy(r);
+        return st;
+    }
+    *out = r;
+    return FB_OK;
+}
+
+const fbCaseDef* fb_bridge_run_case(const fbBridgeRun* run) {
+    return &run->def;
+}
+
+const fbBridgeSim* fb_bridge_run_sim(const fbBridgeRun* run) {
+    return run->sim;
+}
+
+const fbBridgeSim* fb_bridge_run_baseline(const fbBridgeRun* run) {
+    return run->baseline;
+}
+
+int fb_bridge_run_pontoon_count(const fbBridgeRun* run) {
+    return run->pontoon_count;
+}
+
+int fb_bridge_run_station_count(const fbBridgeRun* run) {
+    return run->station_count;
+}
+
+int fb_bridge_run_channel_count(const fbBridgeRun* run) {
+    return FB_BRIDGE_PONTOON_CHANNELS * run->pontoon_count +
+           FB_BRIDGE_STATION_CHANNELS * run->station_count;
+}
+
+const fbBridgeStation* fb_bridge_run_station(const fbBridgeRun* run, int i) {
+    return &run->stations[i];
+}
+
+const char* fb_bridge_run_channel_name(const fbBridgeRun* run, int c, char* buf, size_t size) {
+    int np = FB_BRIDGE_PONTOON_CHANNELS * run->pontoon_count;
+    if (c < np) {
+        snprintf(buf, size, "p%02d_%s", c / FB_BRIDGE_PONTOON_CHANNELS + 1,
+                 pontoon_channels[c % FB_BRIDGE_PONTOON_CHANNELS]);
+    } else {
+        c -= np;
+        snprintf(buf, size, "s%02d_%s", c / FB_BRIDGE_STATION_CHANNELS + 1,
+                 station_channels[c % FB_BRIDGE_STATION_CHANNELS]);
+    }
+    return buf;
+}
+
+/* ---- Statistics ------------------------------------------------------------------------- */
+
+void fb_bridge_run_stats_destroy(fbBridgeRunStats* s) {
+    if (!s) {
+        return;
+    }
+    free(s->exceedance);
+    free(s->H_max);
+    free(s->H_max_t);
+    free(s->Fz_min);
+    free(s->Fz_min_t);
+    free(s->eta);
+    free(s->station_max);
+    free(s);
+}
+
+fbStatus fb_bridge_run_stats_create(const fbBridgeRun* run, fbBridgeRunStats** out) {
+    int n = run->pontoon_count, ns = run->station_count;
+    fbBridgeRunStats* s = calloc(1, sizeof *s);
+    *out = NULL;
+    if (!s) {
+        return FB_ERR_NOMEM;
+    }
+    s->pontoon_count = n;
+    s->station_count = ns;
+    s->exceedance = calloc((size_t)n, sizeof *s->exceedance);
+    s->H_max = calloc((size_t)n, sizeof(double));
+    s->H_max_t = calloc((size_t)n, sizeof(double));
+    s->Fz_min = calloc((size_t)n, sizeof(double));
+    s->Fz_min_t = calloc((size_t)n, sizeof(double));
+    s->eta = calloc((size_t)n * 6, sizeof *s->eta);
+    s->station_max = calloc((size_t)ns * FB_BRIDGE_STATION_CHANNELS, sizeof(double));
+    if (!s->exceedance || !s->H_max || !s->H_max_t || !s->Fz_min || !s->Fz_min_t || !s->eta ||
+        !s->station_max) {
+        fb_bridge_run_stats_destroy(s);
+        return FB_ERR_NOMEM;
+    }
+    for (int p = 0; p < n; ++p) {
+        s->exceedance[p] = fb_events_init();
+        for (int k = 0; k < 6; ++k) {
+            s->eta[6 * p + k].min = INFINITY;
+            s->eta[6 * p + k].max = -INFINITY;
+        }
+    }
+    *out = s;
+    return FB_OK;
+}
+
+static void channel_add(fbChannelStats* c, double v) {
+    c->n++;
+    c->min = v < c->min ? v : c->min;
+    c->max = v > c->max ? v : c->max;
+    double d = v - c->mean;
+    c->mean += d / c->n;
+    c->m2 += d * (v - c->mean);
+}
+
+/* ---- The time loop ---------------------------------------------------------------------- */
+
+/* One row of channels at the state's time, added to the statistics. */
+static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const fbBridgeSimState* st,
+                       fbBridgeRunStats* s, double* row) {
+    const fbBridge* bridge = fb_bridge_sim_bridge(model);
+    double t = fb_bridge_sim_time(st);
+    int n = run->pontoon_count;
+
+    /* The pontoons: motions and deck loads in their body frames. */
+    for (int p = 0; p < n; ++p) {
+        fbSimSample smp;
+        fb_bridge_sim_sample(model, st, p, &smp);
+        double* v = row + FB_BRIDGE_PONTOON_CHANNELS * p;
+        v[0] = smp.zeta;
+        for (int d = 0; d < 6; ++d) {
+            v[1 + d] = smp.eta[d];
+        }
+        v[7] = smp.deck.H_max;
+        v[8] = smp.deck.wet_cells;
+        v[9] = smp.deck.Fz;
+        v[10] = smp.deck.Mx;
+        v[11] = smp.deck.My;
+        fb_events_update(&s->exceedance[p], t, smp.deck.H_max);
+        if (smp.deck.H_max > s->H_max[p]) {
+            s->H_max[p] = smp.deck.H_max;
+            s->H_max_t[p] = t;
+        }
+        if (smp.deck.Fz < s->Fz_min[p]) {
+            s->Fz_min[p] = smp.deck.Fz;
+            s->Fz_min_t[p] = t;
+        }
+        for (int d = 0; d < 6; ++d) {
+            channel_add(&s->eta[6 * p + d], smp.eta[d]);
+        }
+    }
+
+    /* The girder's section forces at the stations. */
+    const double* u = fb_bridge_sim_displacement(st);
+    double* w = row + FB_BRIDGE_PONTOON_CHANNELS * n;
+    for (int i = 0; i < run->station_count; ++i) {
+        double* v = w + FB_BRIDGE_STATION_CHANNELS * i;
+        fb_bridge_station_forces(bridge, &run->stations[i], u, v);
+        for (int c = 0; c < FB_BRIDGE_STATION_CHANNELS; ++c) {
+            double* mx = &s->station_max[FB_BRIDGE_STATION_CHANNELS * i + c];
+            *mx = fabs(v[c]) > *mx ? fabs(v[c]) : *mx;
+        }
+    }
+}
+
+fbStatus fb_bridge_run_model(const fbBridgeRun* run, const fbBridgeSim* model, fbBridgeRunStats* s,
+                             fbBridgeRunSampleFn on_sample, void* user, int* stopped, char* msg,
+                             size_t msg_size) {
+    if (stopped) {
+        *stopped = 0;
+    }
+    fbBridgeSimState* st = NULL;
+    double* row = malloc((size_t)fb_bridge_run_channel_count(run) * sizeof *row);
+    if (!row || fb_bridge_sim_state_create(model, &st) != FB_OK) {
+        free(row);
+        snprintf(msg, msg_size, "out of memory for the bridge state");
+        return FB_ERR_NOMEM;
+    }
+    long steps = fb_bridge_sim_step_count(model);
+    int stride = fb_bridge_sim_output_stride(model);
+    double dt = fb_bridge_sim_dt(model);
+    fbStatus status = FB_OK;
+    int stop = 0;
+    for (long k = 0; k <= steps && !stop; ++k) {
+        /* One step (the initial state is sample 0). */
+        if (k > 0) {
+            status = fb_bridge_sim_step(model, st, msg, msg_size);
+            if (status != FB_OK) {
+                break;
+            }
+        }
+
+        /* Recorded: t >= 0 on the output grid (the build-up is not recorded). */
+        double t = fb_bridge_sim_time(st);
+        long m = lround(t / dt);
+        int recorded = m >= 0 && m % stride == 0;
+        if (recorded) {
+            sample_row(run, model, st, s, row);
+        }
+        if (on_sample && on_sample(user, t, recorded ? row : NULL, st, k, steps)) {
+            stop = 1;
+        }
+    }
+
+    /* Closed statistics only for a complete run. */
+    if (status == FB_OK && !stop) {
+        for (int p = 0; p < s->pontoon_count; ++p) {
+            fb_events_finish(&s->exceedance[p]);
+        }
+        s->unconverged = fb_bridge_sim_unconverged_steps(st);
+    }
+    if (stopped) {
+        *stopped = stop;
+    }
+    fb_bridge_sim_state_destroy(st);
+    free(row);
+    return status;
+}
+
+void fb_bridge_run_write_timeseries_header(FILE* f, const fbBridgeRun* run) {
+    char name[64];
+    fprintf(f, "t");
+    for (int c = 0; c < fb_bridge_run_channel_count(run); ++c) {
+        fprintf(f, ",%s", fb_bridge_run_channel_name(run, c, name, sizeof name));
+    }
+    fputc('\n', f);
+}
+
+void fb_bridge_run_write_timeseries_row(FILE* f, const fbBridgeRun* run, double t,
+                                        const double* v) {
+    fprintf(f, "%.15g", t);
+    for (int c = 0; c < fb_bridge_run_channel_count(run); ++c) {
+        fprintf(f, ",%.15g", v[c]);
+    }
+    fputc('\n', f);
+}
+
+/* ---- summary.json ----------------------------------------------------------------------- */
+
+static void json_num(FILE* f, double v) {
+    if (isfinite(v)) {
+        fprintf(f, "%.17g", v);
+    } else {
+        fputs("null", f);
+    }
+}
+
+static void json_string(FILE* f, const char* s) {
+    fputc('"', f);
+    for (; *s; ++s) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\') {
+            fprintf(f, "\\%c", ch);
+        } else if (ch < 0x20) {
+            fprintf(f, "\\u%04x", ch);
+        } else {
+            fputc(ch, f);
+        }
+    }
+    fputc('"', f);
+}
+
+static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,
+                           const char* indent) {
+    const fbBridge* bridge = fb_bridge_sim_bridge(run->sim);
+    fprintf(f, "[\n");
+    for (int p = 0; p < s->pontoon_count; ++p) {
+        fprintf(f, "%s  {\"pontoon\": %d, \"s\": ", indent, p + 1);
+        json_num(f, bridge->pontoons[p].station);
+        fprintf(f, ", \"exceedance\": {\"count\": %d, \"duration\": ", s->exceedance[p].count);
+        json_num(f, s->exceedance[p].duration);
+        fprintf(f, ", \"H_max\": ");
+        json_num(f, s->H_max[p]);
+        fprintf(f, ", \"H_max_t\": ");
+        json_num(f, s->exceedance[p].count ? s->H_max_t[p] : NAN);
+        fprintf(f, ", \"Fz_min\": ");
+        json_num(f, s->Fz_min[p]);
+        fprintf(f, ", \"Fz_min_t\": ");
+        json_num(f, s->exceedance[p].count ? s->Fz_min_t[p] : NAN);
+        fprintf(f, "}, \"channels\": {");
+        for (int d = 0; d < 6; ++d) {
+            const fbChannelStats* c = &s->eta[6 * p + d];
+            fprintf(f, "%s\"eta%d\": {\"min\": ", d ? ", " : "", d + 1);
+            json_num(f, c->min);
+            fprintf(f, ", \"max\": ");
+            json_num(f, c->max);
+            fprintf(f, ", \"mean\": ");
+            json_num(f, c->mean);
+            fprintf(f, ", \"std\": ");
+            json_num(f, fb_channel_std(c));
+            fprintf(f, "}");
+        }
+        fprintf(f, "}}%s\n", p + 1 < s->pontoon_count ? "," : "");
+    }
+    fprintf(f, "%s]", indent);
+}
+
+static void write_girder(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,
+                         const char* indent) {
+    fprintf(f, "{\"stations\": [\n");
+    for (int i = 0; i < s->station_count; ++i) {
+        const double* m = &s->station_max[FB_BRIDGE_STATION_CHANNELS * i];
+        fprintf(f, "%s  {\"station\": %d, \"s\": ", indent, i + 1);
+        json_num(f, run->stations[i].s);
+        for (int c = 0; c < FB_BRIDGE_STATION_CHANNELS; ++c) {
+            fprintf(f, ", \"%s_absmax\": ", station_channels[c]);
+            json_num(f, m[c]);
+        }
+        fprintf(f, "}%s\n", i + 1 < s->station_count ? "," : "");
+    }
+    fprintf(f, "%s]}", indent);
+}
+
+fbStatus fb_bridge_run_write_summary(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,
+                                     const fbBridgeRunStats* base) {
+    fprintf(f, "{\n  \"case\": ");
+    json_string(f, run->def.name);
+    fprintf(f, ",\n  \"duration\": ");
+    json_num(f, run->def.sim.duration);
+    fprintf(f, ",\n  \"pontoons\": ");
+    write_pontoons(f, run, s, "  ");
+    fprintf(f, ",\n  \"girder\": ");
+    write_girder(f, run, s, "  ");
+    fprintf(f, ",\n  \"solver\": {\"unconverged_steps\": %ld}", s->unconverged);
+    if (base) {
+        fprintf(f, ",\n  \"baseline\": {\"pontoons\": ");
+        write_pontoons(f, run, base, "    ");
+        fprintf(f, ",\n    \"girder\": ");
+        write_girder(f, run, base, "    ");
+        fprintf(f, "}");
+    }
+    fprintf(f, "\n}\n");
+    return ferror(f) ? FB_ERR_IO : FB_OK;
+}
+
+/* ---- Reading a summary back ------------------------------------------------------------- */
+
+/* A number (null: NaN); FB_ERR_PARSE when absent or not a number. */
+static fbStatus number(const fbYamlNode* map, const char* key, double* v) {
+    const fbYamlNode* node = map ? fb_yaml_find(map, key, NULL) : NULL;
+    if (!node) {
+        return FB_ERR_PARSE;
+    }
+    if (fb_yaml_is_null(node)) {
+        *v = NAN;
+        return FB_OK;
+    }
+    return fb_yaml_double(node, v);
+}
+
+/* The "pontoons" sequence. */
+static fbStatus read_pontoons(const fbYamlNode* seq, fbBridgeSummaryPontoon* out, int* count) {
+    if (!seq || seq->kind != FB_YAML_SEQUENCE || seq->count > FB_BRIDGE_MAX_PONTOONS) {
+        return FB_ERR_PARSE;
+    }
+    *count = (int)seq->count;
+    for (size_t i = 0; i < seq->count; ++i) {
+        const fbYamlNode* p = fb_yaml_item(seq, i);
+        const fbYamlNode* ex = fb_yaml_find(p, "exceedance", NULL);
+        const fbYamlNode* ch = fb_yaml_find(p, "channels", NULL);
+        fbBridgeSummaryPontoon* o = &out[i];
+        double n;
+        if (number(p, "s", &o->s) != FB_OK || number(ex, "count", &n) != FB_OK ||
+            number(ex, "duration", &o->exceedance_duration) != FB_OK ||
+            number(ex, "H_max", &o->H_max) != FB_OK ||
+            number(ex, "H_max_t", &o->H_max_t) != FB_OK ||
+            number(ex, "Fz_min", &o->Fz_min) != FB_OK ||
+            number(ex, "Fz_min_t", &o->Fz_min_t) != FB_OK || !ch) {
+            return FB_ERR_PARSE;
+        }
+        o->exceedance_count = (int)n;
+        for (int d = 0; d < 6; ++d) {
+            char key[8];
+            snprintf(key, sizeof key, "eta%d", d + 1);
+            const fbYamlNode* e = fb_yaml_find(ch, key, NULL);
+            if (number(e, "min", &o->min[d]) != FB_OK || number(e, "max", &o->max[d]) != FB_OK ||
+                number(e, "mean", &o->mean[d]) != FB_OK || number(e, "std", &o->std[d]) != FB_OK) {
+                return FB_ERR_PARSE;
+            }
+        }
+    }
+    return FB_OK;
+}
+
+/* The "girder" mapping's stations. */
+static fbStatus read_girder(const fbYamlNode* girder, fbBridgeSummaryStation* out, int* count) {
+    const fbYamlNode* seq = girder ? fb_yaml_find(girder, "stations", NULL) : NULL;
+    if (!seq || seq->kind != FB_YAML_SEQUENCE || seq->count > FB_BRIDGE_MAX_STATIONS) {
+        return FB_ERR_PARSE;
+    }
+    *count = (int)seq->count;
+    for (size_t i = 0; i < seq->count; ++i) {
+        const fbYamlNode* st = fb_yaml_item(seq, i);
+        if (number(st, "s", &out[i].s) != FB_OK) {
+            return FB_ERR_PARSE;
+        }
+        for (int c = 0; c < FB_BRIDGE_STATION_CHANNELS; ++c) {
+            char key[32];
+            snprintf(key, sizeof key, "%s_absmax", station_channels[c]);
+            if (number(st, key, &out[i].absmax[c]) != FB_OK) {
+                return FB_ERR_PARSE;
+            }
+        }
+    }
+    return FB_OK;
+}
+
+int fb_bridge_run_is_summary(const char* text, size_t length) {
+    const char key[] = "\"pontoons\"";
+    size_t k = sizeof key - 1;
+    for (size_t i = 0; i + k <= length; ++i) {
+        if (memcmp(text + i, key, k) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+fbStatus fb_bridge_run_read_summary(const char* text, size_t length, const char* name,
+                                    fbBridgeRunSummary* out, char* msg, size_t msg_size) {
+    fbYamlNode* root = NULL;
+    fbStatus st = fb_yaml_parse(text, length, name, &root, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
+    }
+    memset(out, 0, sizeof *out);
+    const char* bad = "case";
+    const fbYamlNode *node, *base;
+    int n = 0;
+    double v;
+    st = FB_ERR_PARSE;
+    if (!root || root->kind != FB_YAML_MAPPING) {
+        goto done;
+    }
+    node = fb_yaml_find(root, "case", NULL);
+    if (!node || !fb_yaml_string(node)) {
+        goto done;
+    }
+    snprintf(out->name, sizeof out->name, "%s", fb_yaml_string(node));
+    bad = "duration";
+    if (number(root, "duration", &out->duration) != FB_OK) {
+        goto done;
+    }
+    bad = "pontoons";
+    if (read_pontoons(fb_yaml_find(root, "pontoons", NULL), out->pontoons, &out->pontoon_count) !=
+        FB_OK) {
+        goto done;
+    }
+    bad = "girder";
+    if (read_girder(fb_yaml_find(root, "girder", NULL), out->stations, &out->station_count) !=
+        FB_OK) {
+        goto done;
+    }
+    bad = "solver";
+    if (number(fb_yaml_find(root, "solver", NULL), "unconverged_steps", &v) != FB_OK) {
+        goto done;
+    }
+    out->unconverged_steps = (long)v;
+
+    /* The baseline, when there is one: the same pontoons and stations. */
+    base = fb_yaml_find(root, "baseline", NULL);
+    if (base) {
+        bad = "baseline";
+        if (read_pontoons(fb_yaml_find(base, "pontoons", NULL), out->baseline_pontoons, &n) !=
+                FB_OK ||
+            n != out->pontoon_count ||
+            read_girder(fb_yaml_find(base, "girder", NULL), out->baseline_stations, &n) != FB_OK ||
+            n != out->station_count) {
+            goto done;
+        }
+        out->has_baseline = 1;
+    }
+    st = FB_OK;
+
+done:
+    if (st != FB_OK) {
+        snprintf(msg, msg_size,
+                 "%s:%d:%d: not a freeboard bridge summary: '%s' is missing or mistyped", name,
+                 root ? root->line : 1, root ? root->column : 1, bad);
+    }
+    fb_yaml_free(root);
+    return st;
+}
