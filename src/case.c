@@ -1881,6 +1881,83 @@ static const fbKeyTable girder_table = {"The girder's section (one zone along th
 static int bridge_given(const void* base) {
     return ((const fbBridgeSimDef*)base)->bridge.pontoon_count > 0;
 }
+
+/* bridge.force_stations: `pontoons` (none listed: a station at each pontoon) or a list of arc
+ * lengths [m] from the girder's start, each >= 0 (beyond the girder: refused when the run is
+ * prepared, where the length is known). */
+static fbStatus force_stations_read(fbCaseReader* reader, const fbKeySpec* spec,
+                                    const fbYamlNode* key, const fbYamlNode* value, void* base,
+                                    const char* path) {
+    fbBridgeSimDef* b = base;
+    const char* word = fb_yaml_string(value);
+    char got[80];
+    (void)spec;
+    if (word != NULL && strcmp(word, "pontoons") == 0) {
+        b->force_station_count = 0;
+        return FB_OK;
+    }
+    if (value->kind != FB_YAML_SEQUENCE || value->count < 1 ||
+        value->count > FB_BRIDGE_MAX_STATIONS) {
+        return report(reader, FB_ERR_PARSE, key->line, key->column, path,
+                      "must be pontoons or a list of 1 to %d arc lengths [m], got %s",
+                      FB_BRIDGE_MAX_STATIONS, got_text(value, got, sizeof got));
+    }
+    double s[FB_BRIDGE_MAX_STATIONS];
+    for (size_t i = 0; i < value->count; i++) {
+        const fbYamlNode* item = fb_yaml_item(value, i);
+        if (fb_yaml_double(item, &s[i]) != FB_OK || !isfinite(s[i]) || s[i] < 0.0) {
+            return report(
+                reader, fb_yaml_double(item, &s[i]) != FB_OK ? FB_ERR_PARSE : FB_ERR_INVALID,
+                item->line, item->column, path, "item %zu must be an arc length >= 0 [m], got %s",
+                i + 1, got_text(item, got, sizeof got));
+        }
+    }
+    b->force_station_count = (int)value->count;
+    memcpy(b->force_stations, s, value->count * sizeof s[0]);
+    return FB_OK;
+}
+
+static int force_stations_format(const fbKeySpec* spec, const void* base, char* buf, size_t size) {
+    const fbBridgeSimDef* b = base;
+    char num[48];
+    (void)spec;
+    if (b->force_station_count == 0) {
+        snprintf(buf, size, "pontoons");
+        return 1;
+    }
+    size_t n = (size_t)snprintf(buf, size, "[");
+    for (int i = 0; i < b->force_station_count && n < size; i++) {
+        n += (size_t)snprintf(buf + n, size - n, "%s%s", i ? ", " : "",
+                              fb_case_format_number(b->force_stations[i], num, sizeof num));
+    }
+    if (n < size) {
+        snprintf(buf + n, size - n, "]");
+    }
+    return 1;
+}
+
+static fbStatus force_stations_check(const fbKeySpec* spec, const void* base, char* msg,
+                                     size_t msg_size, char* field, size_t field_size) {
+    const fbBridgeSimDef* b = base;
+    set_field(field, field_size, spec->name);
+    if (b->force_station_count < 0 || b->force_station_count > FB_BRIDGE_MAX_STATIONS) {
+        snprintf(msg, msg_size, "at most %d stations, got %d", FB_BRIDGE_MAX_STATIONS,
+                 b->force_station_count);
+        return FB_ERR_INVALID;
+    }
+    for (int i = 0; i < b->force_station_count; i++) {
+        if (!isfinite(b->force_stations[i]) || b->force_stations[i] < 0.0) {
+            snprintf(msg, msg_size, "item %d must be an arc length >= 0 [m], got %g", i + 1,
+                     b->force_stations[i]);
+            return FB_ERR_INVALID;
+        }
+    }
+    return FB_OK;
+}
+
+static const fbKeySpecial force_stations_special = {force_stations_read, force_stations_format,
+                                                    force_stations_check,
+                                                    "pontoons, or a list of arc lengths >= 0"};
 static const fbKeySpec bridge_keys[] = {
     {.name = "pontoons",
      .kind = FB_KEY_INT,
@@ -1962,11 +2039,21 @@ static const fbKeySpec bridge_keys[] = {
      .table = &girder_table,
      .applies = bridge_given,
      .applies_text = "bridge.pontoons > 0"},
+    {.name = "force_stations",
+     .kind = FB_KEY_SPECIAL,
+     .offset = 0,
+     .unit = "m",
+     .unit_word = "metres",
+     .help = "girder stations for section forces (channels sNN_N, sNN_T, sNN_My, sNN_Mz):\n"
+             "arc lengths from the start, or pontoons (one at each pontoon)",
+     .special = &force_stations_special,
+     .applies = bridge_given,
+     .applies_text = "bridge.pontoons > 0"},
 };
 static const fbKeyTable bridge_table = {
     "A floating bridge of pontoons of the type above on a girder (absent or pontoons 0: one\n"
     "pontoon on springs). Defaults: the Bjornafjorden estimates of docs/theory.md.",
-    bridge_keys, 10, NULL, NULL};
+    bridge_keys, (int)(sizeof bridge_keys / sizeof bridge_keys[0]), NULL, NULL};
 
 /* The top level. */
 static const fbKeySpec case_keys[] = {

@@ -157,7 +157,7 @@ static void key_comment(const fbKeySpec* spec, const void* default_base, int wit
  * case, for the comments (NULL when there is none, as for list items). */
 static void write_table(caseWriter* w, const fbKeyTable* table, const void* base,
                         const void* default_base, int indent) {
-    char value[256], comment[512];
+    char value[8192], comment[512]; /* a value: up to 256 force stations */
 
     for (int k = 0; k < table->key_count; k++) {
         const fbKeySpec* spec = &table->keys[k];

@@ -53,5 +53,29 @@ check "the same time series as before (column sums)" $py sums.py "$data/timeseri
 check "the summary gives each pontoon's station" grep -q '"pontoon": 2, "s": 250,' OUT/summary.json
 check "the summary has the solver's counters" grep -q '"solver": {"unconverged_steps": 0}' OUT/summary.json
 
+# Force stations the case chooses: channels numbered by the list, a station at a pontoon equal to
+# the pontoon station's channel, the key in case.resolved.yml, stations off the girder refused.
+sed 's/^  radius: 0$/  radius: 0\n  force_stations: [250, 78.125, 125]/' "$data/case.yml" > st.yml
+"$fb" simulate st.yml --out ST > st.txt 2>&1
+check "force stations: runs" [ $? -eq 0 ]
+check "force stations: resolved case keeps them" grep -q '^  force_stations: \[250.0, 78.125, 125.0\]' ST/case.resolved.yml
+head -n 1 ST/timeseries.csv | tr , '\n' > cols
+check "force stations: three stations" [ "$(grep -c '^s0[0-9]_My$' cols)" -eq 3 ]
+col() { head -n 1 "$1" | tr , '\n' | grep -nx "$2" | cut -d: -f1; }
+cut -d, -f"$(col OUT/timeseries.csv s02_My)" OUT/timeseries.csv | tail -n +2 > a
+cut -d, -f"$(col ST/timeseries.csv s01_My)" ST/timeseries.csv | tail -n +2 > b
+check "force stations: at pontoon 2 = the pontoon station s02" cmp -s a b
+cut -d, -f"$(col OUT/timeseries.csv s01_T)" OUT/timeseries.csv | tail -n +2 > a
+cut -d, -f"$(col ST/timeseries.csv s03_T)" ST/timeseries.csv | tail -n +2 > b
+check "force stations: at pontoon 1 = the pontoon station s01" cmp -s a b
+check "force stations: in the summary" grep -q '"station": 2, "s": 78.125' ST/summary.json
+check "force stations: the table lists them" grep -qE '^ +2 +78.1[23] ' st.txt
+sed 's/^  radius: 0$/  radius: 0\n  force_stations: [100, 9000]/' "$data/case.yml" > far.yml
+"$fb" simulate far.yml --out FAR > /dev/null 2> far.err
+check "force stations: off the girder refused" grep -q 'bridge.force_stations: item 2 (9000 m) must lie on the girder' far.err
+sed 's/^  radius: 0$/  radius: 0\n  force_stations: [100, -1]/' "$data/case.yml" > neg.yml
+"$fb" simulate neg.yml --out NEG > /dev/null 2> neg.err
+check "force stations: negative refused with file:line:column" grep -q 'neg.yml:5:.*bridge.force_stations: item 2 must be an arc length >= 0' neg.err
+
 echo "cli_bridge: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

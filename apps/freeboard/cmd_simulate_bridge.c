@@ -34,26 +34,37 @@ static void print_table(const fbBridgeRun* run, const fbBridgeRunStats* with,
     int n = fb_bridge_run_pontoon_count(run), ns = fb_bridge_run_station_count(run);
     printf("\nfreeboard simulate: bridge '%s', %d pontoons, %.0f s recorded\n\n", def->name, n,
            def->sim.duration);
-    printf("  %7s %7s %10s %12s %12s %12s", "pontoon", "events", "H_max [m]", "Fz_min [kN]",
-           "eta3 max [m]", "My max [MNm]");
+    /* With the stations at the pontoons, the girder moment at each pontoon beside it. */
+    int at_pontoons = def->bridge.force_station_count == 0 && ns == n;
+    printf("  %7s %7s %10s %12s %12s", "pontoon", "events", "H_max [m]", "Fz_min [kN]",
+           "eta3 max [m]");
+    if (at_pontoons) {
+        printf(" %12s", "My max [MNm]");
+    }
     if (without) {
-        printf(" %12s %12s", "base eta3", "base My");
+        printf(" %12s", "base eta3");
+        if (at_pontoons) {
+            printf(" %12s", "base My");
+        }
     }
     printf("\n");
     for (int p = 0; p < n; ++p) {
         const fbChannelStats* e3 = &with->eta[6 * p + 2];
-        double my = p < ns ? with->station_max[FB_BRIDGE_STATION_CHANNELS * p + 2] / 1e6 : NAN;
-        printf("  %7d %7d %10.3f %12.4g %12.4f %12.4g", p + 1, with->exceedance[p].count,
-               with->H_max[p], with->Fz_min[p] / 1e3, fmax(fabs(e3->min), fabs(e3->max)), my);
+        printf("  %7d %7d %10.3f %12.4g %12.4f", p + 1, with->exceedance[p].count, with->H_max[p],
+               with->Fz_min[p] / 1e3, fmax(fabs(e3->min), fabs(e3->max)));
+        if (at_pontoons) {
+            printf(" %12.4g", with->station_max[FB_BRIDGE_STATION_CHANNELS * p + 2] / 1e6);
+        }
         if (without) {
             const fbChannelStats* b3 = &without->eta[6 * p + 2];
-            double bmy =
-                p < ns ? without->station_max[FB_BRIDGE_STATION_CHANNELS * p + 2] / 1e6 : NAN;
-            printf(" %12.4f %12.4g", fmax(fabs(b3->min), fabs(b3->max)), bmy);
+            printf(" %12.4f", fmax(fabs(b3->min), fabs(b3->max)));
+            if (at_pontoons) {
+                printf(" %12.4g", without->station_max[FB_BRIDGE_STATION_CHANNELS * p + 2] / 1e6);
+            }
         }
         printf("\n");
     }
-    if (def->bridge.force_station_count > 0) {
+    if (!at_pontoons) {
         /* Stations the case chose: the girder's extremes at each. */
         printf("\n  %7s %10s %12s %12s %12s %12s\n", "station", "s [m]", "|N| [MN]", "|T| [MNm]",
                "|My| [MNm]", "|Mz| [MNm]");
