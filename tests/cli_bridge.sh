@@ -16,7 +16,8 @@ py=/usr/bin/python3
 # The same summary, table and time series as before the move (the summary may add keys).
 "$fb" simulate "$data/case.yml" --out OUT > table.txt 2> err.txt
 check "tiny bridge runs" [ $? -eq 0 ]
-check "the same table as before" cmp -s table.txt "$data/stdout_golden.txt"
+grep -v '^  plot: \|^  note: ' table.txt > table0.txt
+check "the same table as before" cmp -s table0.txt "$data/stdout_golden.txt"
 cat > subset.py << 'PYEOF'
 import json, sys
 def same(a, b, path):
@@ -76,6 +77,73 @@ check "force stations: off the girder refused" grep -q 'bridge.force_stations: i
 sed 's/^  radius: 0$/  radius: 0\n  force_stations: [100, -1]/' "$data/case.yml" > neg.yml
 "$fb" simulate neg.yml --out NEG > /dev/null 2> neg.err
 check "force stations: negative refused with file:line:column" grep -q 'neg.yml:5:.*bridge.force_stations: item 2 must be an arc length >= 0' neg.err
+
+# A small bridge sweep: 2 seeds of the tiny bridge; its tables, results.nc with the pontoon and
+# station dimensions, freeboard stats, the report with the bars along the bridge, 1 against 2
+# MPI ranks; a sweep mixing bridges and single pontoons fails those cases clearly.
+cp "$data/case.yml" base.yml
+cat > bs.yml << 'YEOF'
+base: base.yml
+axes:
+  waves.seed: [1, 2]
+YEOF
+"$fb" sweep bs.yml --out BS > bs.out 2> bs.err
+check "bridge sweep exits 0" [ $? -eq 0 ]
+check "bridge sweep: a case's summary is the bridge's" grep -q '"girder": {"stations"' BS/cases/c0001/summary.json
+check "bridge sweep: cases.csv columns" [ "$(head -n 1 BS/cases.csv | cut -d, -f1-9)" = "case,waves.seed,status,H_max_max,Fz_deck_max,My_max,eta3_max,eta4_max,Mz_max" ]
+check "bridge sweep: cases finished" [ "$(grep -c ',finished,' BS/cases.csv)" -eq 2 ]
+check "bridge sweep: Gumbel statistics of the girder moment" grep -q '^0,My,N m,with,2,' BS/statistics.csv
+check "bridge sweep: table on stdout" grep -q ' My ' bs.out
+if command -v ncdump > /dev/null 2>&1; then
+    ncdump -h BS/results.nc > header
+    check "results.nc: pontoon dimension" grep -q 'pontoon = 3 ;' header
+    check "results.nc: station dimension" grep -q 'station = 3 ;' header
+    check "results.nc: per-pontoon H" grep -q 'double pontoon_H_max(case, pontoon) ;' header
+    check "results.nc: per-pontoon baseline events" grep -q 'double baseline_pontoon_exceedance_count(case, pontoon) ;' header
+    check "results.nc: per-station My" grep -q 'double station_My_absmax(case, station) ;' header
+    check "results.nc: units of per-pontoon H" grep -q 'pontoon_H_max:units = "m"' header
+    check "results.nc: bridge-wide maximum" grep -q 'double My_max(case) ;' header
+    check "results.nc: pontoon stations" sh -c "ncdump -v pontoon_s BS/results.nc | grep -q '125, 250, 375,'"
+    check "results.nc: no single-pontoon channels" sh -c "! grep -q 'wet_cells_max' header"
+else
+    echo "SKIP: ncdump not found (netcdf-bin)"
+fi
+"$fb" stats BS --csv stats.csv > stats.out 2>&1
+check "bridge stats exits 0" [ $? -eq 0 ]
+check "bridge stats: the sweep's statistics.csv" cmp -s stats.csv BS/statistics.csv
+check "report: per-pontoon table" grep -q '<table id="pontoons">' BS/report.html
+if command -v gnuplot > /dev/null 2>&1; then
+    for f in bridge_pontoons bridge_girder gumbel_My gumbel_H_max; do
+        check "sweep plot $f: script, SVG and PNG" [ -s BS/plots/$f.gp ] && [ -s BS/plots/$f.svg ] && [ -s BS/plots/$f.png ]
+    done
+    check "report: the per-pontoon bars inline" sh -c "grep -A1 'figure id=.fig-bridge_pontoons' BS/report.html | grep -q '<svg'"
+    check "report: the girder bars inline" sh -c "grep -A1 'figure id=.fig-bridge_girder' BS/report.html | grep -q '<svg'"
+    for f in bridge_pontoons bridge_girder; do
+        check "simulate plot $f: script, data, SVG and PNG" [ -s OUT/$f.gp ] && [ -s OUT/$f.csv ] && [ -s OUT/$f.svg ] && [ -s OUT/$f.png ]
+    done
+    check "simulate bars: a row per pontoon" [ "$(wc -l < OUT/bridge_pontoons.csv)" -eq 4 ]
+else
+    echo "SKIP: gnuplot not found; the figures are not checked"
+fi
+if command -v mpirun > /dev/null 2>&1; then
+    ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 "$fb" sweep bs.yml --out BM > /dev/null 2>&1
+    check "bridge sweep under mpirun -n 2 exits 0" [ $? -eq 0 ]
+    check "mpirun: identical cases.csv" cmp -s BS/cases.csv BM/cases.csv
+    check "mpirun: identical summaries" cmp -s BS/cases/c0001/summary.json BM/cases/c0001/summary.json
+    if command -v ncdump > /dev/null 2>&1; then
+        ncdump -p 9,17 BS/results.nc | grep -v ':history = ' > n1
+        ncdump -p 9,17 BM/results.nc | grep -v ':history = ' > n2
+        check "mpirun: identical results.nc content" cmp -s n1 n2
+    fi
+fi
+cat > mix.yml << 'YEOF'
+base: base.yml
+axes:
+  bridge.pontoons: [3, 0]
+YEOF
+"$fb" sweep mix.yml --out MIX > /dev/null 2> mix.err
+check "mixed sweep: exit 1" [ $? -eq 1 ]
+check "mixed sweep: the single-pontoon case fails clearly" grep -q 'all bridges or all single pontoons' MIX/cases/c0001/error.txt
 
 echo "cli_bridge: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "plot.h"
 
 /* Writes each recorded row to timeseries.csv as it is produced. */
 typedef struct RowWriter {
@@ -78,6 +79,53 @@ static void print_table(const fbBridgeRun* run, const fbBridgeRunStats* with,
     printf("\n  wrote %s/{case.resolved.yml,timeseries.csv,summary.json}\n", dir);
 }
 
+/* The bars along the bridge (gnuplot): per pontoon the exceedance events, the largest H and
+ * downward deck force; per girder station the largest |My| and |Mz|; with and without deck
+ * loads. */
+static void plot_along(const fbBridgeRun* run, const fbBridgeRunStats* with,
+                       const fbBridgeRunStats* without, const char* dir) {
+    int n = fb_bridge_run_pontoon_count(run), ns = fb_bridge_run_station_count(run);
+    const fbBridge* bridge = fb_bridge_sim_bridge(fb_bridge_run_sim(run));
+    double* buf = malloc((size_t)(7 * n + 5 * ns) * sizeof *buf);
+    if (!buf) {
+        return;
+    }
+    double *sp = buf, *w[3] = {buf + n, buf + 2 * n, buf + 3 * n};
+    double* o[3] = {buf + 4 * n, buf + 5 * n, buf + 6 * n};
+    for (int p = 0; p < n; ++p) {
+        sp[p] = bridge->pontoons[p].station;
+        w[0][p] = with->exceedance[p].count;
+        w[1][p] = with->H_max[p];
+        w[2][p] = -with->Fz_min[p] / 1e3;
+        o[0][p] = without ? without->exceedance[p].count : NAN;
+        o[1][p] = without ? without->H_max[p] : NAN;
+        o[2][p] = without ? -without->Fz_min[p] / 1e3 : NAN;
+    }
+    static const char* const pl[3] = {"exceedance events", "largest H [m]",
+                                      "largest -Fz deck [kN]"};
+    int drawn = plot_bridge_bars(dir, "bridge_pontoons",
+                                 "Along the bridge: freeboard exceedance per pontoon", "pontoon", n,
+                                 sp, 3, pl, (const double* const*)w,
+                                 without ? (const double* const*)o : NULL) == 0;
+    double *ss = buf + 7 * n, *gw[2] = {ss + ns, ss + 2 * ns}, *go[2] = {ss + 3 * ns, ss + 4 * ns};
+    for (int i = 0; i < ns; ++i) {
+        ss[i] = fb_bridge_run_station(run, i)->s;
+        gw[0][i] = with->station_max[FB_BRIDGE_STATION_CHANNELS * i + 2] / 1e6;
+        gw[1][i] = with->station_max[FB_BRIDGE_STATION_CHANNELS * i + 3] / 1e6;
+        go[0][i] = without ? without->station_max[FB_BRIDGE_STATION_CHANNELS * i + 2] / 1e6 : NAN;
+        go[1][i] = without ? without->station_max[FB_BRIDGE_STATION_CHANNELS * i + 3] / 1e6 : NAN;
+    }
+    static const char* const gl[2] = {"largest |My| [MN m]", "largest |Mz| [MN m]"};
+    drawn &= plot_bridge_bars(dir, "bridge_girder", "Along the bridge: girder moments per station",
+                              "station", ns, ss, 2, gl, (const double* const*)gw,
+                              without ? (const double* const*)go : NULL) == 0;
+    if (drawn) {
+        printf("  plot: %s/bridge_pontoons.svg, bridge_girder.svg (.png; scripts beside them)\n",
+               dir);
+    }
+    free(buf);
+}
+
 int cli_simulate_bridge(const CliArgs* args, fbCaseDef* def, const char* case_path, const char* dir,
                         int baseline) {
     char msg[1024], path[1200], warnings[1024];
@@ -137,6 +185,11 @@ int cli_simulate_bridge(const CliArgs* args, fbCaseDef* def, const char* case_pa
         }
     }
     print_table(run, with, baseline ? without : NULL, dir);
+    if (plot_available()) {
+        plot_along(run, with, baseline ? without : NULL, dir);
+    } else {
+        printf("  note: gnuplot was not found; no bars along the bridge (install gnuplot-nox)\n");
+    }
 
 done:
     for (int i = 0; i < 3; ++i) {

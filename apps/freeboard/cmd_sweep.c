@@ -52,6 +52,7 @@ typedef struct Sweep {
     int stopped_workers;
     double start, last_print;
     int tty;
+    int bridge; /* 1: case 0 is a bridge case (every case must be one), 0: single pontoons */
 } Sweep;
 
 static double now(void) {
@@ -170,6 +171,110 @@ static void write_error(const char* cdir, const char* text) {
     }
 }
 
+/* What the bridge's time loop calls with each step: the interruption check, the time series
+ * (with --keep-timeseries), rank 0's answers to the workers. */
+typedef struct BridgeLoop {
+    Sweep* s;
+    FILE* csv;
+    const fbBridgeRun* run;
+} BridgeLoop;
+
+static int bridge_sample(void* user, double t, const double* values, const fbBridgeSimState* state,
+                         long step, long steps) {
+    BridgeLoop* bl = user;
+    (void)state;
+    (void)steps;
+    if (interrupted) {
+        return 1;
+    }
+    if (values && bl->csv) {
+        fb_bridge_run_write_timeseries_row(bl->csv, bl->run, t, values);
+    }
+#ifdef FB_HAVE_MPI
+    if (bl->s->rank == 0 && bl->s->size > 1 && step % 64 == 0) {
+        serve(bl->s);
+    }
+#else
+    (void)step;
+#endif
+    return 0;
+}
+
+/* Runs a bridge case into cdir: case.resolved.yml, timeseries.csv (kept on request), then
+ * summary.json (with its baseline) last, each atomically. Returns 0 finished, 1 failed (msg
+ * set), 130 interrupted. */
+static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, char* msg,
+                           size_t msg_size) {
+    char path[2048];
+    fbBridgeRun* run = NULL;
+    fbBridgeRunStats *with = NULL, *without = NULL;
+    if (fb_bridge_run_create(def, fb_sweep_case_path(s->sweep), 1, &run, msg, msg_size, NULL, 0) !=
+        FB_OK) {
+        return 1;
+    }
+    enum { B_CASE, B_SERIES, B_SUMMARY, B_COUNT };
+    static const char* const names[B_COUNT] = {"case.resolved.yml", "timeseries.csv",
+                                               "summary.json"};
+    fbAtomicFile files[B_COUNT];
+    memset(files, 0, sizeof files);
+    int rc = fb_bridge_run_stats_create(run, &with) != FB_OK ||
+             fb_bridge_run_stats_create(run, &without) != FB_OK;
+    if (rc) {
+        snprintf(msg, msg_size, "out of memory");
+    }
+    for (int i = 0; i < B_COUNT && rc == 0; ++i) {
+        if (i == B_SERIES && !s->keep_timeseries) {
+            continue;
+        }
+        snprintf(path, sizeof path, "%s/%s", cdir, names[i]);
+        rc = fb_atomic_open(&files[i], path, msg, msg_size) != FB_OK;
+    }
+    if (rc == 0) {
+        fb_case_write(files[B_CASE].stream, fb_bridge_run_case(run), 0);
+        if (files[B_SERIES].stream) {
+            fb_bridge_run_write_timeseries_header(files[B_SERIES].stream, run);
+        }
+    }
+
+    /* The run with deck loads, then the baseline. */
+    BridgeLoop bl = {s, files[B_SERIES].stream, run};
+    int stopped = 0;
+    if (rc == 0) {
+        fbStatus st = fb_bridge_run_model(run, fb_bridge_run_sim(run), with, bridge_sample, &bl,
+                                          &stopped, msg, msg_size);
+        rc = st != FB_OK ? 1 : stopped ? 130 : 0;
+    }
+    if (rc == 0) {
+        bl.csv = NULL;
+        fbStatus st = fb_bridge_run_model(run, fb_bridge_run_baseline(run), without, bridge_sample,
+                                          &bl, &stopped, msg, msg_size);
+        if (st != FB_OK) {
+            size_t n = strlen(msg);
+            snprintf(msg + n, msg_size - n, " (baseline)");
+        }
+        rc = st != FB_OK ? 1 : stopped ? 130 : 0;
+    }
+
+    /* The summary, then every file into place, summary.json last. */
+    if (rc == 0) {
+        fb_bridge_run_write_summary(files[B_SUMMARY].stream, run, with, without);
+        for (int i = 0; i < B_COUNT && rc == 0; ++i) {
+            if (files[i].stream && fb_atomic_commit(&files[i], msg, msg_size) != FB_OK) {
+                rc = 1;
+            }
+        }
+    }
+    for (int i = 0; i < B_COUNT; ++i) {
+        if (files[i].stream) {
+            fb_atomic_abort(&files[i]);
+        }
+    }
+    fb_bridge_run_stats_destroy(with);
+    fb_bridge_run_stats_destroy(without);
+    fb_bridge_run_destroy(run);
+    return rc;
+}
+
 /* Runs case `index` and writes its directory: case.resolved.yml, timeseries.csv (kept on
  * request), baseline.json, then summary.json, each atomically; summary.json last, so that its
  * presence means the case is complete. A failure writes error.txt. Returns 0 finished, 1
@@ -187,9 +292,29 @@ static int run_case(Sweep* s, long index) {
     snprintf(path, sizeof path, "%s/error.txt", cdir);
     remove(path);
 
-    /* The case and its models. */
+    /* The case and its models; a bridge case by the bridge run. */
     double t_start = now();
     fbStatus st = fb_sweep_case(s->sweep, index, &def, msg, sizeof msg);
+    if (st == FB_OK && (def.bridge.bridge.pontoon_count > 0) != s->bridge) {
+        snprintf(msg, sizeof msg,
+                 "bridge.pontoons: the cases of a sweep are all bridges or all single pontoons, "
+                 "as its first case (%s)",
+                 s->bridge ? "a bridge" : "one pontoon");
+        st = FB_ERR_INVALID;
+    }
+    if (st == FB_OK && s->bridge) {
+        int r = run_bridge_case(s, &def, cdir, msg, sizeof msg);
+        if (r == 1) {
+            write_error(cdir, msg);
+        }
+        snprintf(path, sizeof path, "%s/log.txt", cdir);
+        FILE* log = r == 0 ? fopen(path, "w") : NULL;
+        if (log) {
+            fprintf(log, "rank %d: bridge case %.6f s\n", s->rank, now() - t_start);
+            fclose(log);
+        }
+        return r;
+    }
     if (st == FB_OK) {
         st = fb_run_create(&def, fb_sweep_case_path(s->sweep), 1, &run, msg, sizeof msg, NULL, 0);
     }
@@ -411,7 +536,7 @@ static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir
     SweepData d;
     char path[2048], msg[1024], history[1024];
     if (sd_alloc(&d, fb_sweep_case_count(sweep), fb_sweep_group_count(sweep)) != 0 ||
-        sd_from_sweep(&d, sweep) != 0) {
+        sd_from_sweep(&d, sweep) != 0 || sd_setup_kind(&d, sweep) != 0) {
         fprintf(stderr, "freeboard sweep: error: out of memory\n");
         sd_free(&d);
         return CLI_EXIT_ERROR;
@@ -517,6 +642,12 @@ static int run_sweep(const CliArgs* args) {
     s.start = now();
     s.last_print = -1e9;
     s.tty = isatty(STDERR_FILENO);
+    {
+        /* The first case decides: a sweep of bridges or of single pontoons. */
+        static fbCaseDef first;
+        s.bridge = s.total > 0 && fb_sweep_case(sweep, 0, &first, msg, sizeof msg) == FB_OK &&
+                   first.bridge.bridge.pontoon_count > 0;
+    }
     if (rank == 0) {
         s.todo = malloc((size_t)s.total * sizeof *s.todo);
         for (long c = 0; s.todo && c < s.total; ++c) {

@@ -132,11 +132,72 @@ int plot_bars(const char* dir, const char* name, const char* title, const char* 
     return plot_run(dir, name);
 }
 
+int plot_bridge_bars(const char* dir, const char* name, const char* title, const char* item, int n,
+                     const double* s, int panels, const char* const* ylabels,
+                     const double* const* with, const double* const* without) {
+    FILE* data = open_in(dir, name, "csv");
+    FILE* f = data ? open_in(dir, name, "gp") : NULL;
+    if (!f) {
+        if (data) {
+            fclose(data);
+        }
+        return -1;
+    }
+    /* The data: item number, its arc length, then per panel the values with and without. */
+    fprintf(data, "%s,s", item);
+    for (int k = 0; k < panels; ++k) {
+        fprintf(data, ",with_%d,without_%d", k + 1, k + 1);
+    }
+    fputc('\n', data);
+    for (int i = 0; i < n; ++i) {
+        fprintf(data, "%d,%.10g", i + 1, s ? s[i] : NAN);
+        for (int k = 0; k < panels; ++k) {
+            fprintf(data, ",%.10g,%.10g", with[k][i], without ? without[k][i] : NAN);
+        }
+        fputc('\n', data);
+    }
+    fclose(data);
+
+    /* The script: one panel of clustered bars per quantity, the items along the bridge. */
+    fprintf(f,
+            "# freeboard: %s\n# Generated; edit to restyle and run `gnuplot %s.gp` (writes "
+            "%s.svg and %s.png).\n# Data: %s.csv (%s number, arc length s [m], then each "
+            "panel's values with and without the water-on-deck loads).\n",
+            title, name, name, name, name, item);
+    script_begin(f, name, 900, 260 * panels + 60);
+    fprintf(f,
+            "  set multiplot layout %d,1 title \"%s\" noenhanced\n"
+            "  set style data histograms\n  set style histogram clustered gap 1\n"
+            "  set style fill solid 0.8 border -1\n  set boxwidth 0.9\n"
+            "  set grid ytics\n  set key above horizontal noenhanced\n  set yrange [0:*]\n"
+            "  set lmargin 12\n  set rmargin 4\n  unset xlabel\n",
+            panels, title);
+    for (int k = 0; k < panels; ++k) {
+        if (k == 1) {
+            fprintf(f, "  unset key\n");
+        }
+        if (k + 1 == panels) {
+            fprintf(f, "  set xlabel \"%s (from the girder's start)\" noenhanced\n", item);
+        }
+        fprintf(f, "  set ylabel \"%s\" noenhanced\n", ylabels[k]);
+        fprintf(f, "  plot '%s.csv' every ::1 using %d:xtic(1) title 'with water-on-deck loads'",
+                name, 3 + 2 * k);
+        if (without) {
+            fprintf(f, ", \\\n       '' every ::1 using %d title 'without (baseline)'", 4 + 2 * k);
+        }
+        fputc('\n', f);
+    }
+    fprintf(f, "  unset multiplot\n");
+    script_end(f);
+    fclose(f);
+    return plot_run(dir, name);
+}
+
 /* A Gumbel probability plot of one quantity: each group's maxima against the reduced variate of
  * their plotting positions, with and without deck loads, and the fitted lines. */
 static int plot_gumbel(const SweepData* d, const char* dir, int q) {
     char name[64];
-    const SdQuantity* Q = sd_quantity(q);
+    const SdQuantity* Q = sd_quantity(d, q);
     snprintf(name, sizeof name, "gumbel_%s", Q->name);
     FILE* data = open_in(dir, name, "csv");
     FILE* f = data ? open_in(dir, name, "gp") : NULL;
@@ -157,7 +218,7 @@ static int plot_gumbel(const SweepData* d, const char* dir, int q) {
             int n = 0;
             for (long c = 0; c < d->cases; ++c) {
                 if (d->group[c] == g && d->status[c] == SD_FINISHED) {
-                    double m = sd_case_maximum((const double* const*)d->var, c, q, v);
+                    double m = sd_case_maximum(d, c, q, v);
                     if (isfinite(m)) {
                         x[n++] = m;
                     }
@@ -215,6 +276,84 @@ static int plot_gumbel(const SweepData* d, const char* dir, int q) {
     return plot_run(dir, name);
 }
 
+/* A bridge sweep's value per pontoon (per station with `station`) over its finished cases:
+ * the mean (mean = 1) or the largest of variable v (negated with neg = 1); NaN values are
+ * passed over. out has d->pontoons (d->stations) values. */
+static void along_cases(const SweepData* d, int station, int v, int mean, int neg, double* out) {
+    int n = station ? d->stations : d->pontoons;
+    for (int i = 0; i < n; ++i) {
+        double acc = mean ? 0.0 : NAN;
+        int count = 0;
+        for (long c = 0; c < d->cases; ++c) {
+            double x = station ? d->svar[v][(size_t)c * n + i] : d->pvar[v][(size_t)c * n + i];
+            x = neg ? -x : x;
+            if (d->status[c] != SD_FINISHED || !isfinite(x)) {
+                continue;
+            }
+            count++;
+            acc = mean ? acc + x : !(x <= acc) ? x : acc;
+        }
+        out[i] = mean ? (count ? acc / count : NAN) : acc;
+    }
+}
+
+/* The first finished case's arc lengths of the pontoons or stations. */
+static void along_s(const SweepData* d, int station, double* out) {
+    int n = station ? d->stations : d->pontoons;
+    for (int i = 0; i < n; ++i) {
+        out[i] = NAN;
+        for (long c = 0; c < d->cases && !isfinite(out[i]); ++c) {
+            out[i] =
+                station ? d->svar[SD_SV_S][(size_t)c * n + i] : d->pvar[SD_PV_S][(size_t)c * n + i];
+        }
+    }
+}
+
+/* A bridge sweep's figures along the bridge: per pontoon the mean events per case, the largest
+ * H and downward deck force of all cases; per girder station the largest |My| and |Mz|. */
+static void plot_sweep_bridge(const SweepData* d, const char* pdir) {
+    int np = d->pontoons, ns = d->stations;
+    double* buf = malloc((size_t)(7 * np + 5 * ns + 2) * sizeof *buf);
+    if (!buf) {
+        return;
+    }
+    double *sp = buf, *w[3] = {buf + np, buf + 2 * np, buf + 3 * np};
+    double* o[3] = {buf + 4 * np, buf + 5 * np, buf + 6 * np};
+    along_s(d, 0, sp);
+    along_cases(d, 0, SD_PV_EXCEEDANCE_COUNT, 1, 0, w[0]);
+    along_cases(d, 0, SD_PV_BASE + SD_PV_EXCEEDANCE_COUNT, 1, 0, o[0]);
+    along_cases(d, 0, SD_PV_H_MAX, 0, 0, w[1]);
+    along_cases(d, 0, SD_PV_BASE + SD_PV_H_MAX, 0, 0, o[1]);
+    along_cases(d, 0, SD_PV_FZ_MIN, 0, 1, w[2]);
+    along_cases(d, 0, SD_PV_BASE + SD_PV_FZ_MIN, 0, 1, o[2]);
+    for (int i = 0; i < np; ++i) {
+        w[2][i] /= 1e3;
+        o[2][i] /= 1e3;
+    }
+    static const char* const pl[3] = {"exceedance events per case", "largest H [m]",
+                                      "largest -Fz deck [kN]"};
+    plot_bridge_bars(pdir, "bridge_pontoons",
+                     "Along the bridge: freeboard exceedance per pontoon (over all cases)",
+                     "pontoon", np, sp, 3, pl, (const double* const*)w, (const double* const*)o);
+    double *ss = buf + 7 * np, *gw[2] = {ss + ns, ss + 2 * ns}, *go[2] = {ss + 3 * ns, ss + 4 * ns};
+    along_s(d, 1, ss);
+    along_cases(d, 1, SD_SV_ABSMAX + 2, 0, 0, gw[0]);
+    along_cases(d, 1, SD_SV_BASE + 2, 0, 0, go[0]);
+    along_cases(d, 1, SD_SV_ABSMAX + 3, 0, 0, gw[1]);
+    along_cases(d, 1, SD_SV_BASE + 3, 0, 0, go[1]);
+    for (int i = 0; i < ns; ++i) {
+        gw[0][i] /= 1e6;
+        go[0][i] /= 1e6;
+        gw[1][i] /= 1e6;
+        go[1][i] /= 1e6;
+    }
+    static const char* const gl[2] = {"largest |My| [MN m]", "largest |Mz| [MN m]"};
+    plot_bridge_bars(pdir, "bridge_girder",
+                     "Along the bridge: girder moments per station (over all cases)", "station", ns,
+                     ss, 2, gl, (const double* const*)gw, (const double* const*)go);
+    free(buf);
+}
+
 void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
     char pdir[2048], title[512];
     (void)sweep; /* the figures come from what the cases wrote */
@@ -231,7 +370,7 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
     long best = -1;
     double hmax = -INFINITY;
     int h = sd_channel_var(11, 1, 0);
-    for (long c = 0; c < d->cases; ++c) {
+    for (long c = 0; c < d->cases && !d->bridge; ++c) {
         if (d->status[c] == SD_FINISHED && d->var[h][c] > hmax) {
             hmax = d->var[h][c];
             best = c;
@@ -273,12 +412,16 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
     for (size_t i = 0; i < sizeof gq / sizeof gq[0]; ++i) {
         plot_gumbel(d, pdir, gq[i]);
     }
+    if (d->bridge) {
+        plot_gumbel(d, pdir, 2); /* the girder's |My| */
+        plot_sweep_bridge(d, pdir);
+    }
     long n = d->groups < 40 ? d->groups : 40;
     const char** labels = malloc((size_t)(n + 1) * sizeof *labels);
     double* with = malloc((size_t)(n + 1) * sizeof *with);
     double* without = malloc((size_t)(n + 1) * sizeof *without);
     for (int q = 0; labels && with && without && q < 2; ++q) {
-        const SdQuantity* Q = sd_quantity(q == 0 ? 0 : 4);
+        const SdQuantity* Q = sd_quantity(d, q == 0 ? 0 : 4);
         for (long g = 0; g < n; ++g) {
             labels[g] = d->group_label[g];
             with[g] = sd_gstats(d, g, q == 0 ? 0 : 4, 0)->v[9];
@@ -355,6 +498,41 @@ static void html_svg(FILE* f, const char* pdir, const char* name, const char* ca
     fprintf(f, " (script: plots/%s.gp)</figcaption></figure>\n", name);
 }
 
+/* A bridge sweep's section along the bridge: the per-pontoon bars and table, the girder's. */
+static void report_bridge(FILE* f, const SweepData* d, const char* pdir) {
+    int np = d->pontoons;
+    double* v = malloc((size_t)(7 * np + 1) * sizeof *v);
+    if (!v) {
+        return;
+    }
+    fprintf(f, "<h2>Along the bridge</h2>\n");
+    html_svg(f, pdir, "bridge_pontoons",
+             "Per pontoon: mean exceedance events per case, largest H and largest downward deck "
+             "force over all cases, with and without the water-on-deck loads");
+    html_svg(f, pdir, "bridge_girder",
+             "Per girder station: largest |My| and |Mz| over all cases, with and without the "
+             "water-on-deck loads");
+    along_s(d, 0, v);
+    along_cases(d, 0, SD_PV_EXCEEDANCE_COUNT, 1, 0, v + np);
+    along_cases(d, 0, SD_PV_BASE + SD_PV_EXCEEDANCE_COUNT, 1, 0, v + 2 * np);
+    along_cases(d, 0, SD_PV_H_MAX, 0, 0, v + 3 * np);
+    along_cases(d, 0, SD_PV_BASE + SD_PV_H_MAX, 0, 0, v + 4 * np);
+    along_cases(d, 0, SD_PV_FZ_MIN, 0, 1, v + 5 * np);
+    along_cases(d, 0, SD_PV_BASE + SD_PV_FZ_MIN, 0, 1, v + 6 * np);
+    fprintf(f, "<table id=\"pontoons\">\n<tr><th>pontoon</th><th>s [m]</th><th>events per "
+               "case</th><th>without</th><th>largest H [m]</th><th>without</th><th>largest "
+               "-Fz [N]</th><th>without</th></tr>\n");
+    for (int p = 0; p < np; ++p) {
+        fprintf(f, "<tr><td>%d</td>", p + 1);
+        for (int k = 0; k < 7; ++k) {
+            html_number(f, v[k * np + p]);
+        }
+        fprintf(f, "</tr>\n");
+    }
+    fprintf(f, "</table>\n");
+    free(v);
+}
+
 int report_write(const SweepData* d, const fbSweep* sweep, const char* sweep_path,
                  const char* dir) {
     char path[2048], pdir[2048], msg[512];
@@ -406,8 +584,8 @@ int report_write(const SweepData* d, const fbSweep* sweep, const char* sweep_pat
             const SdGroupStats* o = sd_gstats(d, g, q, 1);
             fprintf(f, "<tr><td class=\"l\">");
             html_text(f, d->group_label[g]);
-            fprintf(f, "</td><td class=\"l\">%s</td><td>%s</td>", sd_quantity(q)->name,
-                    sd_quantity(q)->units);
+            fprintf(f, "</td><td class=\"l\">%s</td><td>%s</td>", sd_quantity(d, q)->name,
+                    sd_quantity(d, q)->units);
             fprintf(f, "<td>%.0f</td>", w->v[0]);
             html_number(f, w->v[1]);
             html_number(f, w->v[2]);
@@ -432,6 +610,10 @@ int report_write(const SweepData* d, const fbSweep* sweep, const char* sweep_pat
     html_svg(f, pdir, "gumbel_eta4", "Gumbel probability plot of the largest roll");
     html_svg(f, pdir, "p90_H_max", "90 % fractiles of H per group");
     html_svg(f, pdir, "p90_eta4", "90 % fractiles of the roll per group");
+    if (d->bridge) {
+        html_svg(f, pdir, "gumbel_My", "Gumbel probability plot of the largest girder |My|");
+        report_bridge(f, d, pdir);
+    }
 
     /* The cases. */
     fprintf(f, "<h2>Cases</h2>\n<table id=\"cases\">\n<tr><th class=\"l\">case</th>");
@@ -451,8 +633,8 @@ int report_write(const SweepData* d, const fbSweep* sweep, const char* sweep_pat
             fprintf(f, "</td>");
         }
         fprintf(f, "<td class=\"l\">%s</td>", status_names[d->status[c]]);
-        html_number(f, sd_case_maximum((const double* const*)d->var, c, 0, 0));
-        html_number(f, sd_case_maximum((const double* const*)d->var, c, 1, 0));
+        html_number(f, sd_case_maximum(d, c, 0, 0));
+        html_number(f, sd_case_maximum(d, c, 1, 0));
         html_number(f, d->var[SD_EV_EXCEEDANCE_COUNT][c]);
         fprintf(f, "<td class=\"l\">");
         html_text(f, d->error[c]);

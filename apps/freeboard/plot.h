@@ -28,6 +28,14 @@ int plot_deck_depth(const char* dir, const char* name, const char* csv, const ch
 int plot_bars(const char* dir, const char* name, const char* title, const char* ylabel, int n,
               const char* const* labels, const double* with, const double* without);
 
+/* Bars along a bridge: `panels` panels (one per quantity, ylabels[k]) of one value per item
+ * (`item` "pontoon" or "station", numbered from 1; s their arc lengths [m] or NULL) with and
+ * without deck loads (without may be NULL): writes dir/NAME.csv and NAME.gp and draws
+ * NAME.svg and NAME.png. Returns 0 when drawn. */
+int plot_bridge_bars(const char* dir, const char* name, const char* title, const char* item, int n,
+                     const double* s, int panels, const char* const* ylabels,
+                     const double* const* with, const double* const* without);
+
 /* The sweep's figures into DIR/plots/: the window around the largest event (kept by its case),
  * Gumbel probability plots, bars of the 90 % fractiles. Prints a note when gnuplot is absent. */
 void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir);

@@ -37,6 +37,8 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
     int v_case, v_name, v_status, v_error, v_group, v_gnum, v_glabel, v_loads;
     int v_coord[SD_MAX_COORDS], v_gcoord[SD_MAX_COORDS], v_data[SD_VARS];
     int v_gstat[SD_QUANTITIES][SD_GSTATS];
+    int dim_pontoon = -1, dim_station = -1, v_pnum = -1, v_snum = -1;
+    int v_pvar[SD_PVARS], v_svar[SD_SVARS], v_bmax[2 * SD_QUANTITIES];
     snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
 
     /* Dimensions and global attributes. */
@@ -100,11 +102,58 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
     /* Per-case statistics. */
     for (int v = 0; v < SD_VARS; ++v) {
         SdVarInfo info;
+        v_data[v] = -1;
+        if (!sd_var_applies(d, v)) {
+            continue;
+        }
         sd_var_info(v, &info);
         NC(nc_def_var(nc, info.name, NC_DOUBLE, 1, &dim_case, &v_data[v]));
         NC(put_text(nc, v_data[v], "long_name", info.long_name));
         NC(put_text(nc, v_data[v], "units", info.units));
         NC(put_text(nc, v_data[v], "coordinates", coords));
+    }
+
+    /* A bridge: the bridge-wide maxima per case, and the pontoon and station dimensions with
+     * their variables. */
+    if (d->bridge) {
+        NC(put_text(nc, NC_GLOBAL, "freeboard_bridge",
+                    "per-pontoon (pontoon) and per-girder-station (station) variables"));
+        for (int b = 0; b < 2; ++b) {
+            for (int q = 0; q < SD_QUANTITIES; ++q) {
+                const SdQuantity* Q = sd_quantity(d, q);
+                int* var = &v_bmax[b * SD_QUANTITIES + q];
+                snprintf(name, sizeof name, "%s%s_max", b ? "baseline_" : "", Q->name);
+                NC(nc_def_var(nc, name, NC_DOUBLE, 1, &dim_case, var));
+                snprintf(buf, sizeof buf, "%s%s", Q->long_name,
+                         b ? ", without water-on-deck loads" : "");
+                NC(put_text(nc, *var, "long_name", buf));
+                NC(put_text(nc, *var, "units", Q->units));
+                NC(put_text(nc, *var, "coordinates", coords));
+            }
+        }
+        NC(nc_def_dim(nc, "pontoon", (size_t)d->pontoons, &dim_pontoon));
+        NC(nc_def_dim(nc, "station", (size_t)d->stations, &dim_station));
+        NC(nc_def_var(nc, "pontoon", NC_INT, 1, &dim_pontoon, &v_pnum));
+        NC(put_text(nc, v_pnum, "long_name", "pontoon number, from the girder's start"));
+        NC(put_text(nc, v_pnum, "units", "1"));
+        NC(nc_def_var(nc, "station", NC_INT, 1, &dim_station, &v_snum));
+        NC(put_text(nc, v_snum, "long_name", "girder station number (bridge.force_stations)"));
+        NC(put_text(nc, v_snum, "units", "1"));
+        for (int v = 0; v < SD_PVARS + SD_SVARS; ++v) {
+            SdVarInfo info;
+            int pv = v < SD_PVARS;
+            int* var = pv ? &v_pvar[v] : &v_svar[v - SD_PVARS];
+            if (pv) {
+                sd_pvar_info(v, &info);
+            } else {
+                sd_svar_info(v - SD_PVARS, &info);
+            }
+            dims[0] = dim_case;
+            dims[1] = pv ? dim_pontoon : dim_station;
+            NC(nc_def_var(nc, info.name, NC_DOUBLE, 2, dims, var));
+            NC(put_text(nc, *var, "long_name", info.long_name));
+            NC(put_text(nc, *var, "units", info.units));
+        }
     }
 
     /* Per-group statistics over (group, loads). */
@@ -119,7 +168,7 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
     dims[0] = dim_group;
     dims[1] = dim_loads;
     for (int q = 0; q < SD_QUANTITIES; ++q) {
-        const SdQuantity* Q = sd_quantity(q);
+        const SdQuantity* Q = sd_quantity(d, q);
         for (int k = 0; k < SD_GSTATS; ++k) {
             snprintf(name, sizeof name, "extreme_%s_%s", Q->name, sd_gstat_name(k));
             NC(nc_def_var(nc, name, NC_DOUBLE, 2, dims, &v_gstat[q][k]));
@@ -169,7 +218,33 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
                 }
             }
             for (int v = 0; v < SD_VARS; ++v) {
-                st = st ? st : nc_put_var_double(nc, v_data[v], d->var[v]);
+                if (v_data[v] >= 0) {
+                    st = st ? st : nc_put_var_double(nc, v_data[v], d->var[v]);
+                }
+            }
+        }
+        if (ok && d->bridge) {
+            /* The pontoon and station numbers, the maxima, the per-pontoon and per-station
+             * values (case-major, as the dimensions). */
+            int* num = malloc((size_t)(d->pontoons + d->stations + 1) * sizeof *num);
+            for (int i = 0; num && i < d->pontoons + d->stations; ++i) {
+                num[i] = i < d->pontoons ? i + 1 : i - d->pontoons + 1;
+            }
+            if (!num) {
+                st = st ? st : NC_ENOMEM;
+            } else {
+                st = st || !d->pontoons ? st : nc_put_var_int(nc, v_pnum, num);
+                st = st || !d->stations ? st : nc_put_var_int(nc, v_snum, num + d->pontoons);
+            }
+            free(num);
+            for (int v = 0; d->cases > 0 && v < 2 * SD_QUANTITIES; ++v) {
+                st = st ? st : nc_put_var_double(nc, v_bmax[v], d->bmax[v]);
+            }
+            for (int v = 0; d->cases > 0 && d->pontoons > 0 && v < SD_PVARS; ++v) {
+                st = st ? st : nc_put_var_double(nc, v_pvar[v], d->pvar[v]);
+            }
+            for (int v = 0; d->cases > 0 && d->stations > 0 && v < SD_SVARS; ++v) {
+                st = st ? st : nc_put_var_double(nc, v_svar[v], d->svar[v]);
             }
         }
         if (ok && d->groups > 0) {
@@ -351,13 +426,45 @@ int sd_read_nc(SweepData* d, const char* path, char* msg, size_t msg_size) {
         }
     }
 
+    /* A bridge sweep: its dimensions and per-pontoon and per-station variables. */
+    if (nc_inq_dimid(nc, "pontoon", &dim) == NC_NOERR) {
+        size_t np = 0, ns = 0;
+        NC(nc_inq_dimlen(nc, dim, &np));
+        NC(nc_inq_dimid(nc, "station", &dim));
+        NC(nc_inq_dimlen(nc, dim, &ns));
+        if (sd_alloc_bridge(d, (int)np, (int)ns) != 0) {
+            snprintf(msg, msg_size, "%s: out of memory", path);
+            goto fail;
+        }
+        for (int v = 0; v < SD_PVARS + SD_SVARS && cases; ++v) {
+            SdVarInfo info;
+            int pv = v < SD_PVARS;
+            if ((pv && !np) || (!pv && !ns)) {
+                continue;
+            }
+            if (pv) {
+                sd_pvar_info(v, &info);
+            } else {
+                sd_svar_info(v - SD_PVARS, &info);
+            }
+            NC(nc_inq_varid(nc, info.name, &var));
+            NC(nc_get_var_double(nc, var, pv ? d->pvar[v] : d->svar[v - SD_PVARS]));
+        }
+    }
+
     /* Per-case statistics. */
     for (int v = 0; v < SD_VARS && cases; ++v) {
         SdVarInfo info;
+        if (!sd_var_applies(d, v)) {
+            continue;
+        }
         sd_var_info(v, &info);
         snprintf(name, sizeof name, "%s", info.name);
         NC(nc_inq_varid(nc, name, &var));
         NC(nc_get_var_double(nc, var, d->var[v]));
+    }
+    for (long c = 0; d->bridge && c < d->cases; ++c) {
+        sd_bridge_derive(d, c);
     }
     NC(nc_close(nc));
     return 0;

@@ -93,15 +93,190 @@ static const SdQuantity quantities[SD_QUANTITIES] = {
     {"eta3_acc", "largest heave acceleration |a3|", "m s-2", 7, 0},
 };
 
-const SdQuantity* sd_quantity(int q) {
-    return &quantities[q];
+/* A bridge's: the largest over its pontoons or girder stations (channel: unused). */
+static const SdQuantity bridge_quantities[SD_QUANTITIES] = {
+    {"H_max", "largest freeboard exceedance H of any pontoon", "m", 0, 1},
+    {"Fz_deck", "largest downward water-on-deck force -Fz of any pontoon", "N", 0, -1},
+    {"My", "largest vertical girder moment |My| at any station", "N m", 0, 0},
+    {"eta3", "largest heave |eta3| of any pontoon", "m", 0, 0},
+    {"eta4", "largest roll |eta4| of any pontoon", "rad", 0, 0},
+    {"Mz", "largest horizontal girder moment |Mz| at any station", "N m", 0, 0},
+};
+
+const SdQuantity* sd_quantity(const SweepData* d, int q) {
+    return d && d->bridge ? &bridge_quantities[q] : &quantities[q];
 }
 
-double sd_case_maximum(const double* const* var, long c, int q, int baseline) {
+double sd_case_maximum(const SweepData* d, long c, int q, int baseline) {
+    if (d->bridge) {
+        return d->bmax[baseline * SD_QUANTITIES + q][c];
+    }
     const SdQuantity* Q = &quantities[q];
-    double mn = var[sd_channel_var(Q->channel, 0, baseline)][c];
-    double mx = var[sd_channel_var(Q->channel, 1, baseline)][c];
+    double mn = d->var[sd_channel_var(Q->channel, 0, baseline)][c];
+    double mx = d->var[sd_channel_var(Q->channel, 1, baseline)][c];
     return Q->mode > 0 ? mx : Q->mode < 0 ? -mn : fmax(fabs(mn), fabs(mx));
+}
+
+int sd_var_applies(const SweepData* d, int v) {
+    if (!d->bridge) {
+        return 1;
+    }
+    return v == SD_EV_DURATION || v == SD_EV_EXCEEDANCE_COUNT || v == SD_EV_EXCEEDANCE_DURATION ||
+           v == SD_EV_H_MAX_T || v == SD_EV_FZ_MIN_T || v == SD_EV_UNCONVERGED ||
+           v == SD_EV_BASE_EXCEEDANCE_COUNT || v == SD_EV_BASE_EXCEEDANCE_DURATION;
+}
+
+/* ---- A bridge's per-pontoon and per-station variables ---------------------------------- */
+
+void sd_pvar_info(int v, SdVarInfo* info) {
+    static const struct {
+        const char *name, *long_name, *units;
+    } ev[SD_PV_ETA] = {
+        {"exceedance_count", "freeboard exceedance events", "1"},
+        {"exceedance_duration", "time inside freeboard exceedance events", "s"},
+        {"H_max", "largest freeboard exceedance H", "m"},
+        {"H_max_t", "time of the largest freeboard exceedance", "s"},
+        {"Fz_min", "most negative (downward) water-on-deck force", "N"},
+        {"Fz_min_t", "time of the most negative water-on-deck force", "s"},
+    };
+    static const char* const eta_long[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    if (v == SD_PV_S) {
+        snprintf(info->name, sizeof info->name, "pontoon_s");
+        snprintf(info->long_name, sizeof info->long_name,
+                 "arc length of the pontoon along the girder from its start");
+        snprintf(info->units, sizeof info->units, "m");
+        return;
+    }
+    int base = v >= SD_PV_BASE, k = v % SD_PV_BASE;
+    const char* without = base ? ", without water-on-deck loads" : "";
+    if (k < SD_PV_ETA) {
+        snprintf(info->name, sizeof info->name, "%spontoon_%s", base ? "baseline_" : "",
+                 ev[k].name);
+        snprintf(info->long_name, sizeof info->long_name, "%s of the pontoon%s", ev[k].long_name,
+                 without);
+        snprintf(info->units, sizeof info->units, "%s", ev[k].units);
+        return;
+    }
+    int dof = (k - SD_PV_ETA) / SD_STATS, stat = (k - SD_PV_ETA) % SD_STATS;
+    snprintf(info->name, sizeof info->name, "%spontoon_eta%d_%s", base ? "baseline_" : "", dof + 1,
+             stat_names[stat]);
+    snprintf(info->long_name, sizeof info->long_name, "%s of the pontoon's %s%s", stat_long[stat],
+             eta_long[dof], without);
+    snprintf(info->units, sizeof info->units, "%s", dof < 3 ? "m" : "rad");
+}
+
+void sd_svar_info(int v, SdVarInfo* info) {
+    static const char* const names[4] = {"N", "T", "My", "Mz"};
+    static const char* const longs[4] = {"axial force |N|", "torsion |T|",
+                                         "vertical bending moment |My|",
+                                         "horizontal bending moment |Mz|"};
+    if (v == SD_SV_S) {
+        snprintf(info->name, sizeof info->name, "station_s");
+        snprintf(info->long_name, sizeof info->long_name,
+                 "arc length of the girder station from the girder's start");
+        snprintf(info->units, sizeof info->units, "m");
+        return;
+    }
+    int base = v >= SD_SV_BASE, k = v % SD_SV_BASE;
+    snprintf(info->name, sizeof info->name, "%sstation_%s_absmax", base ? "baseline_" : "",
+             names[k]);
+    snprintf(info->long_name, sizeof info->long_name, "largest girder %s at the station%s",
+             longs[k], base ? ", without water-on-deck loads" : "");
+    snprintf(info->units, sizeof info->units, "%s", k == 0 ? "N" : "N m");
+}
+
+int sd_alloc_bridge(SweepData* d, int pontoons, int stations) {
+    size_t n = (size_t)(d->cases > 0 ? d->cases : 1);
+    size_t np = n * (size_t)(pontoons > 0 ? pontoons : 1);
+    size_t ns = n * (size_t)(stations > 0 ? stations : 1);
+    d->bridge = 1;
+    d->pontoons = pontoons;
+    d->stations = stations;
+    int bad = 0;
+    for (int v = 0; v < SD_PVARS && !bad; ++v) {
+        d->pvar[v] = malloc(np * sizeof(double));
+        bad = !d->pvar[v];
+        for (size_t i = 0; !bad && i < np; ++i) {
+            d->pvar[v][i] = NAN;
+        }
+    }
+    for (int v = 0; v < SD_SVARS && !bad; ++v) {
+        d->svar[v] = malloc(ns * sizeof(double));
+        bad = !d->svar[v];
+        for (size_t i = 0; !bad && i < ns; ++i) {
+            d->svar[v][i] = NAN;
+        }
+    }
+    for (int v = 0; v < 2 * SD_QUANTITIES && !bad; ++v) {
+        d->bmax[v] = malloc(n * sizeof(double));
+        bad = !d->bmax[v];
+        for (size_t i = 0; !bad && i < n; ++i) {
+            d->bmax[v][i] = NAN;
+        }
+    }
+    return bad ? -1 : 0;
+}
+
+int sd_setup_kind(SweepData* d, const fbSweep* sweep) {
+    static fbCaseDef def;
+    char msg[512];
+    int pontoons = 0, stations = 0, bridge = 0;
+    for (long c = 0; c < d->cases; ++c) {
+        if (fb_sweep_case(sweep, c, &def, msg, sizeof msg) != FB_OK) {
+            continue;
+        }
+        int p = def.bridge.bridge.pontoon_count;
+        if (c == 0) {
+            bridge = p > 0;
+        }
+        if (bridge && p > 0) {
+            int st = def.bridge.force_station_count > 0 ? def.bridge.force_station_count : p;
+            pontoons = p > pontoons ? p : pontoons;
+            stations = st > stations ? st : stations;
+        }
+    }
+    return bridge ? sd_alloc_bridge(d, pontoons, stations) : 0;
+}
+
+void sd_bridge_derive(SweepData* d, long c) {
+    for (int b = 0; b < 2; ++b) {
+        double q[SD_QUANTITIES];
+        for (int k = 0; k < SD_QUANTITIES; ++k) {
+            q[k] = NAN;
+        }
+        /* The pontoons: H, -Fz, |eta3|, |eta4|; NaN (no such pontoon) is passed over. */
+        for (int p = 0; p < d->pontoons; ++p) {
+            size_t i = (size_t)c * d->pontoons + p;
+            int o = b ? SD_PV_BASE : 0;
+            double h = d->pvar[o + SD_PV_H_MAX][i], fz = -d->pvar[o + SD_PV_FZ_MIN][i];
+            double e3 = fmax(fabs(d->pvar[o + SD_PV_ETA + 2 * SD_STATS][i]),
+                             fabs(d->pvar[o + SD_PV_ETA + 2 * SD_STATS + 1][i]));
+            double e4 = fmax(fabs(d->pvar[o + SD_PV_ETA + 3 * SD_STATS][i]),
+                             fabs(d->pvar[o + SD_PV_ETA + 3 * SD_STATS + 1][i]));
+            const double v[4] = {h, fz, e3, e4};
+            const int k[4] = {0, 1, 3, 4};
+            for (int j = 0; j < 4; ++j) {
+                if (isfinite(v[j]) && !(v[j] <= q[k[j]])) {
+                    q[k[j]] = v[j];
+                }
+            }
+        }
+        /* The girder stations: |My|, |Mz|. */
+        for (int st = 0; st < d->stations; ++st) {
+            size_t i = (size_t)c * d->stations + st;
+            int o = b ? SD_SV_BASE : 0;
+            const double v[2] = {d->svar[o + 2][i], d->svar[o + 3][i]};
+            const int k[2] = {2, 5};
+            for (int j = 0; j < 2; ++j) {
+                if (isfinite(v[j]) && !(v[j] <= q[k[j]])) {
+                    q[k[j]] = v[j];
+                }
+            }
+        }
+        for (int k = 0; k < SD_QUANTITIES; ++k) {
+            d->bmax[b * SD_QUANTITIES + k][c] = q[k];
+        }
+    }
 }
 
 static const char* const gstat_names[SD_GSTATS] = {
@@ -186,6 +361,15 @@ void sd_free(SweepData* d) {
         free(d->coord[i].number);
         free(d->coord[i].text);
     }
+    for (int v = 0; v < SD_PVARS; ++v) {
+        free(d->pvar[v]);
+    }
+    for (int v = 0; v < SD_SVARS; ++v) {
+        free(d->svar[v]);
+    }
+    for (int v = 0; v < 2 * SD_QUANTITIES; ++v) {
+        free(d->bmax[v]);
+    }
     memset(d, 0, sizeof *d);
 }
 
@@ -267,6 +451,76 @@ static char* read_text(const char* path, size_t* length) {
     return buf;
 }
 
+/* Case c of a bridge sweep from its summary.json (the baseline is inside it). */
+static void read_bridge_case(SweepData* d, long c, const char* text, size_t len, const char* path) {
+    char msg[512];
+    static fbBridgeRunSummary s;
+    if (fb_bridge_run_read_summary(text, len, path, &s, msg, sizeof msg) != FB_OK ||
+        !s.has_baseline || s.pontoon_count > d->pontoons || s.station_count > d->stations) {
+        d->status[c] = SD_FAILED;
+        snprintf(d->error[c], sizeof d->error[c], "%s",
+                 s.pontoon_count > d->pontoons || s.station_count > d->stations
+                     ? "the summary has more pontoons or stations than the sweep's cases"
+                 : !s.has_baseline ? "the summary has no baseline"
+                                   : msg);
+        return;
+    }
+    d->status[c] = SD_FINISHED;
+    d->error[c][0] = '\0';
+
+    /* Per pontoon, with and without deck loads; the case's events summed over the pontoons and
+     * the times of its largest H and Fz. */
+    double events[2] = {0.0, 0.0}, duration[2] = {0.0, 0.0}, hmax = -INFINITY, fzmin = INFINITY;
+    double hmax_t = NAN, fzmin_t = NAN;
+    for (int p = 0; p < s.pontoon_count; ++p) {
+        size_t i = (size_t)c * d->pontoons + p;
+        d->pvar[SD_PV_S][i] = s.pontoons[p].s;
+        for (int b = 0; b < 2; ++b) {
+            const fbBridgeSummaryPontoon* q = b ? &s.baseline_pontoons[p] : &s.pontoons[p];
+            double* const* v = d->pvar + (b ? SD_PV_BASE : 0);
+            v[SD_PV_EXCEEDANCE_COUNT][i] = q->exceedance_count;
+            v[SD_PV_EXCEEDANCE_DURATION][i] = q->exceedance_duration;
+            v[SD_PV_H_MAX][i] = q->H_max;
+            v[SD_PV_H_MAX_T][i] = q->H_max_t;
+            v[SD_PV_FZ_MIN][i] = q->Fz_min;
+            v[SD_PV_FZ_MIN_T][i] = q->Fz_min_t;
+            for (int k = 0; k < 6; ++k) {
+                const double st[SD_STATS] = {q->min[k], q->max[k], q->mean[k], q->std[k]};
+                for (int m = 0; m < SD_STATS; ++m) {
+                    v[SD_PV_ETA + SD_STATS * k + m][i] = st[m];
+                }
+            }
+            events[b] += q->exceedance_count;
+            duration[b] += q->exceedance_duration;
+        }
+        if (s.pontoons[p].exceedance_count > 0 && s.pontoons[p].H_max > hmax) {
+            hmax = s.pontoons[p].H_max;
+            hmax_t = s.pontoons[p].H_max_t;
+        }
+        if (s.pontoons[p].exceedance_count > 0 && s.pontoons[p].Fz_min < fzmin) {
+            fzmin = s.pontoons[p].Fz_min;
+            fzmin_t = s.pontoons[p].Fz_min_t;
+        }
+    }
+    for (int k = 0; k < s.station_count; ++k) {
+        size_t i = (size_t)c * d->stations + k;
+        d->svar[SD_SV_S][i] = s.stations[k].s;
+        for (int m = 0; m < 4; ++m) {
+            d->svar[SD_SV_ABSMAX + m][i] = s.stations[k].absmax[m];
+            d->svar[SD_SV_BASE + m][i] = s.baseline_stations[k].absmax[m];
+        }
+    }
+    d->var[SD_EV_DURATION][c] = s.duration;
+    d->var[SD_EV_EXCEEDANCE_COUNT][c] = events[0];
+    d->var[SD_EV_EXCEEDANCE_DURATION][c] = duration[0];
+    d->var[SD_EV_H_MAX_T][c] = hmax_t;
+    d->var[SD_EV_FZ_MIN_T][c] = fzmin_t;
+    d->var[SD_EV_UNCONVERGED][c] = (double)s.unconverged_steps;
+    d->var[SD_EV_BASE_EXCEEDANCE_COUNT][c] = events[1];
+    d->var[SD_EV_BASE_EXCEEDANCE_DURATION][c] = duration[1];
+    sd_bridge_derive(d, c);
+}
+
 void sd_read_case(SweepData* d, long c, const char* dir) {
     char path[2048], msg[512];
     size_t len = 0;
@@ -288,6 +542,11 @@ void sd_read_case(SweepData* d, long c, const char* dir) {
     snprintf(path, sizeof path, "%s/cases/%s/summary.json", dir, d->name[c]);
     text = read_text(path, &len);
     if (!text) {
+        return;
+    }
+    if (d->bridge) {
+        read_bridge_case(d, c, text, len, path);
+        free(text);
         return;
     }
     static fbRunSummary s, b;
@@ -368,7 +627,7 @@ void sd_compute_stats(SweepData* d) {
                     if (d->group[c] != g || d->status[c] != SD_FINISHED) {
                         continue;
                     }
-                    double m = sd_case_maximum((const double* const*)d->var, c, q, variant);
+                    double m = sd_case_maximum(d, c, q, variant);
                     if (isfinite(m)) {
                         x[n++] = m;
                     }
@@ -492,11 +751,11 @@ int sd_write_cases_csv(const SweepData* d, const char* path) {
     }
     fputs(",status", f);
     for (int q = 0; q < SD_QUANTITIES; ++q) {
-        fprintf(f, ",%s_max", quantities[q].name);
+        fprintf(f, ",%s_max", sd_quantity(d, q)->name);
     }
     fputs(",exceedance_count,exceedance_duration", f);
     for (int q = 0; q < SD_QUANTITIES; ++q) {
-        fprintf(f, ",baseline_%s_max", quantities[q].name);
+        fprintf(f, ",baseline_%s_max", sd_quantity(d, q)->name);
     }
     fputs(",baseline_exceedance_count\n", f);
 
@@ -508,12 +767,12 @@ int sd_write_cases_csv(const SweepData* d, const char* path) {
         }
         fprintf(f, ",%s", status_names[d->status[c]]);
         for (int q = 0; q < SD_QUANTITIES; ++q) {
-            csv_number(f, sd_case_maximum((const double* const*)d->var, c, q, 0));
+            csv_number(f, sd_case_maximum(d, c, q, 0));
         }
         csv_number(f, d->var[SD_EV_EXCEEDANCE_COUNT][c]);
         csv_number(f, d->var[SD_EV_EXCEEDANCE_DURATION][c]);
         for (int q = 0; q < SD_QUANTITIES; ++q) {
-            csv_number(f, sd_case_maximum((const double* const*)d->var, c, q, 1));
+            csv_number(f, sd_case_maximum(d, c, q, 1));
         }
         csv_number(f, d->var[SD_EV_BASE_EXCEEDANCE_COUNT][c]);
         fputc('\n', f);
@@ -551,7 +810,7 @@ int sd_write_statistics_csv(const SweepData* d, const char* path) {
                                  0);
                     }
                 }
-                fprintf(f, ",%s,%s,%s", quantities[q].name, quantities[q].units,
+                fprintf(f, ",%s,%s,%s", sd_quantity(d, q)->name, sd_quantity(d, q)->units,
                         variant ? "without" : "with");
                 const SdGroupStats* gs = sd_gstats(d, g, q, variant);
                 for (int k = 0; k < SD_GSTATS; ++k) {
@@ -581,8 +840,8 @@ void sd_print_table(const SweepData* d, FILE* out) {
             char band[64];
             snprintf(band, sizeof band, "[%.4g, %.4g]", w->v[10], w->v[11]);
             fprintf(out, "  %-40.40s %-9s %3.0f %12.5g %25s %12.5g %7.3f\n",
-                    q == 0 ? d->group_label[g] : "", quantities[q].name, w->v[0], w->v[9], band,
-                    o->v[9], o->v[9] != 0.0 ? w->v[9] / o->v[9] : NAN);
+                    q == 0 ? d->group_label[g] : "", sd_quantity(d, q)->name, w->v[0], w->v[9],
+                    band, o->v[9], o->v[9] != 0.0 ? w->v[9] / o->v[9] : NAN);
         }
         const SdGroupStats* w = sd_gstats(d, g, 0, 0);
         const SdGroupStats* o = sd_gstats(d, g, 0, 1);

@@ -65,8 +65,28 @@ typedef struct SdQuantity {
     int channel;           /* fb_run_channel_name index */
     int mode;              /* 1: max, -1: -min, 0: max |x| */
 } SdQuantity;
-const SdQuantity* sd_quantity(int q);
-double sd_case_maximum(const double* const* var, long c, int q, int baseline);
+
+/* A bridge sweep's per-pontoon variables (pvar, cases x pontoons; then the same for the
+ * baseline from SD_PV_BASE on) and per-station variables (svar, cases x stations). */
+enum {
+    SD_PV_EXCEEDANCE_COUNT,
+    SD_PV_EXCEEDANCE_DURATION,
+    SD_PV_H_MAX,
+    SD_PV_H_MAX_T,
+    SD_PV_FZ_MIN,
+    SD_PV_FZ_MIN_T,
+    SD_PV_ETA,                             /* eta1..eta6 x (min, max, mean, std): 24 */
+    SD_PV_BASE = SD_PV_ETA + 6 * SD_STATS, /* the baseline's, in the same order */
+    SD_PV_S = 2 * SD_PV_BASE,              /* the pontoon's arc length */
+    SD_PVARS
+};
+enum { SD_SV_ABSMAX, SD_SV_BASE = 4, SD_SV_S = 8, SD_SVARS }; /* |N|, |T|, |My|, |Mz| max */
+void sd_pvar_info(int var, SdVarInfo* info);
+void sd_svar_info(int var, SdVarInfo* info);
+typedef struct SweepData SweepData;
+/* Quantity q of a sweep (a single pontoon's or a bridge's set) and its maximum in case c. */
+const SdQuantity* sd_quantity(const SweepData* d, int q);
+double sd_case_maximum(const SweepData* d, long c, int q, int baseline);
 
 /* Statistics of one group, quantity and variant (with / without deck loads). */
 #define SD_GSTATS 15
@@ -78,7 +98,7 @@ const char* sd_gstat_long_name(int k);
 int sd_gstat_is_count(int k); /* n: a count, not in the quantity's units */
 int sd_gstat_is_rate(int k);  /* events per hour */
 
-typedef struct SweepData {
+struct SweepData {
     long cases, groups;
     char (*name)[32];
     int* status;
@@ -91,7 +111,31 @@ typedef struct SweepData {
     SdGroupStats* gstats;
     char (*group_label)[256];
     long* group_first; /* first case of each group, for its coordinates */
-} SweepData;
+    /* A bridge sweep (bridge = 1): the per-case scalars of var[] that apply (duration, events
+     * summed over the pontoons, their times, the solver's counters), the per-pontoon and
+     * per-station variables (NaN where a case has fewer), and the bridge-wide maxima of the
+     * quantities, [variant * SD_QUANTITIES + q][case]. */
+    int bridge;
+    int pontoons, stations; /* the largest counts of the cases: the dimensions' sizes */
+    double* pvar[SD_PVARS]; /* [v][case * pontoons + p] */
+    double* svar[SD_SVARS]; /* [v][case * stations + i] */
+    double* bmax[2 * SD_QUANTITIES];
+};
+
+/* 1 when variable v of var[] is written for this sweep (a bridge has no single-pontoon
+ * channels). */
+int sd_var_applies(const SweepData* d, int v);
+
+/* A bridge sweep: sets bridge, pontoons, stations and allocates pvar, svar, bmax (NaN). Returns
+ * 0 on success. */
+int sd_alloc_bridge(SweepData* d, int pontoons, int stations);
+
+/* Decides from the sweep's cases whether it is a bridge sweep (case 0 decides) and, for one,
+ * the dimensions (the most pontoons and stations of any case), and allocates. Returns 0. */
+int sd_setup_kind(SweepData* d, const fbSweep* sweep);
+
+/* The bridge-wide maxima of case c from its per-pontoon and per-station values. */
+void sd_bridge_derive(SweepData* d, long c);
 
 /* Allocates for `cases` cases and `groups` groups (every value NaN, status missing). Returns 0
  * on success. */
