@@ -55,10 +55,11 @@ fbStatus fb_run_create(const fbCaseDef* def, const char* case_path, int baseline
         return st;
     }
     if (def->bridge.bridge.pontoon_count > 0) {
-        snprintf(msg, msg_size,
-                 "bridge.pontoons: a bridge case runs with freeboard simulate and freeboard modes; "
-                 "this path (fb_run_create: sweeps, Python) takes one pontoon (remove the bridge: "
-                 "section)");
+        snprintf(
+            msg, msg_size,
+            "bridge.pontoons: a bridge case is prepared by fb_bridge_run_create (bridge_run.h; "
+            "freeboard simulate, sweep and modes take it); fb_run_create, and the Python "
+            "package over it, take one pontoon (remove the bridge: section)");
         return FB_ERR_UNSUPPORTED;
     }
     fbRun* r = calloc(1, sizeof *r);
