@@ -170,17 +170,20 @@ int plot_bridge_bars(const char* dir, const char* name, const char* title, const
             "  set style data histograms\n  set style histogram clustered gap 1\n"
             "  set style fill solid 0.8 border -1\n  set boxwidth 0.9\n"
             "  set grid ytics\n  set key above horizontal noenhanced\n  set yrange [0:*]\n"
-            "  set lmargin 12\n  set rmargin 4\n  unset xlabel\n",
-            panels, title);
+            "  set lmargin 12\n  set rmargin 4\n  unset xlabel\n%s",
+            panels, title, n > 8 ? "  set xtics rotate by -45 font ',8'\n" : "");
     for (int k = 0; k < panels; ++k) {
         if (k == 1) {
             fprintf(f, "  unset key\n");
         }
         if (k + 1 == panels) {
-            fprintf(f, "  set xlabel \"%s (from the girder's start)\" noenhanced\n", item);
+            fprintf(f, "  set xlabel \"%s: arc length s from the girder's start\" noenhanced\n",
+                    item);
         }
         fprintf(f, "  set ylabel \"%s\" noenhanced\n", ylabels[k]);
-        fprintf(f, "  plot '%s.csv' every ::1 using %d:xtic(1) title 'with water-on-deck loads'",
+        fprintf(f,
+                "  plot '%s.csv' every ::1 using %d:xtic(sprintf('%%d: %%.0f m', $1, $2)) title "
+                "'with water-on-deck loads'",
                 name, 3 + 2 * k);
         if (without) {
             fprintf(f, ", \\\n       '' every ::1 using %d title 'without (baseline)'", 4 + 2 * k);
