@@ -12,9 +12,10 @@ struct fbBridgeRun {
     fbCaseDef def; /* resolved */
     fbWaveTables* tables;
     fbWaves* waves;
-    fbBridgeSim* sim;
-    fbBridgeSim* baseline;
+    fbBridgeSim* model; /* the one in memory: with deck loads (variant 0) or without (1) */
+    int variant;        /* of the model in memory; -1: none */
     int pontoon_count, station_count;
+    double* pontoon_s;         /* arc length of each pontoon [m] */
     fbBridgeStation* stations; /* station_count */
 };
 
@@ -37,8 +38,8 @@ void fb_bridge_run_destroy(fbBridgeRun* run) {
     if (!run) {
         return;
     }
-    fb_bridge_sim_destroy(run->baseline);
-    fb_bridge_sim_destroy(run->sim);
+    fb_bridge_sim_destroy(run->model);
+    free(run->pontoon_s);
     fb_waves_destroy(run->waves);
     fb_wave_tables_destroy(run->tables);
     free(run->stations);
@@ -47,7 +48,7 @@ void fb_bridge_run_destroy(fbBridgeRun* run) {
 
 /* The girder stations: the case's list, or one at each pontoon. */
 static fbStatus place_stations(fbBridgeRun* r, char* msg, size_t msg_size) {
-    const fbBridge* bridge = fb_bridge_sim_bridge(r->sim);
+    const fbBridge* bridge = fb_bridge_sim_bridge(r->model);
     const fbBridgeSimDef* b = &r->def.bridge;
     int n = b->force_station_count > 0 ? b->force_station_count : r->pontoon_count;
     r->stations = calloc((size_t)n, sizeof *r->stations);
@@ -70,9 +71,24 @@ static fbStatus place_stations(fbBridgeRun* r, char* msg, size_t msg_size) {
     return FB_OK;
 }
 
-fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, int baseline,
-                              fbBridgeRun** out, char* msg, size_t msg_size, char* warnings,
-                              size_t warnings_size) {
+/* Builds the model of a variant (0 with deck loads as the case says, 1 without) in place of the
+ * one in memory. */
+static fbStatus build_model(fbBridgeRun* r, int variant, char* msg, size_t msg_size) {
+    fbCaseDef* d = &r->def;
+    fbSimDef sdef = d->sim;
+    if (variant) {
+        sdef.deck = FB_DECK_OFF;
+    }
+    fb_bridge_sim_destroy(r->model);
+    r->model = NULL;
+    fbStatus st = fb_bridge_sim_create(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water,
+                                       &d->body, &sdef, r->waves, &r->model, msg, msg_size);
+    r->variant = st == FB_OK ? variant : -1;
+    return st;
+}
+
+fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, fbBridgeRun** out,
+                              char* msg, size_t msg_size, char* warnings, size_t warnings_size) {
     *out = NULL;
     if (warnings && warnings_size) {
         warnings[0] = '\0';
@@ -90,6 +106,7 @@ fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, int b
         return FB_ERR_NOMEM;
     }
     r->def = *def;
+    r->variant = -1;
     fbCaseDef* d = &r->def;
 
     /* The bridge's automatic values; nu: table's period from the sea state, its heading per
@@ -103,7 +120,7 @@ fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, int b
     }
     d->waves.ramp = d->sim.ramp;
 
-    /* The wave field and the models, with and without deck loads. */
+    /* The wave field and the model with deck loads; the pontoons and the girder stations. */
     st = fb_wave_tables_load(&d->waves, case_path, &r->tables, msg, msg_size);
     if (st == FB_OK) {
         st = fb_waves_create(&d->waves, d->water.gravity, d->sim.duration, d->sim.ramp, &r->waves,
@@ -113,17 +130,18 @@ fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, int b
         fb_waves_warnings(r->waves, warnings, warnings_size);
     }
     if (st == FB_OK) {
-        st = fb_bridge_sim_create(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water, &d->body,
-                                  &d->sim, r->waves, &r->sim, msg, msg_size);
-    }
-    if (st == FB_OK && baseline) {
-        fbSimDef bdef = d->sim;
-        bdef.deck = FB_DECK_OFF;
-        st = fb_bridge_sim_create(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water, &d->body,
-                                  &bdef, r->waves, &r->baseline, msg, msg_size);
+        st = build_model(r, 0, msg, msg_size);
     }
     if (st == FB_OK) {
-        r->pontoon_count = fb_bridge_sim_pontoon_count(r->sim);
+        const fbBridge* bridge = fb_bridge_sim_bridge(r->model);
+        r->pontoon_count = fb_bridge_sim_pontoon_count(r->model);
+        r->pontoon_s = malloc((size_t)r->pontoon_count * sizeof *r->pontoon_s);
+        st = r->pontoon_s ? FB_OK : FB_ERR_NOMEM;
+        for (int p = 0; st == FB_OK && p < r->pontoon_count; ++p) {
+            r->pontoon_s[p] = bridge->pontoons[p].station;
+        }
+    }
+    if (st == FB_OK) {
         st = place_stations(r, msg, msg_size);
     }
     if (st != FB_OK) {
@@ -139,11 +157,11 @@ const fbCaseDef* fb_bridge_run_case(const fbBridgeRun* run) {
 }
 
 const fbBridgeSim* fb_bridge_run_sim(const fbBridgeRun* run) {
-    return run->sim;
+    return run->variant == 0 ? run->model : NULL;
 }
 
-const fbBridgeSim* fb_bridge_run_baseline(const fbBridgeRun* run) {
-    return run->baseline;
+double fb_bridge_run_pontoon_station(const fbBridgeRun* run, int p) {
+    return run->pontoon_s[p];
 }
 
 int fb_bridge_run_pontoon_count(const fbBridgeRun* run) {
@@ -283,12 +301,21 @@ static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const f
     }
 }
 
-fbStatus fb_bridge_run_model(const fbBridgeRun* run, const fbBridgeSim* model, fbBridgeRunStats* s,
+fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s,
                              fbBridgeRunSampleFn on_sample, void* user, int* stopped, char* msg,
                              size_t msg_size) {
     if (stopped) {
         *stopped = 0;
     }
+    /* The variant's model, built in place of the other when that is the one in memory. */
+    int variant = baseline ? 1 : 0;
+    if (run->variant != variant) {
+        fbStatus built = build_model(run, variant, msg, msg_size);
+        if (built != FB_OK) {
+            return built;
+        }
+    }
+    const fbBridgeSim* model = run->model;
     fbBridgeSimState* st = NULL;
     double* row = malloc((size_t)fb_bridge_run_channel_count(run) * sizeof *row);
     if (!row || fb_bridge_sim_state_create(model, &st) != FB_OK) {
@@ -382,11 +409,10 @@ static void json_string(FILE* f, const char* s) {
 
 static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,
                            const char* indent) {
-    const fbBridge* bridge = fb_bridge_sim_bridge(run->sim);
     fprintf(f, "[\n");
     for (int p = 0; p < s->pontoon_count; ++p) {
         fprintf(f, "%s  {\"pontoon\": %d, \"s\": ", indent, p + 1);
-        json_num(f, bridge->pontoons[p].station);
+        json_num(f, run->pontoon_s[p]);
         fprintf(f, ", \"exceedance\": {\"count\": %d, \"duration\": ", s->exceedance[p].count);
         json_num(f, s->exceedance[p].duration);
         fprintf(f, ", \"H_max\": ");

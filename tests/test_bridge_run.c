@@ -57,13 +57,11 @@ static void run_rows(const fbCaseDef* def, Rows* rows, fbBridgeRun** keep) {
     char msg[512];
     fbBridgeRun* run = NULL;
     fbBridgeRunStats* st = NULL;
-    assert_int_equal(fb_bridge_run_create(def, NULL, 0, &run, msg, sizeof msg, NULL, 0), FB_OK);
+    assert_int_equal(fb_bridge_run_create(def, NULL, &run, msg, sizeof msg, NULL, 0), FB_OK);
     assert_int_equal(fb_bridge_run_stats_create(run, &st), FB_OK);
     memset(rows, 0, sizeof *rows);
     rows->channels = fb_bridge_run_channel_count(run);
-    assert_int_equal(
-        fb_bridge_run_model(run, fb_bridge_run_sim(run), st, keep_row, rows, NULL, msg, sizeof msg),
-        FB_OK);
+    assert_int_equal(fb_bridge_run_model(run, 0, st, keep_row, rows, NULL, msg, sizeof msg), FB_OK);
     fb_bridge_run_stats_destroy(st);
     if (keep) {
         *keep = run;
@@ -106,7 +104,7 @@ static void test_station_at_pontoon(void** state) {
     fbCaseDef d2 = def;
     fbBridgeRun* r2 = NULL;
     char msg[256];
-    assert_int_equal(fb_bridge_run_create(&d2, NULL, 0, &r2, msg, sizeof msg, NULL, 0), FB_OK);
+    assert_int_equal(fb_bridge_run_create(&d2, NULL, &r2, msg, sizeof msg, NULL, 0), FB_OK);
     const fbBridgeStation* s3 = fb_bridge_run_station(r2, 2);
     assert_int_equal(s3->element, 2);
     assert_float_equal(s3->xi, 0.5, 1e-15);
@@ -138,7 +136,7 @@ static void test_static_span(void** state) {
     def.waves.sea.spectrum = FB_SPECTRUM_NONE;
     def.sim.duration = 1.0;
     fbBridgeRun* run = NULL;
-    assert_int_equal(fb_bridge_run_create(&def, NULL, 0, &run, msg, sizeof msg, NULL, 0), FB_OK);
+    assert_int_equal(fb_bridge_run_create(&def, NULL, &run, msg, sizeof msg, NULL, 0), FB_OK);
     const fbBridgeSim* model = fb_bridge_run_sim(run);
     const fbBridge* bridge = fb_bridge_sim_bridge(model);
     int n = fb_beam_dof_count(bridge->beam);
@@ -176,7 +174,7 @@ static void test_static_span(void** state) {
 
     def.bridge.force_station_count = 1;
     def.bridge.force_stations[0] = 300.0;
-    assert_int_equal(fb_bridge_run_create(&def, NULL, 0, &run, msg, sizeof msg, NULL, 0),
+    assert_int_equal(fb_bridge_run_create(&def, NULL, &run, msg, sizeof msg, NULL, 0),
                      FB_ERR_INVALID);
     assert_non_null(strstr(msg, "bridge.force_stations: item 1 (300 m)"));
 }
@@ -191,15 +189,26 @@ static void test_summary_round_trip(void** state) {
     def.bridge.force_stations[1] = 200.0;
     fbBridgeRun* run = NULL;
     fbBridgeRunStats *w = NULL, *o = NULL;
-    assert_int_equal(fb_bridge_run_create(&def, NULL, 1, &run, msg, sizeof msg, NULL, 0), FB_OK);
+    assert_int_equal(fb_bridge_run_create(&def, NULL, &run, msg, sizeof msg, NULL, 0), FB_OK);
     assert_int_equal(fb_bridge_run_stats_create(run, &w), FB_OK);
     assert_int_equal(fb_bridge_run_stats_create(run, &o), FB_OK);
-    assert_int_equal(
-        fb_bridge_run_model(run, fb_bridge_run_sim(run), w, NULL, NULL, NULL, msg, sizeof msg),
-        FB_OK);
-    assert_int_equal(
-        fb_bridge_run_model(run, fb_bridge_run_baseline(run), o, NULL, NULL, NULL, msg, sizeof msg),
-        FB_OK);
+    assert_int_equal(fb_bridge_run_model(run, 0, w, NULL, NULL, NULL, msg, sizeof msg), FB_OK);
+    assert_int_equal(fb_bridge_run_model(run, 1, o, NULL, NULL, NULL, msg, sizeof msg), FB_OK);
+    /* One model in memory at a time: the baseline's replaced the other; built again, the model
+     * with deck loads runs the same. */
+    assert_null(fb_bridge_run_sim(run));
+    fbBridgeRunStats* again = NULL;
+    assert_int_equal(fb_bridge_run_stats_create(run, &again), FB_OK);
+    assert_int_equal(fb_bridge_run_model(run, 0, again, NULL, NULL, NULL, msg, sizeof msg), FB_OK);
+    assert_non_null(fb_bridge_run_sim(run));
+    for (int p = 0; p < 3; ++p) {
+        assert_true(again->H_max[p] == w->H_max[p] && again->Fz_min[p] == w->Fz_min[p]);
+        assert_int_equal(again->exceedance[p].count, w->exceedance[p].count);
+        assert_memory_equal(&again->eta[6 * p], &w->eta[6 * p], 6 * sizeof *w->eta);
+    }
+    assert_memory_equal(again->station_max, w->station_max, 8 * sizeof *w->station_max);
+    fb_bridge_run_stats_destroy(again);
+
     char* text = NULL;
     size_t len = 0;
     FILE* mem = open_memstream(&text, &len);

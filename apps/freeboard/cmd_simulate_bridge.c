@@ -85,7 +85,6 @@ static void print_table(const fbBridgeRun* run, const fbBridgeRunStats* with,
 static void plot_along(const fbBridgeRun* run, const fbBridgeRunStats* with,
                        const fbBridgeRunStats* without, const char* dir) {
     int n = fb_bridge_run_pontoon_count(run), ns = fb_bridge_run_station_count(run);
-    const fbBridge* bridge = fb_bridge_sim_bridge(fb_bridge_run_sim(run));
     double* buf = malloc((size_t)(7 * n + 5 * ns) * sizeof *buf);
     if (!buf) {
         return;
@@ -93,7 +92,7 @@ static void plot_along(const fbBridgeRun* run, const fbBridgeRunStats* with,
     double *sp = buf, *w[3] = {buf + n, buf + 2 * n, buf + 3 * n};
     double* o[3] = {buf + 4 * n, buf + 5 * n, buf + 6 * n};
     for (int p = 0; p < n; ++p) {
-        sp[p] = bridge->pontoons[p].station;
+        sp[p] = fb_bridge_run_pontoon_station(run, p);
         w[0][p] = with->exceedance[p].count;
         w[1][p] = with->H_max[p];
         w[2][p] = -with->Fz_min[p] / 1e3;
@@ -136,8 +135,8 @@ int cli_simulate_bridge(const CliArgs* args, fbCaseDef* def, const char* case_pa
     memset(files, 0, sizeof files);
 
     /* The prepared run: defaults resolved, waves and models built, stations placed. */
-    if (fb_bridge_run_create(def, case_path, baseline, &run, msg, sizeof msg, warnings,
-                             sizeof warnings) != FB_OK) {
+    if (fb_bridge_run_create(def, case_path, &run, msg, sizeof msg, warnings, sizeof warnings) !=
+        FB_OK) {
         cli_error(args, "%s", msg);
         return CLI_EXIT_ERROR;
     }
@@ -166,10 +165,9 @@ int cli_simulate_bridge(const CliArgs* args, fbCaseDef* def, const char* case_pa
 
     /* The runs: with deck loads (its rows written as they come), then the baseline. */
     RowWriter w = {files[1].stream, run};
-    if (fb_bridge_run_model(run, fb_bridge_run_sim(run), with, write_row, &w, NULL, msg,
-                            sizeof msg) != FB_OK ||
-        (baseline && fb_bridge_run_model(run, fb_bridge_run_baseline(run), without, NULL, NULL,
-                                         NULL, msg, sizeof msg) != FB_OK)) {
+    if (fb_bridge_run_model(run, 0, with, write_row, &w, NULL, msg, sizeof msg) != FB_OK ||
+        (baseline &&
+         fb_bridge_run_model(run, 1, without, NULL, NULL, NULL, msg, sizeof msg) != FB_OK)) {
         cli_error(args, "%s", msg);
         rc = CLI_EXIT_ERROR;
         goto done;

@@ -208,7 +208,7 @@ static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, cha
     char path[2048];
     fbBridgeRun* run = NULL;
     fbBridgeRunStats *with = NULL, *without = NULL;
-    if (fb_bridge_run_create(def, fb_sweep_case_path(s->sweep), 1, &run, msg, msg_size, NULL, 0) !=
+    if (fb_bridge_run_create(def, fb_sweep_case_path(s->sweep), &run, msg, msg_size, NULL, 0) !=
         FB_OK) {
         return 1;
     }
@@ -240,14 +240,14 @@ static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, cha
     BridgeLoop bl = {s, files[B_SERIES].stream, run};
     int stopped = 0;
     if (rc == 0) {
-        fbStatus st = fb_bridge_run_model(run, fb_bridge_run_sim(run), with, bridge_sample, &bl,
-                                          &stopped, msg, msg_size);
+        fbStatus st =
+            fb_bridge_run_model(run, 0, with, bridge_sample, &bl, &stopped, msg, msg_size);
         rc = st != FB_OK ? 1 : stopped ? 130 : 0;
     }
     if (rc == 0) {
         bl.csv = NULL;
-        fbStatus st = fb_bridge_run_model(run, fb_bridge_run_baseline(run), without, bridge_sample,
-                                          &bl, &stopped, msg, msg_size);
+        fbStatus st =
+            fb_bridge_run_model(run, 1, without, bridge_sample, &bl, &stopped, msg, msg_size);
         if (st != FB_OK) {
             size_t n = strlen(msg);
             snprintf(msg + n, msg_size - n, " (baseline)");

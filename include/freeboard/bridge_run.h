@@ -40,12 +40,14 @@ typedef struct fbBridgeRun fbBridgeRun;
  * automatic values (fb_case_resolve_bridge), nu's period and heading (an automatic heading is
  * taken per pontoon relative to its own long axis), one build-up for waves and motions; reads
  * the spectrum tables (relative to `case_path`'s directory; NULL: the current one), builds the
- * wave field and the coupled model (and, with `baseline` non-zero, the one without deck loads),
- * and places the girder stations (bridge.force_stations; none given: at the pontoons). Returns
- * the status with a sentence in msg; FB_ERR_INVALID for a case without a bridge. `warnings`
- * (may be NULL) receives the wave field's warnings, one a line. */
-FB_API fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, int baseline,
-                                     fbBridgeRun** out, char* msg, size_t msg_size, char* warnings,
+ * wave field and the coupled model with deck loads as the case says, and places the girder
+ * stations (bridge.force_stations; none given: at the pontoons). The model without deck loads
+ * (the baseline) is built when its run starts (fb_bridge_run_model), in place of the other, so
+ * that one run holds one model's wave channels at a time. Returns the status with a sentence in
+ * msg; FB_ERR_INVALID for a case without a bridge. `warnings` (may be NULL) receives the wave
+ * field's warnings, one a line. */
+FB_API fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, fbBridgeRun** out,
+                                     char* msg, size_t msg_size, char* warnings,
                                      size_t warnings_size);
 
 /** Frees a run. NULL is allowed. */
@@ -54,15 +56,18 @@ FB_API void fb_bridge_run_destroy(fbBridgeRun* run);
 /** The case with its defaults resolved (what case.resolved.yml holds). */
 FB_API const fbCaseDef* fb_bridge_run_case(const fbBridgeRun* run);
 
-/** The model with deck loads as the case says, and the baseline (NULL when not built). */
+/** The model with deck loads as the case says (owned; NULL while the baseline's is built in its
+ * place by fb_bridge_run_model). */
 FB_API const fbBridgeSim* fb_bridge_run_sim(const fbBridgeRun* run);
-FB_API const fbBridgeSim* fb_bridge_run_baseline(const fbBridgeRun* run);
 
 /** Pontoons, girder stations, and the channels of a row (FB_BRIDGE_PONTOON_CHANNELS per pontoon,
  * then FB_BRIDGE_STATION_CHANNELS per station). */
 FB_API int fb_bridge_run_pontoon_count(const fbBridgeRun* run);
 FB_API int fb_bridge_run_station_count(const fbBridgeRun* run);
 FB_API int fb_bridge_run_channel_count(const fbBridgeRun* run);
+
+/** Arc length of pontoon p from the girder's start [m]. */
+FB_API double fb_bridge_run_pontoon_station(const fbBridgeRun* run, int p);
 
 /** Girder station i (0-based; its channels are named s<i+1>_*). */
 FB_API const fbBridgeStation* fb_bridge_run_station(const fbBridgeRun* run, int i);
@@ -97,13 +102,15 @@ FB_API void fb_bridge_run_stats_destroy(fbBridgeRunStats* stats);
 typedef int (*fbBridgeRunSampleFn)(void* user, double t, const double* values,
                                    const fbBridgeSimState* state, long step, long steps);
 
-/** Steps `model` (the run's fb_bridge_run_sim or fb_bridge_run_baseline) from rest to the end,
- * feeding `stats` (from fb_bridge_run_stats_create, empty) and `on_sample` (may be NULL); closes
- * the statistics when the run completes. Returns FB_OK (*stopped = 1 when on_sample stopped it;
- * `stopped` may be NULL), FB_ERR_NOMEM, or the solver's FB_ERR_NUMERIC with its message. */
-FB_API fbStatus fb_bridge_run_model(const fbBridgeRun* run, const fbBridgeSim* model,
-                                    fbBridgeRunStats* stats, fbBridgeRunSampleFn on_sample,
-                                    void* user, int* stopped, char* msg, size_t msg_size);
+/** Runs the model with deck loads (`baseline` 0) or without them (1) from rest to the end, feeding
+ * `stats` (from fb_bridge_run_stats_create, empty) and `on_sample` (may be NULL); closes the
+ * statistics when the run completes. The model is built first when it is not the one in memory
+ * (freeing the other; the models are deterministic, so a rebuilt model runs the same). Returns
+ * FB_OK (*stopped = 1 when on_sample stopped it; `stopped` may be NULL), FB_ERR_NOMEM, a model's
+ * error, or the solver's FB_ERR_NUMERIC with its message. */
+FB_API fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* stats,
+                                    fbBridgeRunSampleFn on_sample, void* user, int* stopped,
+                                    char* msg, size_t msg_size);
 
 /** timeseries.csv of a bridge: the header line (t and every channel name) and one row (t and
  * the values, 15 significant digits). */
