@@ -394,7 +394,10 @@ const CliCommand cli_cmd_simulate = {
     "accelerations, deck quantities and loads at the output interval; with --cells also the\n"
     "elevation at each cell) and summary.json (statistics of every channel, exceedance and\n"
     "deck-submergence events, and the baseline's statistics). Without a case: the embedded\n"
-    "default (Bjornafjorden pontoon, 100-year JONSWAP Hs 2.1 m Tp 5.2 s, alpha 1.2, nu 1.8, 3 h).",
+    "default (Bjornafjorden pontoon, 100-year JONSWAP Hs 2.1 m Tp 5.2 s, alpha 1.2, nu 1.8, 3 h).\n"
+    "A bridge case (bridge.pontoons > 0): channels pNN_* per pontoon and sNN_* per girder\n"
+    "station (bridge.force_stations), the summary per pontoon and station, and the bars along\n"
+    "the bridge (bridge_pontoons, bridge_girder).",
     simulate_options,
     (int)(sizeof simulate_options / sizeof simulate_options[0]),
     run_simulate,

@@ -712,7 +712,9 @@ const CliCommand cli_cmd_sweep = {
     "CF), DIR/statistics.csv (per group of seeds: Gumbel fits, 90 % fractile and its band,\n"
     "event rates), DIR/plots/ (gnuplot scripts, SVG, PNG) and DIR/report.html. Under mpirun\n"
     "the cases are spread over the ranks (DIR on a file system they share). Exit status 1 when\n"
-    "a case failed (its error is in cases/<name>/error.txt; the others go on).",
+    "a case failed (its error is in cases/<name>/error.txt; the others go on). A base case with\n"
+    "bridge.pontoons > 0 makes a sweep of bridges: per-pontoon and per-station results (the\n"
+    "pontoon and station dimensions of results.nc) and the bars along the bridge.",
     sweep_options,
     (int)(sizeof sweep_options / sizeof sweep_options[0]),
     run_sweep,
