@@ -122,6 +122,8 @@ if command -v gnuplot > /dev/null 2>&1; then
         check "simulate plot $f: script, data, SVG and PNG" [ -s OUT/$f.gp ] && [ -s OUT/$f.csv ] && [ -s OUT/$f.svg ] && [ -s OUT/$f.png ]
     done
     check "simulate bars: a row per pontoon" [ "$(wc -l < OUT/bridge_pontoons.csv)" -eq 4 ]
+    check "simulate: the time window at the pontoon of the largest H" [ -s OUT/window.gp ] && [ -s OUT/window.svg ] && [ -s OUT/window.png ]
+    check "simulate window: pontoon 1's columns (H 0.711 m there)" grep -q "pontoon 1's columns" OUT/window.gp
 else
     echo "SKIP: gnuplot not found; the figures are not checked"
 fi

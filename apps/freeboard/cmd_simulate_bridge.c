@@ -125,6 +125,56 @@ static void plot_along(const fbBridgeRun* run, const fbBridgeRunStats* with,
     free(buf);
 }
 
+/* The time window around the bridge's largest exceedance (or, with dry decks, around the
+ * largest heave), at the pontoon where it happened. */
+static void plot_window(const fbBridgeRun* run, const fbBridgeRunStats* with, const char* dir) {
+    int n = fb_bridge_run_pontoon_count(run), best = 0;
+    double score = -INFINITY, t = 0.0;
+    for (int p = 0; p < n; ++p) {
+        if (with->exceedance[p].count > 0 && with->H_max[p] > score) {
+            score = with->H_max[p];
+            best = p;
+            t = with->H_max_t[p];
+        }
+    }
+    if (!isfinite(score)) {
+        /* Dry decks: the pontoon with the largest heave; its time is not kept, so the middle of
+         * the record is shown. */
+        for (int p = 0; p < n; ++p) {
+            const fbChannelStats* e3 = &with->eta[6 * p + 2];
+            double a = fmax(fabs(e3->min), fabs(e3->max));
+            if (a > score) {
+                score = a;
+                best = p;
+            }
+        }
+        t = 0.5 * fb_bridge_run_case(run)->sim.duration;
+    }
+    /* Columns: t is 1, pontoon p's channel c is 2 + 12 p + c, station i's 2 + 12 n + 4 i + c. */
+    int base = 2 + FB_BRIDGE_PONTOON_CHANNELS * best;
+    int at_pontoons = fb_bridge_run_case(run)->bridge.force_station_count == 0;
+    int cols[6] = {base + 0,
+                   base + 7,
+                   base + 9,
+                   base + 3,
+                   base + 4,
+                   at_pontoons
+                       ? 2 + FB_BRIDGE_PONTOON_CHANNELS * n + FB_BRIDGE_STATION_CHANNELS * best + 2
+                       : 0};
+    char title[256];
+    snprintf(title, sizeof title,
+             "%s: pontoon %d, the largest freeboard exceedance H = %.3f m at t = %.2f s",
+             fb_bridge_run_case(run)->name, best + 1,
+             with->exceedance[best].count ? with->H_max[best] : 0.0, t);
+    /* 30 s either side, inside the record. */
+    double duration = fb_bridge_run_case(run)->sim.duration;
+    double t0 = fmax(0.0, t - 30.0), t1 = fmin(duration, t + 30.0);
+    if (plot_bridge_window(dir, "window", "timeseries.csv", 0.5 * (t0 + t1), 0.5 * (t1 - t0), title,
+                           best + 1, cols) == 0) {
+        printf("  plot: %s/window.svg, window.png (script window.gp; pontoon %d)\n", dir, best + 1);
+    }
+}
+
 int cli_simulate_bridge(const CliArgs* args, fbCaseDef* def, const char* case_path, const char* dir,
                         int baseline) {
     char msg[1024], path[1200], warnings[1024];
@@ -185,6 +235,7 @@ int cli_simulate_bridge(const CliArgs* args, fbCaseDef* def, const char* case_pa
     print_table(run, with, baseline ? without : NULL, dir);
     if (plot_available()) {
         plot_along(run, with, baseline ? without : NULL, dir);
+        plot_window(run, with, dir);
     } else {
         printf("  note: gnuplot was not found; no bars along the bridge (install gnuplot-nox)\n");
     }

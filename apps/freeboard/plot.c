@@ -77,6 +77,48 @@ int plot_time_window(const char* dir, const char* name, const char* csv, double 
     return plot_run(dir, name);
 }
 
+int plot_bridge_window(const char* dir, const char* name, const char* csv, double t, double half,
+                       const char* title, int pontoon, const int columns[6]) {
+    FILE* f = open_in(dir, name, "gp");
+    if (!f) {
+        return -1;
+    }
+    /* Columns of the bridge's timeseries.csv: zeta, H, Fz, eta3, eta4 of the pontoon; My of a
+     * girder station (0: none). */
+    fprintf(f,
+            "# freeboard: %s\n"
+            "# Generated; edit to restyle and run `gnuplot %s.gp` (writes %s.svg and %s.png).\n"
+            "# Data: %s (the bridge's timeseries.csv: pontoon %d's columns p%02d_*).\n",
+            title, name, name, name, csv, pontoon, pontoon);
+    script_begin(f, name, 900, columns[5] ? 1000 : 860);
+    fprintf(f,
+            "  set multiplot layout %d,1 title \"%s\" noenhanced\n"
+            "  set grid\n  set key left top horizontal noenhanced\n  unset xlabel\n"
+            "  set xrange [%.6g:%.6g]\n  set lmargin 12\n"
+            "  set ylabel 'elevation [m]'\n"
+            "  plot '%s' using 1:%d with lines lw 1.5 title 'incident wave zeta (p%02d)', \\\n"
+            "       '' using 1:%d with lines lw 2 title 'exceedance H'\n"
+            "  set ylabel 'deck force [kN]'\n"
+            "  plot '%s' using 1:($%d/1000) with lines lw 1.5 title 'Fz deck'\n"
+            "  set ylabel 'heave [m]'\n"
+            "  plot '%s' using 1:%d with lines lw 1.5 title 'heave eta3'\n"
+            "  set ylabel 'roll [deg]'\n%s"
+            "  plot '%s' using 1:($%d*180/pi) with lines lw 1.5 title 'roll eta4'\n",
+            columns[5] ? 5 : 4, title, t - half, t + half, csv, columns[0], pontoon, columns[1],
+            csv, columns[2], csv, columns[3], columns[5] ? "" : "  set xlabel 't [s]'\n", csv,
+            columns[4]);
+    if (columns[5]) {
+        fprintf(f,
+                "  set ylabel 'girder My [MN m]'\n  set xlabel 't [s]'\n"
+                "  plot '%s' using 1:($%d/1e6) with lines lw 1.5 title 'My at the pontoon'\n",
+                csv, columns[5]);
+    }
+    fprintf(f, "  unset multiplot\n");
+    script_end(f);
+    fclose(f);
+    return plot_run(dir, name);
+}
+
 int plot_deck_depth(const char* dir, const char* name, const char* csv, const char* title) {
     FILE* f = open_in(dir, name, "gp");
     if (!f) {

@@ -19,6 +19,12 @@ int plot_run(const char* dir, const char* name);
 int plot_time_window(const char* dir, const char* name, const char* csv, double t, double half,
                      const char* title);
 
+/* The time window [t - half, t + half] of one pontoon of a bridge's timeseries.csv: columns
+ * (1-based) of its incident wave, H, Fz deck, eta3, eta4 and of a girder station's My (0: no
+ * such panel). Writes dir/NAME.gp and draws it. Returns 0 when drawn. */
+int plot_bridge_window(const char* dir, const char* name, const char* csv, double t, double half,
+                       const char* title, int pontoon, const int columns[6]);
+
 /* The depth over the deck from a CSV with columns t,x,y,h (deck_depth.csv): a map of h at the
  * cell centres. Writes dir/NAME.gp and draws it. Returns 0 when drawn. */
 int plot_deck_depth(const char* dir, const char* name, const char* csv, const char* title);
