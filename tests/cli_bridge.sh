@@ -89,6 +89,7 @@ axes:
 YEOF
 "$fb" sweep bs.yml --out BS > bs.out 2> bs.err
 check "bridge sweep exits 0" [ $? -eq 0 ]
+check "bridge sweep: a case keeps the rows around its largest event" [ "$(head -n 1 BS/cases/c0000/window.csv | cut -d, -f1-3)" = "t,p01_zeta,p01_eta1" ]
 check "bridge sweep: a case's summary is the bridge's" grep -q '"girder": {"stations"' BS/cases/c0001/summary.json
 check "bridge sweep: cases.csv columns" [ "$(head -n 1 BS/cases.csv | cut -d, -f1-9)" = "case,waves.seed,status,H_max_max,Fz_deck_max,My_max,eta3_max,eta4_max,Mz_max" ]
 check "bridge sweep: cases finished" [ "$(grep -c ',finished,' BS/cases.csv)" -eq 2 ]
@@ -113,7 +114,7 @@ check "bridge stats exits 0" [ $? -eq 0 ]
 check "bridge stats: the sweep's statistics.csv" cmp -s stats.csv BS/statistics.csv
 check "report: per-pontoon table" grep -q '<table id="pontoons">' BS/report.html
 if command -v gnuplot > /dev/null 2>&1; then
-    for f in bridge_pontoons bridge_girder gumbel_My gumbel_H_max; do
+    for f in bridge_pontoons bridge_girder gumbel_My gumbel_H_max window; do
         check "sweep plot $f: script, SVG and PNG" [ -s BS/plots/$f.gp ] && [ -s BS/plots/$f.svg ] && [ -s BS/plots/$f.png ]
     done
     check "report: the per-pontoon bars inline" sh -c "grep -A1 'figure id=.fig-bridge_pontoons' BS/report.html | grep -q '<svg'"

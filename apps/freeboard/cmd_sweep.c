@@ -177,7 +177,50 @@ typedef struct BridgeLoop {
     Sweep* s;
     FILE* csv;
     const fbBridgeRun* run;
+    struct RowWindow* window; /* NULL for the baseline */
 } BridgeLoop;
+
+/* The rows around a bridge run's largest event (as EventWindow for one pontoon): a ring of the
+ * last WINDOW_HALF seconds of rows and, from the largest event so far, the rows up to
+ * WINDOW_HALF after it. A row is t and the run's channels. */
+typedef struct RowWindow {
+    int width, capacity; /* values per row (1 + channels), rows of each buffer */
+    double *ring, *kept;
+    int ring_head, ring_count, kept_count;
+    double best, best_t; /* 1e6 + the largest H of any pontoon when wet, else its largest heave */
+} RowWindow;
+
+static void row_window_add(RowWindow* w, int pontoons, double t, const double* v) {
+    double score = -INFINITY, h = 0.0;
+    for (int p = 0; p < pontoons; ++p) {
+        const double* pv = v + FB_BRIDGE_PONTOON_CHANNELS * p;
+        h = pv[7] > h ? pv[7] : h;
+        score = fabs(pv[3]) > score ? fabs(pv[3]) : score;
+    }
+    score = h > 0.0 ? 1e6 + h : score;
+    double* slot = w->ring + (size_t)w->ring_head * w->width;
+    slot[0] = t;
+    memcpy(slot + 1, v, (size_t)(w->width - 1) * sizeof *v);
+    w->ring_head = (w->ring_head + 1) % w->capacity;
+    w->ring_count = w->ring_count < w->capacity ? w->ring_count + 1 : w->capacity;
+    if (w->kept_count == 0 || score > w->best) {
+        /* A new largest event: its window starts from the ring's last WINDOW_HALF seconds. */
+        w->best = score;
+        w->best_t = t;
+        w->kept_count = 0;
+        for (int k = w->ring_count - 1; k >= 0; --k) {
+            const double* r =
+                w->ring +
+                (size_t)((w->ring_head - 1 - k + 2 * w->capacity) % w->capacity) * w->width;
+            if (r[0] >= t - WINDOW_HALF && w->kept_count < w->capacity) {
+                memcpy(w->kept + (size_t)w->kept_count++ * w->width, r,
+                       (size_t)w->width * sizeof *r);
+            }
+        }
+    } else if (t <= w->best_t + WINDOW_HALF && w->kept_count < w->capacity) {
+        memcpy(w->kept + (size_t)w->kept_count++ * w->width, slot, (size_t)w->width * sizeof *slot);
+    }
+}
 
 static int bridge_sample(void* user, double t, const double* values, const fbBridgeSimState* state,
                          long step, long steps) {
@@ -190,6 +233,9 @@ static int bridge_sample(void* user, double t, const double* values, const fbBri
     if (values && bl->csv) {
         fb_bridge_run_write_timeseries_row(bl->csv, bl->run, t, values);
     }
+    if (values && bl->window) {
+        row_window_add(bl->window, fb_bridge_run_pontoon_count(bl->run), t, values);
+    }
 #ifdef FB_HAVE_MPI
     if (bl->s->rank == 0 && bl->s->size > 1 && step % 64 == 0) {
         serve(bl->s);
@@ -200,8 +246,9 @@ static int bridge_sample(void* user, double t, const double* values, const fbBri
     return 0;
 }
 
-/* Runs a bridge case into cdir: case.resolved.yml, timeseries.csv (kept on request), then
- * summary.json (with its baseline) last, each atomically. Returns 0 finished, 1 failed (msg
+/* Runs a bridge case into cdir: case.resolved.yml, timeseries.csv (kept on request),
+ * window.csv (the rows around its largest event), then summary.json (with its baseline) last,
+ * each atomically. Returns 0 finished, 1 failed (msg
  * set), 130 interrupted. */
 static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, char* msg,
                            size_t msg_size) {
@@ -212,8 +259,8 @@ static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, cha
         FB_OK) {
         return 1;
     }
-    enum { B_CASE, B_SERIES, B_SUMMARY, B_COUNT };
-    static const char* const names[B_COUNT] = {"case.resolved.yml", "timeseries.csv",
+    enum { B_CASE, B_SERIES, B_WINDOW, B_SUMMARY, B_COUNT };
+    static const char* const names[B_COUNT] = {"case.resolved.yml", "timeseries.csv", "window.csv",
                                                "summary.json"};
     fbAtomicFile files[B_COUNT];
     memset(files, 0, sizeof files);
@@ -236,16 +283,34 @@ static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, cha
         }
     }
 
+    /* The window's buffers: 2 WINDOW_HALF of rows at the output interval (or WINDOW_MAX). */
+    RowWindow window;
+    memset(&window, 0, sizeof window);
+    window.width = 1 + fb_bridge_run_channel_count(run);
+    double interval = fb_bridge_run_case(run)->sim.output_interval;
+    double rows = interval > 0.0 ? ceil(2.0 * WINDOW_HALF / interval) + 2.0 : WINDOW_MAX;
+    window.capacity = rows < WINDOW_MAX ? (int)rows : WINDOW_MAX;
+    window.ring = malloc((size_t)window.capacity * window.width * sizeof(double));
+    window.kept = malloc((size_t)window.capacity * window.width * sizeof(double));
+
     /* The run with deck loads, then the baseline. */
-    BridgeLoop bl = {s, files[B_SERIES].stream, run};
+    BridgeLoop bl = {s, files[B_SERIES].stream, run, window.ring && window.kept ? &window : NULL};
     int stopped = 0;
     if (rc == 0) {
         fbStatus st =
             fb_bridge_run_model(run, 0, with, bridge_sample, &bl, &stopped, msg, msg_size);
         rc = st != FB_OK ? 1 : stopped ? 130 : 0;
     }
+    if (rc == 0 && files[B_WINDOW].stream) {
+        fb_bridge_run_write_timeseries_header(files[B_WINDOW].stream, run);
+        for (int k = 0; bl.window && k < window.kept_count; ++k) {
+            const double* r = window.kept + (size_t)k * window.width;
+            fb_bridge_run_write_timeseries_row(files[B_WINDOW].stream, run, r[0], r + 1);
+        }
+    }
     if (rc == 0) {
         bl.csv = NULL;
+        bl.window = NULL;
         fbStatus st =
             fb_bridge_run_model(run, 1, without, bridge_sample, &bl, &stopped, msg, msg_size);
         if (st != FB_OK) {
@@ -269,6 +334,8 @@ static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, cha
             fb_atomic_abort(&files[i]);
         }
     }
+    free(window.ring);
+    free(window.kept);
     fb_bridge_run_stats_destroy(with);
     fb_bridge_run_stats_destroy(without);
     fb_bridge_run_destroy(run);

@@ -354,6 +354,69 @@ static void along_s(const SweepData* d, int station, double* out) {
     }
 }
 
+/* A bridge sweep's time window: the case with the largest H of any pontoon, at that pontoon,
+ * from the window.csv the case kept as it ran. */
+static void plot_sweep_bridge_window(const SweepData* d, const char* dir, const char* pdir) {
+    long best = -1;
+    double hmax = -INFINITY;
+    for (long c = 0; c < d->cases; ++c) {
+        if (d->status[c] == SD_FINISHED && isfinite(d->bmax[0][c]) && d->bmax[0][c] > hmax) {
+            hmax = d->bmax[0][c];
+            best = c;
+        }
+    }
+    if (best < 0 || !(hmax > 0.0)) {
+        return;
+    }
+    /* Its pontoon, its pontoons and stations (finite arc lengths), the stations at the pontoons. */
+    int np = 0, ns = 0, pontoon = 0, at_pontoons = 1;
+    for (int p = 0; p < d->pontoons; ++p) {
+        size_t i = (size_t)best * d->pontoons + p;
+        np += isfinite(d->pvar[SD_PV_S][i]) != 0;
+        if (d->pvar[SD_PV_H_MAX][i] == hmax) {
+            pontoon = p;
+        }
+    }
+    for (int k = 0; k < d->stations; ++k) {
+        ns += isfinite(d->svar[SD_SV_S][(size_t)best * d->stations + k]) != 0;
+    }
+    at_pontoons = ns == np;
+    for (int k = 0; at_pontoons && k < np; ++k) {
+        at_pontoons = d->svar[SD_SV_S][(size_t)best * d->stations + k] ==
+                      d->pvar[SD_PV_S][(size_t)best * d->pontoons + k];
+    }
+    double t = d->pvar[SD_PV_H_MAX_T][(size_t)best * d->pontoons + pontoon];
+    char src[2300], path[2100], title[512];
+    snprintf(src, sizeof src, "%s/cases/%s/window.csv", dir, d->name[best]);
+    snprintf(path, sizeof path, "%s/window.csv", pdir);
+    FILE* in = fopen(src, "rb");
+    FILE* out = in ? fopen(path, "wb") : NULL;
+    if (in && out) {
+        char buf[8192];
+        size_t got;
+        while ((got = fread(buf, 1, sizeof buf, in)) > 0) {
+            fwrite(buf, 1, got, out);
+        }
+    }
+    if (in) {
+        fclose(in);
+    }
+    if (!out) {
+        return;
+    }
+    fclose(out);
+    int base = 2 + 12 * pontoon;
+    int cols[6] = {base,     base + 7, base + 9,
+                   base + 3, base + 4, at_pontoons ? 2 + 12 * np + 4 * pontoon + 2 : 0};
+    snprintf(title, sizeof title,
+             "case %s, pontoon %d: the largest freeboard exceedance, H = %.3f m at t = %.2f s",
+             d->name[best], pontoon + 1, hmax, t);
+    double duration = d->var[SD_EV_DURATION][best];
+    double t0 = fmax(0.0, t - 30.0), t1 = isfinite(duration) ? fmin(duration, t + 30.0) : t + 30.0;
+    plot_bridge_window(pdir, "window", "window.csv", 0.5 * (t0 + t1), 0.5 * (t1 - t0), title,
+                       pontoon + 1, cols);
+}
+
 /* A bridge sweep's figures along the bridge: per pontoon the mean events per case, the largest
  * H and downward deck force of all cases; per girder station the largest |My| and |Mz|. */
 static void plot_sweep_bridge(const SweepData* d, const char* pdir) {
@@ -460,6 +523,7 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
     if (d->bridge) {
         plot_gumbel(d, pdir, 2); /* the girder's |My| */
         plot_sweep_bridge(d, pdir);
+        plot_sweep_bridge_window(d, dir, pdir);
     }
     long n = d->groups < 40 ? d->groups : 40;
     const char** labels = malloc((size_t)(n + 1) * sizeof *labels);
