@@ -52,6 +52,7 @@ typedef struct Sweep {
     int stopped_workers;
     double start, last_print;
     int tty;
+    int bridge; /* 1: case 0 is a bridge case (every case must be one), 0: single pontoons */
 } Sweep;
 
 static double now(void) {
@@ -170,6 +171,177 @@ static void write_error(const char* cdir, const char* text) {
     }
 }
 
+/* What the bridge's time loop calls with each step: the interruption check, the time series
+ * (with --keep-timeseries), rank 0's answers to the workers. */
+typedef struct BridgeLoop {
+    Sweep* s;
+    FILE* csv;
+    const fbBridgeRun* run;
+    struct RowWindow* window; /* NULL for the baseline */
+} BridgeLoop;
+
+/* The rows around a bridge run's largest event (as EventWindow for one pontoon): a ring of the
+ * last WINDOW_HALF seconds of rows and, from the largest event so far, the rows up to
+ * WINDOW_HALF after it. A row is t and the run's channels. */
+typedef struct RowWindow {
+    int width, capacity; /* values per row (1 + channels), rows of each buffer */
+    double *ring, *kept;
+    int ring_head, ring_count, kept_count;
+    double best, best_t; /* 1e6 + the largest H of any pontoon when wet, else its largest heave */
+} RowWindow;
+
+static void row_window_add(RowWindow* w, int pontoons, double t, const double* v) {
+    double score = -INFINITY, h = 0.0;
+    for (int p = 0; p < pontoons; ++p) {
+        const double* pv = v + FB_BRIDGE_PONTOON_CHANNELS * p;
+        h = pv[7] > h ? pv[7] : h;
+        score = fabs(pv[3]) > score ? fabs(pv[3]) : score;
+    }
+    score = h > 0.0 ? 1e6 + h : score;
+    double* slot = w->ring + (size_t)w->ring_head * w->width;
+    slot[0] = t;
+    memcpy(slot + 1, v, (size_t)(w->width - 1) * sizeof *v);
+    w->ring_head = (w->ring_head + 1) % w->capacity;
+    w->ring_count = w->ring_count < w->capacity ? w->ring_count + 1 : w->capacity;
+    if (w->kept_count == 0 || score > w->best) {
+        /* A new largest event: its window starts from the ring's last WINDOW_HALF seconds. */
+        w->best = score;
+        w->best_t = t;
+        w->kept_count = 0;
+        for (int k = w->ring_count - 1; k >= 0; --k) {
+            const double* r =
+                w->ring +
+                (size_t)((w->ring_head - 1 - k + 2 * w->capacity) % w->capacity) * w->width;
+            if (r[0] >= t - WINDOW_HALF && w->kept_count < w->capacity) {
+                memcpy(w->kept + (size_t)w->kept_count++ * w->width, r,
+                       (size_t)w->width * sizeof *r);
+            }
+        }
+    } else if (t <= w->best_t + WINDOW_HALF && w->kept_count < w->capacity) {
+        memcpy(w->kept + (size_t)w->kept_count++ * w->width, slot, (size_t)w->width * sizeof *slot);
+    }
+}
+
+static int bridge_sample(void* user, double t, const double* values, const fbBridgeSimState* state,
+                         long step, long steps) {
+    BridgeLoop* bl = user;
+    (void)state;
+    (void)steps;
+    if (interrupted) {
+        return 1;
+    }
+    if (values && bl->csv) {
+        fb_bridge_run_write_timeseries_row(bl->csv, bl->run, t, values);
+    }
+    if (values && bl->window) {
+        row_window_add(bl->window, fb_bridge_run_pontoon_count(bl->run), t, values);
+    }
+#ifdef FB_HAVE_MPI
+    if (bl->s->rank == 0 && bl->s->size > 1 && step % 64 == 0) {
+        serve(bl->s);
+    }
+#else
+    (void)step;
+#endif
+    return 0;
+}
+
+/* Runs a bridge case into cdir: case.resolved.yml, timeseries.csv (kept on request),
+ * window.csv (the rows around its largest event), then summary.json (with its baseline) last,
+ * each atomically. Returns 0 finished, 1 failed (msg
+ * set), 130 interrupted. */
+static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, char* msg,
+                           size_t msg_size) {
+    char path[2048];
+    fbBridgeRun* run = NULL;
+    fbBridgeRunStats *with = NULL, *without = NULL;
+    if (fb_bridge_run_create(def, fb_sweep_case_path(s->sweep), &run, msg, msg_size, NULL, 0) !=
+        FB_OK) {
+        return 1;
+    }
+    enum { B_CASE, B_SERIES, B_WINDOW, B_SUMMARY, B_COUNT };
+    static const char* const names[B_COUNT] = {"case.resolved.yml", "timeseries.csv", "window.csv",
+                                               "summary.json"};
+    fbAtomicFile files[B_COUNT];
+    memset(files, 0, sizeof files);
+    int rc = fb_bridge_run_stats_create(run, &with) != FB_OK ||
+             fb_bridge_run_stats_create(run, &without) != FB_OK;
+    if (rc) {
+        snprintf(msg, msg_size, "out of memory");
+    }
+    for (int i = 0; i < B_COUNT && rc == 0; ++i) {
+        if (i == B_SERIES && !s->keep_timeseries) {
+            continue;
+        }
+        snprintf(path, sizeof path, "%s/%s", cdir, names[i]);
+        rc = fb_atomic_open(&files[i], path, msg, msg_size) != FB_OK;
+    }
+    if (rc == 0) {
+        fb_case_write(files[B_CASE].stream, fb_bridge_run_case(run), 0);
+        if (files[B_SERIES].stream) {
+            fb_bridge_run_write_timeseries_header(files[B_SERIES].stream, run);
+        }
+    }
+
+    /* The window's buffers: 2 WINDOW_HALF of rows at the output interval (or WINDOW_MAX). */
+    RowWindow window;
+    memset(&window, 0, sizeof window);
+    window.width = 1 + fb_bridge_run_channel_count(run);
+    double interval = fb_bridge_run_case(run)->sim.output_interval;
+    double rows = interval > 0.0 ? ceil(2.0 * WINDOW_HALF / interval) + 2.0 : WINDOW_MAX;
+    window.capacity = rows < WINDOW_MAX ? (int)rows : WINDOW_MAX;
+    window.ring = malloc((size_t)window.capacity * window.width * sizeof(double));
+    window.kept = malloc((size_t)window.capacity * window.width * sizeof(double));
+
+    /* The run with deck loads, then the baseline. */
+    BridgeLoop bl = {s, files[B_SERIES].stream, run, window.ring && window.kept ? &window : NULL};
+    int stopped = 0;
+    if (rc == 0) {
+        fbStatus st =
+            fb_bridge_run_model(run, 0, with, bridge_sample, &bl, &stopped, msg, msg_size);
+        rc = st != FB_OK ? 1 : stopped ? 130 : 0;
+    }
+    if (rc == 0 && files[B_WINDOW].stream) {
+        fb_bridge_run_write_timeseries_header(files[B_WINDOW].stream, run);
+        for (int k = 0; bl.window && k < window.kept_count; ++k) {
+            const double* r = window.kept + (size_t)k * window.width;
+            fb_bridge_run_write_timeseries_row(files[B_WINDOW].stream, run, r[0], r + 1);
+        }
+    }
+    if (rc == 0) {
+        bl.csv = NULL;
+        bl.window = NULL;
+        fbStatus st =
+            fb_bridge_run_model(run, 1, without, bridge_sample, &bl, &stopped, msg, msg_size);
+        if (st != FB_OK) {
+            size_t n = strlen(msg);
+            snprintf(msg + n, msg_size - n, " (baseline)");
+        }
+        rc = st != FB_OK ? 1 : stopped ? 130 : 0;
+    }
+
+    /* The summary, then every file into place, summary.json last. */
+    if (rc == 0) {
+        fb_bridge_run_write_summary(files[B_SUMMARY].stream, run, with, without);
+        for (int i = 0; i < B_COUNT && rc == 0; ++i) {
+            if (files[i].stream && fb_atomic_commit(&files[i], msg, msg_size) != FB_OK) {
+                rc = 1;
+            }
+        }
+    }
+    for (int i = 0; i < B_COUNT; ++i) {
+        if (files[i].stream) {
+            fb_atomic_abort(&files[i]);
+        }
+    }
+    free(window.ring);
+    free(window.kept);
+    fb_bridge_run_stats_destroy(with);
+    fb_bridge_run_stats_destroy(without);
+    fb_bridge_run_destroy(run);
+    return rc;
+}
+
 /* Runs case `index` and writes its directory: case.resolved.yml, timeseries.csv (kept on
  * request), baseline.json, then summary.json, each atomically; summary.json last, so that its
  * presence means the case is complete. A failure writes error.txt. Returns 0 finished, 1
@@ -187,9 +359,29 @@ static int run_case(Sweep* s, long index) {
     snprintf(path, sizeof path, "%s/error.txt", cdir);
     remove(path);
 
-    /* The case and its models. */
+    /* The case and its models; a bridge case by the bridge run. */
     double t_start = now();
     fbStatus st = fb_sweep_case(s->sweep, index, &def, msg, sizeof msg);
+    if (st == FB_OK && (def.bridge.bridge.pontoon_count > 0) != s->bridge) {
+        snprintf(msg, sizeof msg,
+                 "bridge.pontoons: the cases of a sweep are all bridges or all single pontoons, "
+                 "as its first case (%s)",
+                 s->bridge ? "a bridge" : "one pontoon");
+        st = FB_ERR_INVALID;
+    }
+    if (st == FB_OK && s->bridge) {
+        int r = run_bridge_case(s, &def, cdir, msg, sizeof msg);
+        if (r == 1) {
+            write_error(cdir, msg);
+        }
+        snprintf(path, sizeof path, "%s/log.txt", cdir);
+        FILE* log = r == 0 ? fopen(path, "w") : NULL;
+        if (log) {
+            fprintf(log, "rank %d: bridge case %.6f s\n", s->rank, now() - t_start);
+            fclose(log);
+        }
+        return r;
+    }
     if (st == FB_OK) {
         st = fb_run_create(&def, fb_sweep_case_path(s->sweep), 1, &run, msg, sizeof msg, NULL, 0);
     }
@@ -411,7 +603,7 @@ static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir
     SweepData d;
     char path[2048], msg[1024], history[1024];
     if (sd_alloc(&d, fb_sweep_case_count(sweep), fb_sweep_group_count(sweep)) != 0 ||
-        sd_from_sweep(&d, sweep) != 0) {
+        sd_from_sweep(&d, sweep) != 0 || sd_setup_kind(&d, sweep) != 0) {
         fprintf(stderr, "freeboard sweep: error: out of memory\n");
         sd_free(&d);
         return CLI_EXIT_ERROR;
@@ -517,6 +709,12 @@ static int run_sweep(const CliArgs* args) {
     s.start = now();
     s.last_print = -1e9;
     s.tty = isatty(STDERR_FILENO);
+    {
+        /* The first case decides: a sweep of bridges or of single pontoons. */
+        static fbCaseDef first;
+        s.bridge = s.total > 0 && fb_sweep_case(sweep, 0, &first, msg, sizeof msg) == FB_OK &&
+                   first.bridge.bridge.pontoon_count > 0;
+    }
     if (rank == 0) {
         s.todo = malloc((size_t)s.total * sizeof *s.todo);
         for (long c = 0; s.todo && c < s.total; ++c) {
@@ -581,7 +779,9 @@ const CliCommand cli_cmd_sweep = {
     "CF), DIR/statistics.csv (per group of seeds: Gumbel fits, 90 % fractile and its band,\n"
     "event rates), DIR/plots/ (gnuplot scripts, SVG, PNG) and DIR/report.html. Under mpirun\n"
     "the cases are spread over the ranks (DIR on a file system they share). Exit status 1 when\n"
-    "a case failed (its error is in cases/<name>/error.txt; the others go on).",
+    "a case failed (its error is in cases/<name>/error.txt; the others go on). A base case with\n"
+    "bridge.pontoons > 0 makes a sweep of bridges: per-pontoon and per-station results (the\n"
+    "pontoon and station dimensions of results.nc) and the bars along the bridge.",
     sweep_options,
     (int)(sizeof sweep_options / sizeof sweep_options[0]),
     run_sweep,

@@ -19,6 +19,12 @@ int plot_run(const char* dir, const char* name);
 int plot_time_window(const char* dir, const char* name, const char* csv, double t, double half,
                      const char* title);
 
+/* The time window [t - half, t + half] of one pontoon of a bridge's timeseries.csv: columns
+ * (1-based) of its incident wave, H, Fz deck, eta3, eta4 and of a girder station's My (0: no
+ * such panel). Writes dir/NAME.gp and draws it. Returns 0 when drawn. */
+int plot_bridge_window(const char* dir, const char* name, const char* csv, double t, double half,
+                       const char* title, int pontoon, const int columns[6]);
+
 /* The depth over the deck from a CSV with columns t,x,y,h (deck_depth.csv): a map of h at the
  * cell centres. Writes dir/NAME.gp and draws it. Returns 0 when drawn. */
 int plot_deck_depth(const char* dir, const char* name, const char* csv, const char* title);
@@ -27,6 +33,14 @@ int plot_deck_depth(const char* dir, const char* name, const char* csv, const ch
  * pontoon along the bridge later): writes dir/NAME.csv and NAME.gp and draws it. */
 int plot_bars(const char* dir, const char* name, const char* title, const char* ylabel, int n,
               const char* const* labels, const double* with, const double* without);
+
+/* Bars along a bridge: `panels` panels (one per quantity, ylabels[k]) of one value per item
+ * (`item` "pontoon" or "station", numbered from 1; s their arc lengths [m] or NULL) with and
+ * without deck loads (without may be NULL): writes dir/NAME.csv and NAME.gp and draws
+ * NAME.svg and NAME.png. Returns 0 when drawn. */
+int plot_bridge_bars(const char* dir, const char* name, const char* title, const char* item, int n,
+                     const double* s, int panels, const char* const* ylabels,
+                     const double* const* with, const double* const* without);
 
 /* The sweep's figures into DIR/plots/: the window around the largest event (kept by its case),
  * Gumbel probability plots, bars of the 90 % fractiles. Prints a note when gnuplot is absent. */

@@ -28,5 +28,6 @@
 #include <freeboard/beam.h>
 #include <freeboard/bridge_sim.h>
 #include <freeboard/bridge_modes.h>
+#include <freeboard/bridge_run.h>
 
 #endif
