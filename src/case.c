@@ -7,6 +7,7 @@
  * offending key is traced back to its place in the file.
  */
 #include <freeboard/case.h>
+#include <freeboard/swe.h>
 
 #include <assert.h>
 #include <errno.h>
@@ -1198,6 +1199,8 @@ static const char* const flow_names[] = {[FB_DECK_CELLS] = "cells", [FB_DECK_SWE
 static int model_is_swe(const void* base) {
     return ((const fbDeckModelDef*)base)->flow == FB_DECK_SWE;
 }
+static const char* const swe_scheme_names[] = {
+    [FB_SWE_HEUN] = "heun", [FB_SWE_HANCOCK] = "hancock"};
 static const fbKeySpec swe_keys[] = {
     {.name = "dx",
      .kind = FB_KEY_NUMBER,
@@ -1218,8 +1221,14 @@ static const fbKeySpec swe_keys[] = {
      .unit_word = "metres",
      .help = "films thinner than this stay in place (weight counted) until deeper water is near",
      .range = {1e-6, 0.1, 0, 0}},
+    {.name = "scheme",
+     .kind = FB_KEY_CHOICE,
+     .offset = offsetof(fbDeckFlowDef, scheme),
+     .help = "time stepping: hancock (one flux evaluation a sub-step) or heun (two)",
+     .choices = swe_scheme_names,
+     .choice_count = 2},
 };
-static const fbKeyTable swe_table = {"The shallow-water deck model (model.deck: swe).", swe_keys, 3,
+static const fbKeyTable swe_table = {"The shallow-water deck model (model.deck: swe).", swe_keys, 4,
                                      NULL, NULL};
 
 /* model: the memo's cell model. */

@@ -30,6 +30,7 @@ fbDeckModelDef fb_deck_model_def_default(void) {
     m.swe.dx = 0.5;
     m.swe.cfl = 0.45;
     m.swe.h_film = 1e-3;
+    m.swe.scheme = 1; /* FB_SWE_HANCOCK */
     return m;
 }
 

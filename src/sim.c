@@ -588,6 +588,7 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
         sd.dx = model->swe.dx;
         sd.cfl = model->swe.cfl;
         sd.h_film = model->swe.h_film;
+        sd.scheme = (fbSweScheme)model->swe.scheme;
         st = fb_swe_create(pontoon, &sd, model, water, &s->swe, msg, msg_size);
         if (st != FB_OK) {
             fb_sim_destroy(s);

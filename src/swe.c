@@ -1,6 +1,7 @@
 /* The shallow-water deck-flow model (memo section 4): finite volumes on a Cartesian grid masked
  * by the plan and the columns, HLL fluxes with hydrostatic reconstruction (Audusse et al. 2004),
- * MUSCL-minmod reconstruction, Heun (SSP-RK2) sub-steps from the CFL condition, and the deck
+ * MUSCL-minmod reconstruction, MUSCL-Hancock (or Heun, SSP-RK2) sub-steps from the CFL
+ * condition, and the deck
  * edge as local exact dam-break (Riemann) problems (Greco & Lugni 2012). docs/theory.md,
  * "Shallow-water deck flow (memo section 4)". */
 #include <freeboard/swe.h>
@@ -71,6 +72,7 @@ struct fbSweState {
     double* prev_zeta;      /* probe elevations of the last advance [m] */
     double inflow, outflow; /* cumulative volumes over the edge [m^3] */
     long substeps, floored, rejected;
+    double rmax_last; /* the CFL rate of the last flux evaluation [1/s] (Hancock's step guess) */
     /* Scratch (not copied). */
     double *h1, *hu1, *hv1;  /* first Heun stage */
     double *rm0, *rx0, *ry0; /* volume and momentum rates of the first stage [m^3/s, m^4/s^2] */
@@ -98,6 +100,7 @@ fbSweDef fb_swe_def_default(void) {
     d.dx = 0.5;
     d.cfl = 0.45;
     d.reconstruction = FB_SWE_MUSCL_MINMOD;
+    d.scheme = FB_SWE_HANCOCK;
     d.edge = FB_SWE_EDGE_OPEN;
     d.h_dry = 1e-6;
     d.h_film = 1e-3;
@@ -601,6 +604,8 @@ static fbStatus check_def(const fbSweDef* d, char* msg, size_t msg_size) {
                d->reconstruction != FB_SWE_MUSCL_MINMOD) {
         snprintf(text, sizeof text, "model.swe.reconstruction: unknown value %d",
                  (int)d->reconstruction);
+    } else if (d->scheme != FB_SWE_HEUN && d->scheme != FB_SWE_HANCOCK) {
+        snprintf(text, sizeof text, "model.swe.scheme: unknown value %d", (int)d->scheme);
     } else if (d->edge != FB_SWE_EDGE_OPEN && d->edge != FB_SWE_EDGE_WALL) {
         snprintf(text, sizeof text, "model.swe.edge: unknown value %d", (int)d->edge);
     } else if (!(isfinite(d->h_dry) && d->h_dry >= 0.0 && d->h_dry <= 0.1)) {
@@ -837,6 +842,7 @@ void fb_swe_state_copy(fbSweState* dst, const fbSweState* src) {
     dst->substeps = src->substeps;
     dst->floored = src->floored;
     dst->rejected = src->rejected;
+    dst->rmax_last = src->rmax_last;
 }
 
 void fb_swe_state_set(const fbSwe* s, fbSweState* st, const double* h, const double* u,
@@ -999,6 +1005,58 @@ static void reconstruct(const fbSwe* s, fbSweState* st, const double* h, const d
     }
 }
 
+/* MUSCL-Hancock's predictor: the face values of the active cells deeper than h_film moved half a
+ * sub-step (`half` [s]) ahead by the primitive, quasi-linear shallow-water equations with the
+ * cell's limited slopes (the surface slope carries the bed's tilt, so the in-plane body force
+ * is in it):
+ *   h_t = -(u h_x + h u_x + v h_y + h v_y),  u_t = -(u u_x + v u_y + g eta_x),
+ *   v_t = -(u v_x + v v_y + g eta_y).
+ * The bed is held over the half step (eta moves with h). A cell whose predicted face depths
+ * would turn negative keeps its unpredicted values (positivity), as do thinner cells. At rest
+ * (u = v = 0, eta flat) nothing moves: the scheme stays well balanced. */
+static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forcing* f,
+                    double half) {
+    const int nx = s->nx, ny = s->ny;
+    const double ix = 1.0 / s->dx, iy = 1.0 / s->dy, g = f->g, hfilm = s->def.h_film;
+    for (int j = 0; j < ny; ++j) {
+        for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
+            int k = i + nx * j;
+            double hk = h[k];
+            if (!s->fluid[k] || !(hk > hfilm)) {
+                continue;
+            }
+            double* r = st->rec + (size_t)REC * k;
+            double uk = st->pu[k], vk = st->pv[k];
+            double hx = (r[1] - r[0]) * ix, ex = (r[3] - r[2]) * ix;
+            double ux = (r[5] - r[4]) * ix, vx = (r[7] - r[6]) * ix;
+            double hy = (r[9] - r[8]) * iy, ey = (r[11] - r[10]) * iy;
+            double vy = (r[13] - r[12]) * iy, uy = (r[15] - r[14]) * iy;
+            double dh = -half * (uk * hx + hk * ux + vk * hy + hk * vy);
+            double du = -half * (uk * ux + vk * uy + g * ex);
+            double dv = -half * (uk * vx + vk * vy + g * ey);
+            if (r[0] + dh < 0.0 || r[1] + dh < 0.0 || r[8] + dh < 0.0 || r[9] + dh < 0.0) {
+                continue;
+            }
+            r[0] += dh;
+            r[1] += dh;
+            r[2] += dh;
+            r[3] += dh;
+            r[4] += du;
+            r[5] += du;
+            r[6] += dv;
+            r[7] += dv;
+            r[8] += dh;
+            r[9] += dh;
+            r[10] += dh;
+            r[11] += dh;
+            r[12] += dv;
+            r[13] += dv;
+            r[14] += du;
+            r[15] += du;
+        }
+    }
+}
+
 /* Accumulated edge volume rates of one stage [m^3/s]. */
 typedef struct EdgeRates {
     double in, out;
@@ -1136,7 +1194,7 @@ static inline void any_face(const fbSwe* s, fbSweState* st, const Rates* R, int 
 /* The rates of a state (volume and momentum per cell, into rm1/rx1/ry1 and rate) with the
  * centred source of the second-order hydrostatic reconstruction. */
 static void rates(const fbSwe* s, fbSweState* st, const double* h, const double* hu,
-                  const double* hv, const Forcing* f, EdgeRates* er) {
+                  const double* hv, const Forcing* f, double half, EdgeRates* er) {
     const int nx = s->nx, ny = s->ny;
     const double g = f->g;
     er->in = er->out = 0.0;
@@ -1149,6 +1207,9 @@ static void rates(const fbSwe* s, fbSweState* st, const double* h, const double*
         }
     }
     reconstruct(s, st, h, hu, hv, f);
+    if (half > 0.0) {
+        predict(s, st, h, f, half);
+    }
     const Rates rx = {st->rm1, st->rx1, st->ry1, st->rate};
     const Rates ry = {st->rm1, st->ry1, st->rx1, st->rate};
 
@@ -1391,6 +1452,67 @@ static int finish_substep(const fbSwe* s, fbSweState* st) {
     return ok;
 }
 
+/* The largest CFL rate of the active cells from the last rates evaluation [1/s]. */
+static double rate_max(const fbSwe* s, const fbSweState* st) {
+    double rmax = 0.0;
+    for (int j = 0; j < s->ny; ++j) {
+        for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
+            int k = i + s->nx * j;
+            double r = 0.5 * st->rate[k] * s->inv_cap[k];
+            rmax = r > rmax ? r : rmax;
+        }
+    }
+    return rmax;
+}
+
+/* One MUSCL-Hancock sub-step from `done` into the host step dt, committed into st: the step
+ * from the last evaluation's CFL rate (accepted when this evaluation's rate allows it within
+ * 10 %, which keeps the Courant number below 0.5 at cfl 0.45, else redone with the rate found),
+ * the fluxes of the face values predicted to the sub-step's middle with the forcing there, one
+ * update; halved when a depth would turn negative. */
+static fbStatus hancock_substep(const fbSwe* s, fbSweState* st, double dt, double done,
+                                const fbDeckInput* in, const fbSweInput* ex, double* taken,
+                                int* floored, EdgeRates* e) {
+    double rest = dt - done, h = rest;
+    if (st->rmax_last > 0.0 && s->def.cfl / st->rmax_last < h) {
+        h = s->def.cfl / st->rmax_last;
+        if (rest - h < 0.25 * h) {
+            h = 0.5 * rest; /* no sliver of a last sub-step */
+        }
+    }
+    for (int tries = 0; tries < 60; ++tries) {
+        Forcing f;
+        forcing_at(s, st, in, ex, (done + 0.5 * h) / dt, &f, floored);
+        rates(s, st, st->h, st->hu, st->hv, &f, 0.5 * h, e);
+        double rmax = rate_max(s, st);
+        st->rmax_last = rmax;
+        if (rmax > 0.0 && h * rmax > 1.1 * s->def.cfl) {
+            h = s->def.cfl / rmax;
+            ++st->rejected;
+            continue;
+        }
+        if (!stage_update(s, st, st->h, st->hu, st->hv, st->rm1, st->rx1, st->ry1, h, st->h1,
+                          st->hu1, st->hv1)) {
+            h *= 0.5;
+            ++st->rejected;
+            continue;
+        }
+        for (int j = 0; j < s->ny; ++j) {
+            for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
+                int k = i + s->nx * j;
+                if (s->fluid[k]) {
+                    st->h[k] = st->h1[k];
+                    st->hu[k] = st->hu1[k];
+                    st->hv[k] = st->hv1[k];
+                }
+            }
+        }
+        *taken = h;
+        return FB_OK;
+    }
+    return FB_ERR_NUMERIC;
+}
+
 /* Advances st over dt in place. */
 static fbStatus advance(const fbSwe* s, fbSweState* st, double dt, const fbDeckInput* in,
                         const fbSweInput* ex) {
@@ -1407,12 +1529,35 @@ static fbStatus advance(const fbSwe* s, fbSweState* st, double dt, const fbDeckI
             return FB_ERR_NUMERIC;
         }
 
-        /* First stage rates at the start of the sub-step; the sub-step from the CFL bound. */
+        if (s->def.scheme == FB_SWE_HANCOCK) {
+            double h = 0.0;
+            int floored = 0;
+            EdgeRates e;
+            fbStatus hs = hancock_substep(s, st, dt, done, in, ex, &h, &floored, &e);
+            if (hs != FB_OK) {
+                return hs;
+            }
+            st->inflow += h * e.in;
+            st->outflow += h * e.out;
+            st->floored += floored;
+            ++st->substeps;
+            if (!finish_substep(s, st)) {
+                return FB_ERR_NUMERIC;
+            }
+            done += h;
+            if (dt - done <= 1e-12 * dt) {
+                break;
+            }
+            continue;
+        }
+
+        /* Heun. First stage rates at the start of the sub-step; the sub-step from the CFL
+         * bound. */
         Forcing f0, f1;
         int floored = 0, fl1 = 0;
         forcing_at(s, st, in, ex, done / dt, &f0, &floored);
         EdgeRates e0, e1;
-        rates(s, st, st->h, st->hu, st->hv, &f0, &e0);
+        rates(s, st, st->h, st->hu, st->hv, &f0, 0.0, &e0);
         keep_stage_rates(st);
         double rmax = 0.0;
         for (int j = 0; j < s->ny; ++j) {
@@ -1455,7 +1600,7 @@ static fbStatus advance(const fbSwe* s, fbSweState* st, double dt, const fbDeckI
                 }
             }
             forcing_at(s, st, in, ex, (done + h) / dt, &f1, &fl1);
-            rates(s, st, st->h1, st->hu1, st->hv1, &f1, &e1);
+            rates(s, st, st->h1, st->hu1, st->hv1, &f1, 0.0, &e1);
             /* Final: u + h/2 (r0 + r1), written as a stage update with the summed rates. */
             for (int j = 0; j < s->ny; ++j) {
                 for (int i = st->lo[j]; i <= st->hi[j]; ++i) {

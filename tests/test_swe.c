@@ -157,12 +157,13 @@ static void test_stoker(void** state) {
 }
 
 /* A linear seiche in a closed channel (smooth flow): the scheme's second order, 1.9 or better,
- * and the first-order scheme's first. */
+ * with either time stepping (MUSCL-Hancock, the default, and Heun), and the first-order
+ * scheme's first. */
 static void test_seiche_order(void** state) {
     (void)state;
     const double H = 0.5, eps = 1e-5, Lc = 20.0, k = PI / Lc, om = k * sqrt(G * H);
-    double e[2][3];
-    for (int r = 0; r < 2; ++r) {
+    double e[3][3];
+    for (int r = 0; r < 3; ++r) {
         for (int q = 0; q < 3; ++q) {
             double dx = 0.5 / (1 << q);
             fbPontoonDef p = fb_pontoon_def_default();
@@ -172,7 +173,8 @@ static void test_seiche_order(void** state) {
             fbSweDef d = fb_swe_def_default();
             d.dx = dx;
             d.edge = FB_SWE_EDGE_WALL;
-            d.reconstruction = r == 0 ? FB_SWE_MUSCL_MINMOD : FB_SWE_FIRST_ORDER;
+            d.reconstruction = r == 1 ? FB_SWE_FIRST_ORDER : FB_SWE_MUSCL_MINMOD;
+            d.scheme = r == 2 ? FB_SWE_HEUN : FB_SWE_HANCOCK;
             fbSwe* s = build(&p, &d);
             const fbCells* c = fb_swe_cells(s);
             double* h = malloc((size_t)c->count * sizeof *h);
@@ -195,10 +197,13 @@ static void test_seiche_order(void** state) {
         }
     }
     double p2 = log2(e[0][1] / e[0][2]), p1 = log2(e[1][1] / e[1][2]);
+    double ph = log2(e[2][1] / e[2][2]);
     printf("seiche: relative L1 after one period %.3e %.3e %.3e (order %.2f); first order %.3e "
-           "%.3e %.3e (order %.2f)\n",
-           e[0][0], e[0][1], e[0][2], p2, e[1][0], e[1][1], e[1][2], p1);
+           "%.3e %.3e (order %.2f); Heun %.3e %.3e %.3e (order %.2f)\n",
+           e[0][0], e[0][1], e[0][2], p2, e[1][0], e[1][1], e[1][2], p1, e[2][0], e[2][1], e[2][2],
+           ph);
     assert_true(p2 > 1.9);
+    assert_true(ph > 1.9);
     assert_true(p1 > 0.8 && p1 < 1.3);
 }
 

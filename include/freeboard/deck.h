@@ -40,6 +40,7 @@ typedef struct fbDeckFlowDef {
     double cfl;    /* Courant number of the sub-steps, (0, 0.5]; default 0.45 */
     double h_film; /* films thinner than this stay in place, their weight counted, until deeper
                       water comes within two cells [m], [1e-6, 0.1]; default 1e-3 */
+    int scheme;    /* time stepping, an fbSweScheme (swe.h): 1 MUSCL-Hancock (default), 0 Heun */
 } fbDeckFlowDef;
 
 /** Parameters of the deck model. */

@@ -34,6 +34,13 @@ typedef enum fbSweReconstruction {
     FB_SWE_MUSCL_MINMOD = 1 /**< piecewise linear, minmod limiter (second order, the default) */
 } fbSweReconstruction;
 
+/** Time stepping of the sub-steps. */
+typedef enum fbSweScheme {
+    FB_SWE_HEUN = 0,   /**< Heun (SSP-RK2): two flux evaluations a sub-step */
+    FB_SWE_HANCOCK = 1 /**< MUSCL-Hancock: the face values predicted half a sub-step ahead from
+                            the cell's slopes, one flux evaluation a sub-step (the default) */
+} fbSweScheme;
+
 /** What the deck edge does. */
 typedef enum fbSweEdge {
     FB_SWE_EDGE_OPEN = 0, /**< Greco's edge: inflow and outflow by local dam-break problems */
@@ -47,6 +54,7 @@ typedef struct fbSweDef {
     double cfl; /* Courant number of the sub-steps [-], (0, 0.5]; default 0.45 (the
                    positivity bound of the second-order scheme is 0.5) */
     fbSweReconstruction reconstruction; /* default FB_SWE_MUSCL_MINMOD */
+    fbSweScheme scheme;                 /* default FB_SWE_HANCOCK */
     fbSweEdge edge;                     /* default FB_SWE_EDGE_OPEN */
     double h_dry;     /* depth below which velocities are set to zero [m], [0, 0.1]; default
                          1e-6 */
