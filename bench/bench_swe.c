@@ -5,8 +5,11 @@
  * here: 100 cosines from a JONSWAP spectrum (Hs 2.1 m, Tp 5.2 s, gamma 3.3) travelling along the
  * long axis with fixed pseudo-random phases and frequencies (one at random in each of 100 equal
  * bands, so that the record does not repeat). Prints the CPU time for 3 hours (target 60 s;
- * the wall time too), the cost per wet cell-step and the mass balance. Exits 2 when slower than
- * the target. Usage: bench_swe [simulated seconds, default 10800]. */
+ * the wall time too), the cost per wet cell-step and the mass balance. Then the issue's case
+ * proper: the embedded default case with model.deck: swe at dx 0.5 m, the pontoon free in the
+ * solver of freeboard simulate (its own waves, deck loads resolved in the step), no baseline.
+ * Exits 2 when either is slower than the target. Usage: bench_swe [simulated seconds, default
+ * 10800]. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -14,6 +17,7 @@
 #include <time.h>
 
 #include <freeboard/freeboard.h>
+#include <freeboard/run.h>
 #include <freeboard/swe.h>
 
 #define NCOMP 100
@@ -40,6 +44,73 @@ static double jonswap(double w, double hs, double tp, double gamma) {
     double r = exp(-(w - wp) * (w - wp) / (2.0 * sigma * sigma * wp * wp));
     return ag * 5.0 / 16.0 * hs * hs * pow(wp, 4) * pow(w, -5) * exp(-1.25 * pow(w / wp, -4)) *
            pow(gamma, r);
+}
+
+/* Wet cells summed over the recorded steps of a coupled run. */
+typedef struct Coupled {
+    double wet_cell_steps;
+    long steps, wet_steps;
+} Coupled;
+
+static int on_sample(void* user, const fbSimSample* sample, const fbSimState* state, int recorded,
+                     long step, long steps) {
+    Coupled* c = user;
+    (void)state;
+    (void)recorded;
+    (void)step;
+    (void)steps;
+    c->steps++;
+    c->wet_steps += sample->deck.wet_cells > 0;
+    c->wet_cell_steps += sample->deck.wet_cells;
+    return 0;
+}
+
+/* The issue's benchmark proper: the embedded default case with model.deck: swe at dx 0.5 m,
+ * the pontoon free in its six degrees of freedom (the solver of freeboard simulate, deck loads
+ * resolved in the step), without the baseline run. Returns 0 when within the target. */
+static int coupled(double duration, double target) {
+    fbCaseDef def = fb_case_def_default();
+    char msg[512], value[64];
+    snprintf(value, sizeof value, "%.17g", duration);
+    if (fb_case_set(&def, "model.deck", "swe", msg, sizeof msg) != FB_OK ||
+        fb_case_set(&def, "model.swe.dx", "0.5", msg, sizeof msg) != FB_OK ||
+        fb_case_set(&def, "simulation.duration", value, msg, sizeof msg) != FB_OK) {
+        fprintf(stderr, "bench_swe: %s\n", msg);
+        return 1;
+    }
+    double t0 = now(), c0 = cpu();
+    fbRun* run = NULL;
+    if (fb_run_create(&def, NULL, 0, &run, msg, sizeof msg, NULL, 0) != FB_OK) {
+        fprintf(stderr, "bench_swe: %s\n", msg);
+        return 1;
+    }
+    double c_prep = cpu() - c0;
+    static fbRunStats stats;
+    fb_run_stats_init(&stats);
+    Coupled c = {0.0, 0, 0};
+    if (fb_run_model(fb_run_sim(run), &stats, on_sample, &c, NULL, msg, sizeof msg) != FB_OK) {
+        fprintf(stderr, "bench_swe: %s\n", msg);
+        fb_run_destroy(run);
+        return 1;
+    }
+    double used = cpu() - c0, wall = now() - t0, per3h = used * 10800.0 / duration;
+    printf("bench_swe: the default case, model.deck: swe, dx 0.50 m, free pontoon (freeboard "
+           "simulate's solver, no baseline), %.0f s simulated\n",
+           duration);
+    printf("  %.2f s CPU (%.2f s of it preparing: waves, models; %.2f s wall): 3 h take %.1f s CPU "
+           "(target %.0f s) -> %s\n",
+           used, c_prep, wall, per3h, target, per3h <= target ? "OK" : "SLOW");
+    printf("  deck wet in %.1f %% of the steps, %.0f wet cells on average when wet; cost %.1f ns "
+           "per wet cell-step (the whole run's CPU over the wet cells summed over the steps)\n",
+           100.0 * c.wet_steps / (c.steps ? c.steps : 1),
+           c.wet_steps ? c.wet_cell_steps / c.wet_steps : 0.0,
+           c.wet_cell_steps > 0 ? 1e9 * used / c.wet_cell_steps : 0.0);
+    printf("  %d exceedance events, largest Fz %.1f kN at t = %.1f s, water balance %.2e kg of "
+           "%.6g kg inflow\n",
+           stats.exceedance.count, stats.Fz_min / 1e3, stats.Fz_min_t,
+           stats.flow_water - stats.flow_in + stats.flow_out, stats.flow_in);
+    fb_run_destroy(run);
+    return per3h <= target ? 0 : 2;
 }
 
 int main(int argc, char** argv) {
@@ -171,5 +242,6 @@ int main(int argc, char** argv) {
     free(cim);
     fb_swe_state_destroy(st);
     fb_swe_destroy(swe);
-    return per3h <= target ? 0 : 2;
+    int rc_coupled = coupled(duration, target);
+    return rc_coupled == 1 ? 1 : (per3h <= target && rc_coupled == 0 ? 0 : 2);
 }
