@@ -78,40 +78,60 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
             return FB_OK; /* not on the grid: direct sums */
         }
     }
-    size_t half = (size_t)M / 2 + 1;
+    enum { GROUP = 8 }; /* rows transformed together, written a cache line a step */
+    size_t half = (size_t)M / 2 + 1, stride = ((size_t)M + 7) / 8 * 8;
     fftw_complex* X = fftw_malloc(half * sizeof *X);
-    double* y = fftw_malloc((size_t)M * sizeof *y);
+    double* y = fftw_malloc((size_t)GROUP * stride * sizeof *y);
+    double* rot = malloc(2 * (size_t)J * sizeof *rot);
     f->table = malloc((size_t)f->rows * (size_t)M * sizeof *f->table);
     fftw_plan plan = X && y ? fftw_plan_dft_c2r_1d((int)M, X, y, FFTW_ESTIMATE) : NULL;
-    if (!X || !y || !f->table || !plan) {
+    if (!X || !y || !rot || !f->table || !plan) {
         if (plan) {
             fftw_destroy_plan(plan);
         }
         fftw_free(X);
         fftw_free(y);
+        free(rot);
         free(bin);
         free(f->table);
         f->table = NULL;
         return FB_ERR_NOMEM;
     }
+    for (int j = 0; j < J; ++j) {
+        double ph = f->w[j] * f->t0;
+        rot[2 * j] = cos(ph);
+        rot[2 * j + 1] = sin(ph);
+    }
 
     /* Row q: y[s] = sum_j Re[c_qj e^{i w_j (t0 + s dt)}]; with X[m] = c e^{i w t0} / 2 the
-     * Hermitian c2r transform gives exactly that. */
-    for (int q = 0; q < f->rows; ++q) {
-        memset(X, 0, half * sizeof *X);
-        for (int j = 0; j < J; ++j) {
-            double cr = f->cr[(size_t)q * (size_t)J + (size_t)j];
-            double ci = f->ci[(size_t)q * (size_t)J + (size_t)j];
-            double ph = f->w[j] * f->t0;
-            X[bin[j]][0] += 0.5 * (cr * cos(ph) - ci * sin(ph));
-            X[bin[j]][1] += 0.5 * (cr * sin(ph) + ci * cos(ph));
+     * Hermitian c2r transform gives exactly that. The table is time major (table[s rows + q]),
+     * so that a step reads its rows from one stretch of memory. */
+    const size_t rows = (size_t)f->rows;
+    for (size_t q0 = 0; q0 < rows; q0 += GROUP) {
+        size_t count = rows - q0 < GROUP ? rows - q0 : GROUP;
+        for (size_t g = 0; g < count; ++g) {
+            size_t q = q0 + g;
+            memset(X, 0, half * sizeof *X);
+            for (int j = 0; j < J; ++j) {
+                double cr = f->cr[q * (size_t)J + (size_t)j];
+                double ci = f->ci[q * (size_t)J + (size_t)j];
+                double c = rot[2 * j], s = rot[2 * j + 1];
+                X[bin[j]][0] += 0.5 * (cr * c - ci * s);
+                X[bin[j]][1] += 0.5 * (cr * s + ci * c);
+            }
+            fftw_execute_dft_c2r(plan, X, y + g * stride);
         }
-        fftw_execute(plan);
-        memcpy(f->table + (size_t)q * (size_t)M, y, (size_t)M * sizeof *y);
+        for (size_t s = 0; s < (size_t)M; ++s) {
+            double* row = f->table + s * rows + q0;
+            for (size_t g = 0; g < count; ++g) {
+                row[g] = y[g * stride + s];
+            }
+        }
     }
     fftw_destroy_plan(plan);
     fftw_free(X);
     fftw_free(y);
+    free(rot);
     free(bin);
     f->period = M;
     return FB_OK;
@@ -329,7 +349,7 @@ void fb_forcing_at(const fbForcing* f, fbForcingCursor* c, long n, double* chann
     if (f->period > 0) {
         long s = n % f->period;
         for (int q = 0; q < f->rows; ++q) {
-            double v = ramp * f->table[(size_t)q * (size_t)f->period + (size_t)s];
+            double v = ramp * f->table[(size_t)s * (size_t)f->rows + (size_t)q];
             if (q < FB_FORCING_MAX_CHANNELS) {
                 channels[q] = v;
             } else {

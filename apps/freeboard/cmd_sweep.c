@@ -14,6 +14,9 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #ifdef FB_HAVE_MPI
 #include <mpi.h>
@@ -36,8 +39,15 @@ static void on_signal(int sig) {
     interrupted = 1;
 }
 
-#define TAG_REQUEST 1 /* worker -> 0: {case finished or -1, failed} */
-#define TAG_WORK 2    /* 0 -> worker: case to run, or -1: stop */
+#define TAG_REQUEST 1 /* worker -> 0: {case finished or -1, its result, what is wanted} */
+#define TAG_WORK 2    /* 0 -> worker: case to run, -1: stop, -2: none queued, ask when idle */
+/* What a worker wants with its request. A worker asks for its next case as it starts one (a
+ * prefetch), so that it does not wait while rank 0 prepares a case of its own and cannot
+ * answer; in the last round (fewer cases left than ranks) rank 0 refuses prefetches, so that no
+ * case waits queued behind another while a rank is idle. */
+#define WANT_NOW 0     /* idle: a case now, or stop */
+#define WANT_QUEUED 1  /* a case to run after the current one, or -2 */
+#define WANT_NOTHING 2 /* only the report of a finished case */
 
 /* The sweep's run: what every rank knows, and rank 0's bookkeeping. */
 typedef struct Sweep {
@@ -501,6 +511,29 @@ static void record(Sweep* s, int result) {
 }
 
 #ifdef FB_HAVE_MPI
+/* Rank 0: books a request's report and answers what it wants (see WANT_NOW). */
+static void answer(Sweep* s, const int req[3], int source) {
+    if (req[0] >= 0) {
+        record(s, req[1]);
+    }
+    if (req[2] == WANT_NOTHING) {
+        return;
+    }
+    int work;
+    if (req[2] == WANT_QUEUED && (interrupted || s->todo_count - s->next < s->size)) {
+        work = -2;
+    } else {
+        work = interrupted ? -1 : (int)next_case(s);
+    }
+    if (work >= 0) {
+        s->running++;
+    } else if (work == -1) {
+        s->stopped_workers++;
+    }
+    MPI_Send(&work, 1, MPI_INT, source, TAG_WORK, MPI_COMM_WORLD);
+    progress(s, 0);
+}
+
 /* Rank 0: answers every pending request (non-blocking). */
 static void serve(Sweep* s) {
     int flag = 1;
@@ -510,20 +543,10 @@ static void serve(Sweep* s) {
         if (!flag) {
             break;
         }
-        int req[2];
-        MPI_Recv(req, 2, MPI_INT, status.MPI_SOURCE, TAG_REQUEST, MPI_COMM_WORLD,
+        int req[3];
+        MPI_Recv(req, 3, MPI_INT, status.MPI_SOURCE, TAG_REQUEST, MPI_COMM_WORLD,
                  MPI_STATUS_IGNORE);
-        if (req[0] >= 0) {
-            record(s, req[1]);
-        }
-        int work = interrupted ? -1 : (int)next_case(s);
-        if (work >= 0) {
-            s->running++;
-        } else {
-            s->stopped_workers++;
-        }
-        MPI_Send(&work, 1, MPI_INT, status.MPI_SOURCE, TAG_WORK, MPI_COMM_WORLD);
-        progress(s, 0);
+        answer(s, req, status.MPI_SOURCE);
     }
 }
 #endif
@@ -534,17 +557,25 @@ static int distribute(Sweep* s) {
     int rc = 0;
 #ifdef FB_HAVE_MPI
     if (s->rank > 0) {
-        int req[2] = {-1, 0}, work;
-        for (;;) {
-            MPI_Send(req, 2, MPI_INT, 0, TAG_REQUEST, MPI_COMM_WORLD);
-            MPI_Recv(&work, 1, MPI_INT, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-            if (work < 0) {
-                break;
-            }
+        int req[3] = {-1, 0, WANT_NOW}, work;
+        MPI_Send(req, 3, MPI_INT, 0, TAG_REQUEST, MPI_COMM_WORLD);
+        MPI_Recv(&work, 1, MPI_INT, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        while (work >= 0) {
+            /* Ask for the next case now; the answer waits while this one runs. */
+            int pre[3] = {-1, 0, WANT_QUEUED}, next = -2;
+            MPI_Request pending;
+            MPI_Send(pre, 3, MPI_INT, 0, TAG_REQUEST, MPI_COMM_WORLD);
+            MPI_Irecv(&next, 1, MPI_INT, 0, TAG_WORK, MPI_COMM_WORLD, &pending);
             int r = run_case(s, work);
             rc = r == 130 ? 130 : rc;
-            req[0] = work;
-            req[1] = r;
+            MPI_Wait(&pending, MPI_STATUS_IGNORE);
+            int report[3] = {work, r, next == -2 ? WANT_NOW : WANT_NOTHING};
+            MPI_Send(report, 3, MPI_INT, 0, TAG_REQUEST, MPI_COMM_WORLD);
+            if (next == -2) {
+                MPI_Recv(&work, 1, MPI_INT, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            } else {
+                work = next;
+            }
         }
         return rc;
     }
@@ -570,16 +601,12 @@ static int distribute(Sweep* s) {
         record(s, r);
     }
 #ifdef FB_HAVE_MPI
-    /* No more cases: answer each worker's last request with a stop. */
-    while (s->stopped_workers < s->size - 1) {
+    /* No more cases: every worker's last request answered with a stop, every case reported. */
+    while (s->stopped_workers < s->size - 1 || s->running > 0) {
         MPI_Status status;
-        int req[2], stop = -1;
-        MPI_Recv(req, 2, MPI_INT, MPI_ANY_SOURCE, TAG_REQUEST, MPI_COMM_WORLD, &status);
-        if (req[0] >= 0) {
-            record(s, req[1]);
-        }
-        MPI_Send(&stop, 1, MPI_INT, status.MPI_SOURCE, TAG_WORK, MPI_COMM_WORLD);
-        s->stopped_workers++;
+        int req[3];
+        MPI_Recv(req, 3, MPI_INT, MPI_ANY_SOURCE, TAG_REQUEST, MPI_COMM_WORLD, &status);
+        answer(s, req, status.MPI_SOURCE);
     }
 #endif
     return rc;
@@ -652,6 +679,14 @@ static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir
 }
 
 static int run_sweep(const CliArgs* args) {
+#ifdef __GLIBC__
+    /* A sweep runs case after case of the same size: keep the memory a case frees for the next
+     * (every block from the heap, the heap not trimmed) instead of returning it to the
+     * system and faulting it in again, which cost a fifth of a default case and more when two
+     * ranks share the machine (bench/bench_sweep.sh). */
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+#endif
     int rank = 0, size = 1, rc = CLI_EXIT_OK;
 #ifdef FB_HAVE_MPI
     /* MPI only under a launcher (mpirun sets these); alone, the sweep runs in this process. */

@@ -29,11 +29,63 @@ int plot_available(void) {
     return system("command -v gnuplot >/dev/null 2>&1") == 0;
 }
 
-int plot_run(const char* dir, const char* name) {
+/* Figures deferred to one gnuplot process (plot_batch_begin .. plot_batch_end): starting
+ * gnuplot and its PNG terminal is most of a figure's cost. */
+#define BATCH_MAX 64
+static struct {
+    int on, count;
+    char dir[2048];
+    char names[BATCH_MAX][64];
+} batch;
+
+static int run_one(const char* dir, const char* name) {
     char cmd[4096];
     snprintf(cmd, sizeof cmd, "cd '%s' && gnuplot '%s.gp' >'%s.log' 2>&1 && rm -f '%s.log'", dir,
              name, name, name);
     return system(cmd) == 0 ? 0 : -1;
+}
+
+int plot_run(const char* dir, const char* name) {
+    if (batch.on && batch.count < BATCH_MAX && strcmp(dir, batch.dir) == 0 &&
+        strlen(name) < sizeof batch.names[0]) {
+        snprintf(batch.names[batch.count++], sizeof batch.names[0], "%s", name);
+        return 0;
+    }
+    return run_one(dir, name);
+}
+
+void plot_batch_begin(const char* dir) {
+    batch.on = 1;
+    batch.count = 0;
+    snprintf(batch.dir, sizeof batch.dir, "%s", dir);
+}
+
+int plot_batch_end(void) {
+    batch.on = 0;
+    if (batch.count == 0) {
+        return 0;
+    }
+    /* All scripts in one process, each after a reset (as if run alone); when that fails, each
+     * on its own, so that a failing figure keeps its NAME.log and the others are drawn. */
+    char cmd[8192];
+    size_t n = (size_t)snprintf(cmd, sizeof cmd, "cd '%s' && gnuplot", batch.dir);
+    for (int i = 0; i < batch.count && n < sizeof cmd; ++i) {
+        n += (size_t)snprintf(cmd + n, sizeof cmd - n, " -e reset '%s.gp'", batch.names[i]);
+    }
+    if (n < sizeof cmd) {
+        snprintf(cmd + n, sizeof cmd - n, " >plots.log 2>&1 && rm -f plots.log");
+        if (system(cmd) == 0) {
+            return 0;
+        }
+    }
+    int rc = 0;
+    for (int i = 0; i < batch.count; ++i) {
+        rc |= run_one(batch.dir, batch.names[i]);
+    }
+    char log[2100];
+    snprintf(log, sizeof log, "%s/plots.log", batch.dir);
+    remove(log);
+    return rc;
 }
 
 /* Opens dir/NAME.EXT for writing. */
@@ -473,6 +525,7 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
     if (sd_make_dirs(pdir) != 0) {
         return;
     }
+    plot_batch_begin(pdir);
 
     /* The case with the largest exceedance: its window, kept by the case as it ran. */
     long best = -1;
@@ -545,6 +598,7 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
     free(labels);
     free(with);
     free(without);
+    plot_batch_end();
 }
 
 /* ---- report.html ----------------------------------------------------------------------- */

@@ -13,6 +13,11 @@ int plot_available(void);
 /* Runs `gnuplot NAME.gp` in `dir`. Returns 0 when NAME.svg was drawn. */
 int plot_run(const char* dir, const char* name);
 
+/* Defers the figures of `dir` run by plot_run to one gnuplot process at plot_batch_end (which
+ * falls back to one process a figure when the batch fails); returns 0 when all were drawn. */
+void plot_batch_begin(const char* dir);
+int plot_batch_end(void);
+
 /* The time window [t - half, t + half] of a CSV with timeseries.csv's columns: incident wave,
  * relative elevation and exceedance H, deck force Fz, heave, roll. Writes dir/NAME.gp and draws
  * it. `title` heads the figure. Returns 0 when drawn. */
