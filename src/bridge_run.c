@@ -17,6 +17,7 @@ struct fbBridgeRun {
     int pontoon_count, station_count;
     double* pontoon_s;         /* arc length of each pontoon [m] */
     fbBridgeStation* stations; /* station_count */
+    fbRunFiles files;          /* hydro.coefficients and hydro.wamit */
 };
 
 static const char* const pontoon_channels[FB_BRIDGE_PONTOON_CHANNELS] = {
@@ -43,6 +44,7 @@ void fb_bridge_run_destroy(fbBridgeRun* run) {
     fb_waves_destroy(run->waves);
     fb_wave_tables_destroy(run->tables);
     free(run->stations);
+    fb_run_files_free(&run->files);
     free(run);
 }
 
@@ -128,6 +130,11 @@ fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, fbBri
     }
     if (st == FB_OK && warnings && warnings_size) {
         fb_waves_warnings(r->waves, warnings, warnings_size);
+    }
+    /* A coefficient file and WAMIT data, as for one pontoon (the bridge solver has no radiation
+     * memory: it refuses hydro.radiation_memory with a sentence). */
+    if (st == FB_OK) {
+        st = fb_run_load_files(d, case_path, &r->files, msg, msg_size);
     }
     if (st == FB_OK) {
         st = build_model(r, 0, msg, msg_size);

@@ -12,9 +12,7 @@ struct fbRun {
     fbCaseDef def; /* resolved */
     fbWaveTables* tables;
     fbWaves* waves;
-    fbWamitData wamit;
-    int have_wamit;
-    fbCoefficients* coefficients;
+    fbRunFiles files; /* hydro.coefficients and hydro.wamit */
     fbSim* sim;
     fbSim* baseline;
 };
@@ -37,11 +35,51 @@ void fb_run_destroy(fbRun* run) {
     fb_sim_destroy(run->sim);
     fb_waves_destroy(run->waves);
     fb_wave_tables_destroy(run->tables);
-    if (run->have_wamit) {
-        fb_wamit_free(&run->wamit);
-    }
-    fb_coefficients_destroy(run->coefficients);
+    fb_run_files_free(&run->files);
     free(run);
+}
+
+fbStatus fb_run_load_files(fbCaseDef* d, const char* case_path, fbRunFiles* files, char* msg,
+                           size_t msg_size) {
+    char sub[1024], path[2048];
+    memset(files, 0, sizeof *files);
+    if (d->body.coefficients_path[0] != '\0') {
+        relative_to_case(case_path, d->body.coefficients_path, path, sizeof path);
+        fbStatus st = fb_coefficients_read(path, &files->coefficients, sub, sizeof sub);
+        if (st != FB_OK) {
+            snprintf(msg, msg_size, "hydro.coefficients: %s", sub);
+            return st;
+        }
+        d->body.coefficients = files->coefficients;
+    }
+    if (d->body.wamit_prefix[0] != '\0') {
+        relative_to_case(case_path, d->body.wamit_prefix, path, sizeof path);
+        fbStatus st = fb_wamit_load(path, d->water.density, d->water.gravity, 1.0, NULL,
+                                    &files->wamit, sub, sizeof sub);
+        if (st != FB_OK) {
+            snprintf(msg, msg_size, "hydro.wamit: %s", sub);
+            return st;
+        }
+        files->have_wamit = 1;
+        d->body.wamit = &files->wamit;
+    }
+    if (d->body.excitation == FB_EXCITATION_AUTO) {
+        d->body.excitation = files->have_wamit && files->wamit.has_excitation
+                                 ? FB_EXCITATION_WAMIT
+                                 : FB_EXCITATION_BUILTIN;
+    }
+    return FB_OK;
+}
+
+void fb_run_files_free(fbRunFiles* files) {
+    if (!files) {
+        return;
+    }
+    if (files->have_wamit) {
+        fb_wamit_free(&files->wamit);
+    }
+    fb_coefficients_destroy(files->coefficients);
+    memset(files, 0, sizeof *files);
 }
 
 fbStatus fb_run_create(const fbCaseDef* def, const char* case_path, int baseline, fbRun** out,
@@ -68,7 +106,6 @@ fbStatus fb_run_create(const fbCaseDef* def, const char* case_path, int baseline
     }
     r->def = *def;
     fbCaseDef* d = &r->def;
-    char sub[1024], path[2048];
 
     /* One build-up for waves and motions (simulation.ramp), the mass the model uses, and nu's
      * period and heading from the sea state. */
@@ -93,31 +130,10 @@ fbStatus fb_run_create(const fbCaseDef* def, const char* case_path, int baseline
     }
 
     /* A coefficient file and WAMIT data. */
-    if (d->body.coefficients_path[0] != '\0') {
-        relative_to_case(case_path, d->body.coefficients_path, path, sizeof path);
-        st = fb_coefficients_read(path, &r->coefficients, sub, sizeof sub);
-        if (st != FB_OK) {
-            snprintf(msg, msg_size, "hydro.coefficients: %s", sub);
-            fb_run_destroy(r);
-            return st;
-        }
-        d->body.coefficients = r->coefficients;
-    }
-    if (d->body.wamit_prefix[0] != '\0') {
-        relative_to_case(case_path, d->body.wamit_prefix, path, sizeof path);
-        st = fb_wamit_load(path, d->water.density, d->water.gravity, 1.0, NULL, &r->wamit, sub,
-                           sizeof sub);
-        if (st != FB_OK) {
-            snprintf(msg, msg_size, "hydro.wamit: %s", sub);
-            fb_run_destroy(r);
-            return st;
-        }
-        r->have_wamit = 1;
-        d->body.wamit = &r->wamit;
-    }
-    if (d->body.excitation == FB_EXCITATION_AUTO) {
-        d->body.excitation =
-            r->have_wamit && r->wamit.has_excitation ? FB_EXCITATION_WAMIT : FB_EXCITATION_BUILTIN;
+    st = fb_run_load_files(d, case_path, &r->files, msg, msg_size);
+    if (st != FB_OK) {
+        fb_run_destroy(r);
+        return st;
     }
 
     /* The models: with deck loads as the case says, and the baseline without. */

@@ -18,6 +18,25 @@
 extern "C" {
 #endif
 
+/** The files a case's body refers to: `hydro.coefficients` and `hydro.wamit` (the body
+ * definition points into them, so they live as long as the models built from it). */
+typedef struct fbRunFiles {
+    fbCoefficients* coefficients; /* or NULL */
+    fbWamitData wamit;
+    int have_wamit;
+} fbRunFiles;
+
+/** Reads them, relative to `case_path`'s directory (NULL: the current directory), points
+ * def->body at them and resolves an automatic excitation (WAMIT's when the data have it, else
+ * the built-in). Returns the status with "hydro.KEY: sentence" in msg. `files` is zeroed first;
+ * free it with fb_run_files_free, also after a failure. Used by fb_run_create and
+ * fb_bridge_run_create. */
+FB_API fbStatus fb_run_load_files(fbCaseDef* def, const char* case_path, fbRunFiles* files,
+                                  char* msg, size_t msg_size);
+
+/** Frees what fb_run_load_files read. NULL is allowed. */
+FB_API void fb_run_files_free(fbRunFiles* files);
+
 /** A prepared run. */
 typedef struct fbRun fbRun;
 
