@@ -249,15 +249,6 @@ fbStatus fb_bridge_run_stats_create(const fbBridgeRun* run, fbBridgeRunStats** o
     return FB_OK;
 }
 
-static void channel_add(fbChannelStats* c, double v) {
-    c->n++;
-    c->min = v < c->min ? v : c->min;
-    c->max = v > c->max ? v : c->max;
-    double d = v - c->mean;
-    c->mean += d / c->n;
-    c->m2 += d * (v - c->mean);
-}
-
 /* ---- The time loop ---------------------------------------------------------------------- */
 
 /* One row of channels at the state's time, added to the statistics. */
@@ -291,7 +282,7 @@ static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const f
             s->Fz_min_t[p] = t;
         }
         for (int d = 0; d < 6; ++d) {
-            channel_add(&s->eta[6 * p + d], smp.eta[d]);
+            fb_channel_add(&s->eta[6 * p + d], smp.eta[d]);
         }
     }
 
@@ -391,56 +382,33 @@ void fb_bridge_run_write_timeseries_row(FILE* f, const fbBridgeRun* run, double 
 
 /* ---- summary.json ----------------------------------------------------------------------- */
 
-static void json_num(FILE* f, double v) {
-    if (isfinite(v)) {
-        fprintf(f, "%.17g", v);
-    } else {
-        fputs("null", f);
-    }
-}
-
-static void json_string(FILE* f, const char* s) {
-    fputc('"', f);
-    for (; *s; ++s) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\') {
-            fprintf(f, "\\%c", ch);
-        } else if (ch < 0x20) {
-            fprintf(f, "\\u%04x", ch);
-        } else {
-            fputc(ch, f);
-        }
-    }
-    fputc('"', f);
-}
-
 static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,
                            const char* indent) {
     fprintf(f, "[\n");
     for (int p = 0; p < s->pontoon_count; ++p) {
         fprintf(f, "%s  {\"pontoon\": %d, \"s\": ", indent, p + 1);
-        json_num(f, run->pontoon_s[p]);
+        fb_json_number(f, run->pontoon_s[p]);
         fprintf(f, ", \"exceedance\": {\"count\": %d, \"duration\": ", s->exceedance[p].count);
-        json_num(f, s->exceedance[p].duration);
+        fb_json_number(f, s->exceedance[p].duration);
         fprintf(f, ", \"H_max\": ");
-        json_num(f, s->H_max[p]);
+        fb_json_number(f, s->H_max[p]);
         fprintf(f, ", \"H_max_t\": ");
-        json_num(f, s->exceedance[p].count ? s->H_max_t[p] : NAN);
+        fb_json_number(f, s->exceedance[p].count ? s->H_max_t[p] : NAN);
         fprintf(f, ", \"Fz_min\": ");
-        json_num(f, s->Fz_min[p]);
+        fb_json_number(f, s->Fz_min[p]);
         fprintf(f, ", \"Fz_min_t\": ");
-        json_num(f, s->exceedance[p].count ? s->Fz_min_t[p] : NAN);
+        fb_json_number(f, s->exceedance[p].count ? s->Fz_min_t[p] : NAN);
         fprintf(f, "}, \"channels\": {");
         for (int d = 0; d < 6; ++d) {
             const fbChannelStats* c = &s->eta[6 * p + d];
             fprintf(f, "%s\"eta%d\": {\"min\": ", d ? ", " : "", d + 1);
-            json_num(f, c->min);
+            fb_json_number(f, c->min);
             fprintf(f, ", \"max\": ");
-            json_num(f, c->max);
+            fb_json_number(f, c->max);
             fprintf(f, ", \"mean\": ");
-            json_num(f, c->mean);
+            fb_json_number(f, c->mean);
             fprintf(f, ", \"std\": ");
-            json_num(f, fb_channel_std(c));
+            fb_json_number(f, fb_channel_std(c));
             fprintf(f, "}");
         }
         fprintf(f, "}}%s\n", p + 1 < s->pontoon_count ? "," : "");
@@ -454,10 +422,10 @@ static void write_girder(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats
     for (int i = 0; i < s->station_count; ++i) {
         const double* m = &s->station_max[FB_BRIDGE_STATION_CHANNELS * i];
         fprintf(f, "%s  {\"station\": %d, \"s\": ", indent, i + 1);
-        json_num(f, run->stations[i].s);
+        fb_json_number(f, run->stations[i].s);
         for (int c = 0; c < FB_BRIDGE_STATION_CHANNELS; ++c) {
             fprintf(f, ", \"%s_absmax\": ", station_channels[c]);
-            json_num(f, m[c]);
+            fb_json_number(f, m[c]);
         }
         fprintf(f, "}%s\n", i + 1 < s->station_count ? "," : "");
     }
@@ -467,9 +435,9 @@ static void write_girder(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats
 fbStatus fb_bridge_run_write_summary(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,
                                      const fbBridgeRunStats* base) {
     fprintf(f, "{\n  \"case\": ");
-    json_string(f, run->def.name);
+    fb_json_string(f, run->def.name);
     fprintf(f, ",\n  \"duration\": ");
-    json_num(f, run->def.sim.duration);
+    fb_json_number(f, run->def.sim.duration);
     fprintf(f, ",\n  \"pontoons\": ");
     write_pontoons(f, run, s, "  ");
     fprintf(f, ",\n  \"girder\": ");
@@ -488,19 +456,6 @@ fbStatus fb_bridge_run_write_summary(FILE* f, const fbBridgeRun* run, const fbBr
 
 /* ---- Reading a summary back ------------------------------------------------------------- */
 
-/* A number (null: NaN); FB_ERR_PARSE when absent or not a number. */
-static fbStatus number(const fbYamlNode* map, const char* key, double* v) {
-    const fbYamlNode* node = map ? fb_yaml_find(map, key, NULL) : NULL;
-    if (!node) {
-        return FB_ERR_PARSE;
-    }
-    if (fb_yaml_is_null(node)) {
-        *v = NAN;
-        return FB_OK;
-    }
-    return fb_yaml_double(node, v);
-}
-
 /* The "pontoons" sequence. */
 static fbStatus read_pontoons(const fbYamlNode* seq, fbBridgeSummaryPontoon* out, int* count) {
     if (!seq || seq->kind != FB_YAML_SEQUENCE || seq->count > FB_BRIDGE_MAX_PONTOONS) {
@@ -513,12 +468,12 @@ static fbStatus read_pontoons(const fbYamlNode* seq, fbBridgeSummaryPontoon* out
         const fbYamlNode* ch = fb_yaml_find(p, "channels", NULL);
         fbBridgeSummaryPontoon* o = &out[i];
         double n;
-        if (number(p, "s", &o->s) != FB_OK || number(ex, "count", &n) != FB_OK ||
-            number(ex, "duration", &o->exceedance_duration) != FB_OK ||
-            number(ex, "H_max", &o->H_max) != FB_OK ||
-            number(ex, "H_max_t", &o->H_max_t) != FB_OK ||
-            number(ex, "Fz_min", &o->Fz_min) != FB_OK ||
-            number(ex, "Fz_min_t", &o->Fz_min_t) != FB_OK || !ch) {
+        if (fb_yaml_number(p, "s", &o->s) != FB_OK || fb_yaml_number(ex, "count", &n) != FB_OK ||
+            fb_yaml_number(ex, "duration", &o->exceedance_duration) != FB_OK ||
+            fb_yaml_number(ex, "H_max", &o->H_max) != FB_OK ||
+            fb_yaml_number(ex, "H_max_t", &o->H_max_t) != FB_OK ||
+            fb_yaml_number(ex, "Fz_min", &o->Fz_min) != FB_OK ||
+            fb_yaml_number(ex, "Fz_min_t", &o->Fz_min_t) != FB_OK || !ch) {
             return FB_ERR_PARSE;
         }
         o->exceedance_count = (int)n;
@@ -526,8 +481,10 @@ static fbStatus read_pontoons(const fbYamlNode* seq, fbBridgeSummaryPontoon* out
             char key[8];
             snprintf(key, sizeof key, "eta%d", d + 1);
             const fbYamlNode* e = fb_yaml_find(ch, key, NULL);
-            if (number(e, "min", &o->min[d]) != FB_OK || number(e, "max", &o->max[d]) != FB_OK ||
-                number(e, "mean", &o->mean[d]) != FB_OK || number(e, "std", &o->std[d]) != FB_OK) {
+            if (fb_yaml_number(e, "min", &o->min[d]) != FB_OK ||
+                fb_yaml_number(e, "max", &o->max[d]) != FB_OK ||
+                fb_yaml_number(e, "mean", &o->mean[d]) != FB_OK ||
+                fb_yaml_number(e, "std", &o->std[d]) != FB_OK) {
                 return FB_ERR_PARSE;
             }
         }
@@ -544,13 +501,13 @@ static fbStatus read_girder(const fbYamlNode* girder, fbBridgeSummaryStation* ou
     *count = (int)seq->count;
     for (size_t i = 0; i < seq->count; ++i) {
         const fbYamlNode* st = fb_yaml_item(seq, i);
-        if (number(st, "s", &out[i].s) != FB_OK) {
+        if (fb_yaml_number(st, "s", &out[i].s) != FB_OK) {
             return FB_ERR_PARSE;
         }
         for (int c = 0; c < FB_BRIDGE_STATION_CHANNELS; ++c) {
             char key[32];
             snprintf(key, sizeof key, "%s_absmax", station_channels[c]);
-            if (number(st, key, &out[i].absmax[c]) != FB_OK) {
+            if (fb_yaml_number(st, key, &out[i].absmax[c]) != FB_OK) {
                 return FB_ERR_PARSE;
             }
         }
@@ -591,7 +548,7 @@ fbStatus fb_bridge_run_read_summary(const char* text, size_t length, const char*
     }
     snprintf(out->name, sizeof out->name, "%s", fb_yaml_string(node));
     bad = "duration";
-    if (number(root, "duration", &out->duration) != FB_OK) {
+    if (fb_yaml_number(root, "duration", &out->duration) != FB_OK) {
         goto done;
     }
     bad = "pontoons";
@@ -605,7 +562,7 @@ fbStatus fb_bridge_run_read_summary(const char* text, size_t length, const char*
         goto done;
     }
     bad = "solver";
-    if (number(fb_yaml_find(root, "solver", NULL), "unconverged_steps", &v) != FB_OK) {
+    if (fb_yaml_number(fb_yaml_find(root, "solver", NULL), "unconverged_steps", &v) != FB_OK) {
         goto done;
     }
     out->unconverged_steps = (long)v;

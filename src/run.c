@@ -209,7 +209,7 @@ void fb_run_stats_init(fbRunStats* r) {
     r->clearance_min = INFINITY;
 }
 
-static void channel_add(fbChannelStats* c, double v) {
+void fb_channel_add(fbChannelStats* c, double v) {
     c->n++;
     c->min = v < c->min ? v : c->min;
     c->max = v > c->max ? v : c->max;
@@ -226,7 +226,7 @@ void fb_run_stats_add(fbRunStats* r, const fbSimSample* s) {
     double v[FB_RUN_CHANNELS];
     fb_run_channel_values(s, v);
     for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
-        channel_add(&r->ch[c], v[c]);
+        fb_channel_add(&r->ch[c], v[c]);
     }
     fb_events_update(&r->exceedance, s->t, s->deck.exceedance);
     if (s->deck.H_max > r->H_max) {
@@ -342,42 +342,18 @@ void fb_run_write_timeseries_row(FILE* f, const fbSim* sim, const fbSimSample* s
 
 /* ---- summary.json --------------------------------------------------------------------- */
 
-/* JSON number: finite values with 17 significant digits, others null. */
-static void json_number(FILE* f, double v) {
-    if (isfinite(v)) {
-        fprintf(f, "%.17g", v);
-    } else {
-        fputs("null", f);
-    }
-}
-
-static void json_string(FILE* f, const char* s) {
-    fputc('"', f);
-    for (; *s; ++s) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\') {
-            fprintf(f, "\\%c", ch);
-        } else if (ch < 0x20) {
-            fprintf(f, "\\u%04x", ch);
-        } else {
-            fputc(ch, f);
-        }
-    }
-    fputc('"', f);
-}
-
 static void json_channels(FILE* f, const fbRunStats* r, const char* indent) {
     fprintf(f, "{\n");
     for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
         const fbChannelStats* s = &r->ch[c];
         fprintf(f, "%s  \"%s\": {\"min\": ", indent, channel_names[c]);
-        json_number(f, s->min);
+        fb_json_number(f, s->min);
         fprintf(f, ", \"max\": ");
-        json_number(f, s->max);
+        fb_json_number(f, s->max);
         fprintf(f, ", \"mean\": ");
-        json_number(f, s->mean);
+        fb_json_number(f, s->mean);
         fprintf(f, ", \"std\": ");
-        json_number(f, fb_channel_std(s));
+        fb_json_number(f, fb_channel_std(s));
         fprintf(f, "}%s\n", c + 1 < FB_RUN_CHANNELS ? "," : "");
     }
     fprintf(f, "%s}", indent);
@@ -386,39 +362,39 @@ static void json_channels(FILE* f, const fbRunStats* r, const char* indent) {
 fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r,
                               const fbRunStats* base) {
     fprintf(f, "{\n  \"case\": ");
-    json_string(f, def->name);
+    fb_json_string(f, def->name);
     fprintf(f, ",\n  \"duration\": ");
-    json_number(f, def->sim.duration);
+    fb_json_number(f, def->sim.duration);
     fprintf(f, ",\n  \"channels\": ");
     json_channels(f, r, "  ");
     fprintf(f, ",\n  \"exceedance\": {\"count\": %d, \"duration\": ", r->exceedance.count);
-    json_number(f, r->exceedance.duration);
+    fb_json_number(f, r->exceedance.duration);
     fprintf(f, ", \"H_max\": ");
-    json_number(f, r->H_max);
+    fb_json_number(f, r->H_max);
     fprintf(f, ", \"H_max_t\": ");
-    json_number(f, r->exceedance.count ? r->H_max_t : NAN);
+    fb_json_number(f, r->exceedance.count ? r->H_max_t : NAN);
     fprintf(f, ", \"Fz_min\": ");
-    json_number(f, r->Fz_min);
+    fb_json_number(f, r->Fz_min);
     fprintf(f, ", \"Fz_min_t\": ");
-    json_number(f, r->exceedance.count ? r->Fz_min_t : NAN);
+    fb_json_number(f, r->exceedance.count ? r->Fz_min_t : NAN);
     fprintf(f, "},\n  \"deck_submerged\": {\"count\": %d, \"duration\": ", r->submerged.count);
-    json_number(f, r->submerged.duration);
+    fb_json_number(f, r->submerged.duration);
     fprintf(f, ", \"clearance_min\": ");
-    json_number(f, r->clearance_min);
+    fb_json_number(f, r->clearance_min);
     fprintf(f, ", \"clearance_min_t\": ");
-    json_number(f, r->clearance_min_t);
+    fb_json_number(f, r->clearance_min_t);
     fprintf(f, "},\n  \"solver\": {\"unconverged_steps\": %ld, \"cut_cell_steps\": %ld}",
             r->unconverged, r->cut_steps);
     if (r->has_flow) {
         /* The shallow-water model's water balance: inflow - outflow = water on deck. */
         fprintf(f, ",\n  \"deck_flow\": {\"water\": ");
-        json_number(f, r->flow_water);
+        fb_json_number(f, r->flow_water);
         fprintf(f, ", \"inflow\": ");
-        json_number(f, r->flow_in);
+        fb_json_number(f, r->flow_in);
         fprintf(f, ", \"outflow\": ");
-        json_number(f, r->flow_out);
+        fb_json_number(f, r->flow_out);
         fprintf(f, ", \"balance\": ");
-        json_number(f, r->flow_in - r->flow_out - r->flow_water);
+        fb_json_number(f, r->flow_in - r->flow_out - r->flow_water);
         fprintf(f, "}");
     }
     if (base) {
@@ -430,29 +406,16 @@ fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r
     return ferror(f) ? FB_ERR_IO : FB_OK;
 }
 
-/* A number of the summary (null: NaN); FB_ERR_PARSE when absent or not a number. */
-static fbStatus summary_number(const fbYamlNode* map, const char* key, double* v) {
-    const fbYamlNode* node = fb_yaml_find(map, key, NULL);
-    if (!node) {
-        return FB_ERR_PARSE;
-    }
-    if (fb_yaml_is_null(node)) {
-        *v = NAN;
-        return FB_OK;
-    }
-    return fb_yaml_double(node, v);
-}
-
 /* The "channels" mapping into four arrays. */
 static fbStatus summary_channels(const fbYamlNode* map, double* mn, double* mx, double* mean,
                                  double* sd, const char** bad) {
     for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
         const fbYamlNode* ch = fb_yaml_find(map, channel_names[c], NULL);
         *bad = channel_names[c];
-        if (!ch || summary_number(ch, "min", &mn[c]) != FB_OK ||
-            summary_number(ch, "max", &mx[c]) != FB_OK ||
-            summary_number(ch, "mean", &mean[c]) != FB_OK ||
-            summary_number(ch, "std", &sd[c]) != FB_OK) {
+        if (!ch || fb_yaml_number(ch, "min", &mn[c]) != FB_OK ||
+            fb_yaml_number(ch, "max", &mx[c]) != FB_OK ||
+            fb_yaml_number(ch, "mean", &mean[c]) != FB_OK ||
+            fb_yaml_number(ch, "std", &sd[c]) != FB_OK) {
             return FB_ERR_PARSE;
         }
     }
@@ -482,7 +445,7 @@ fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, 
     }
     snprintf(out->name, sizeof out->name, "%s", fb_yaml_string(node));
     bad = "duration";
-    if (summary_number(root, "duration", &out->duration) != FB_OK) {
+    if (fb_yaml_number(root, "duration", &out->duration) != FB_OK) {
         goto done;
     }
     node = fb_yaml_find(root, "channels", NULL);
@@ -493,31 +456,31 @@ fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, 
     /* Events and the solver's counters. */
     bad = "exceedance";
     ex = fb_yaml_find(root, "exceedance", NULL);
-    if (!ex || summary_number(ex, "count", &v) != FB_OK ||
-        summary_number(ex, "duration", &out->exceedance_duration) != FB_OK ||
-        summary_number(ex, "H_max", &out->H_max) != FB_OK ||
-        summary_number(ex, "H_max_t", &out->H_max_t) != FB_OK ||
-        summary_number(ex, "Fz_min", &out->Fz_min) != FB_OK ||
-        summary_number(ex, "Fz_min_t", &out->Fz_min_t) != FB_OK) {
+    if (!ex || fb_yaml_number(ex, "count", &v) != FB_OK ||
+        fb_yaml_number(ex, "duration", &out->exceedance_duration) != FB_OK ||
+        fb_yaml_number(ex, "H_max", &out->H_max) != FB_OK ||
+        fb_yaml_number(ex, "H_max_t", &out->H_max_t) != FB_OK ||
+        fb_yaml_number(ex, "Fz_min", &out->Fz_min) != FB_OK ||
+        fb_yaml_number(ex, "Fz_min_t", &out->Fz_min_t) != FB_OK) {
         goto done;
     }
     out->exceedance_count = (int)v;
     bad = "deck_submerged";
     sub = fb_yaml_find(root, "deck_submerged", NULL);
-    if (!sub || summary_number(sub, "count", &v) != FB_OK ||
-        summary_number(sub, "duration", &out->submerged_duration) != FB_OK ||
-        summary_number(sub, "clearance_min", &out->clearance_min) != FB_OK ||
-        summary_number(sub, "clearance_min_t", &out->clearance_min_t) != FB_OK) {
+    if (!sub || fb_yaml_number(sub, "count", &v) != FB_OK ||
+        fb_yaml_number(sub, "duration", &out->submerged_duration) != FB_OK ||
+        fb_yaml_number(sub, "clearance_min", &out->clearance_min) != FB_OK ||
+        fb_yaml_number(sub, "clearance_min_t", &out->clearance_min_t) != FB_OK) {
         goto done;
     }
     out->submerged_count = (int)v;
     bad = "solver";
     solver = fb_yaml_find(root, "solver", NULL);
-    if (!solver || summary_number(solver, "unconverged_steps", &v) != FB_OK) {
+    if (!solver || fb_yaml_number(solver, "unconverged_steps", &v) != FB_OK) {
         goto done;
     }
     out->unconverged_steps = (long)v;
-    if (summary_number(solver, "cut_cell_steps", &v) != FB_OK) {
+    if (fb_yaml_number(solver, "cut_cell_steps", &v) != FB_OK) {
         goto done;
     }
     out->cut_cell_steps = (long)v;

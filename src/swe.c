@@ -1452,6 +1452,30 @@ static int finish_substep(const fbSwe* s, fbSweState* st) {
     return ok;
 }
 
+/* The stage arrays become the state over the active fluid cells. */
+static void commit(const fbSwe* s, fbSweState* st) {
+    for (int j = 0; j < s->ny; ++j) {
+        for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
+            int k = i + s->nx * j;
+            if (s->fluid[k]) {
+                st->h[k] = st->h1[k];
+                st->hu[k] = st->hu1[k];
+                st->hv[k] = st->hv1[k];
+            }
+        }
+    }
+}
+
+/* Books a committed sub-step of h [s] with mean edge rates e: the volumes over the edge, the
+ * counters; then finish_substep. Returns 0 if a value is not finite. */
+static int substep_done(const fbSwe* s, fbSweState* st, double h, const EdgeRates* e, int floored) {
+    st->inflow += h * e->in;
+    st->outflow += h * e->out;
+    st->floored += floored;
+    ++st->substeps;
+    return finish_substep(s, st);
+}
+
 /* The largest CFL rate of the active cells from the last rates evaluation [1/s]. */
 static double rate_max(const fbSwe* s, const fbSweState* st) {
     double rmax = 0.0;
@@ -1497,16 +1521,7 @@ static fbStatus hancock_substep(const fbSwe* s, fbSweState* st, double dt, doubl
             ++st->rejected;
             continue;
         }
-        for (int j = 0; j < s->ny; ++j) {
-            for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
-                int k = i + s->nx * j;
-                if (s->fluid[k]) {
-                    st->h[k] = st->h1[k];
-                    st->hu[k] = st->hu1[k];
-                    st->hv[k] = st->hv1[k];
-                }
-            }
-        }
+        commit(s, st);
         *taken = h;
         return FB_OK;
     }
@@ -1537,11 +1552,7 @@ static fbStatus advance(const fbSwe* s, fbSweState* st, double dt, const fbDeckI
             if (hs != FB_OK) {
                 return hs;
             }
-            st->inflow += h * e.in;
-            st->outflow += h * e.out;
-            st->floored += floored;
-            ++st->substeps;
-            if (!finish_substep(s, st)) {
+            if (!substep_done(s, st, h, &e, floored)) {
                 return FB_ERR_NUMERIC;
             }
             done += h;
@@ -1619,22 +1630,9 @@ static fbStatus advance(const fbSwe* s, fbSweState* st, double dt, const fbDeckI
             return FB_ERR_NUMERIC;
         }
 
-        /* Commit: the stage arrays hold the new state. */
-        for (int j = 0; j < s->ny; ++j) {
-            for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
-                int k = i + s->nx * j;
-                if (s->fluid[k]) {
-                    st->h[k] = st->h1[k];
-                    st->hu[k] = st->hu1[k];
-                    st->hv[k] = st->hv1[k];
-                }
-            }
-        }
-        st->inflow += 0.5 * h * (e0.in + e1.in);
-        st->outflow += 0.5 * h * (e0.out + e1.out);
-        st->floored += floored;
-        ++st->substeps;
-        if (!finish_substep(s, st)) {
+        commit(s, st);
+        EdgeRates e = {0.5 * (e0.in + e1.in), 0.5 * (e0.out + e1.out)};
+        if (!substep_done(s, st, h, &e, floored)) {
             return FB_ERR_NUMERIC;
         }
         done += h;

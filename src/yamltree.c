@@ -331,3 +331,38 @@ const char* fb_yaml_describe(const fbYamlNode* node, char* buf, size_t size) {
     }
     return buf;
 }
+
+fbStatus fb_yaml_number(const fbYamlNode* map, const char* key, double* v) {
+    const fbYamlNode* node = map ? fb_yaml_find(map, key, NULL) : NULL;
+    if (!node) {
+        return FB_ERR_PARSE;
+    }
+    if (fb_yaml_is_null(node)) {
+        *v = NAN;
+        return FB_OK;
+    }
+    return fb_yaml_double(node, v);
+}
+
+void fb_json_number(FILE* f, double v) {
+    if (isfinite(v)) {
+        fprintf(f, "%.17g", v);
+    } else {
+        fputs("null", f);
+    }
+}
+
+void fb_json_string(FILE* f, const char* s) {
+    fputc('"', f);
+    for (; *s; ++s) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\') {
+            fprintf(f, "\\%c", ch);
+        } else if (ch < 0x20) {
+            fprintf(f, "\\u%04x", ch);
+        } else {
+            fputc(ch, f);
+        }
+    }
+    fputc('"', f);
+}

@@ -9,6 +9,7 @@
 #define FREEBOARD_YAMLTREE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include <freeboard/status.h>
 
@@ -75,5 +76,14 @@ const char* fb_yaml_string(const fbYamlNode* node);
 /** Describes a node for a message, as it would follow "got": "a mapping", "a sequence",
  * "nothing", "the text '5.0m'", "the quoted text '5'" (long text is shortened). Returns buf. */
 const char* fb_yaml_describe(const fbYamlNode* node, char* buf, size_t size);
+
+/* A number of a mapping by key, JSON's null as NaN; FB_ERR_PARSE when absent or not a number
+ * (the summaries' reader). */
+fbStatus fb_yaml_number(const fbYamlNode* map, const char* key, double* v);
+
+/* JSON output: a number with 17 significant digits (not finite: null), a string with its quotes
+ * and escapes (the summaries' writers). */
+void fb_json_number(FILE* f, double v);
+void fb_json_string(FILE* f, const char* s);
 
 #endif

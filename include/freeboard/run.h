@@ -97,6 +97,9 @@ FB_API void fb_run_stats_finish(fbRunStats* stats, const fbSimState* state);
 /** Standard deviation of a channel (0 with fewer than two samples). */
 FB_API double fb_channel_std(const fbChannelStats* channel);
 
+/** Adds a value to a channel's running statistics (Welford). */
+FB_API void fb_channel_add(fbChannelStats* channel, double value);
+
 /** Called by fb_run_model after every step with the step's sample. `recorded` is 1 when the
  * sample lies on the output grid at t >= 0 (it was then added to the statistics); `step` counts
  * from 0 to `steps`. Return non-zero to stop the run. `user` is the caller's, passed through. */
