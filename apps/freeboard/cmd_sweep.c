@@ -692,6 +692,11 @@ static int run_sweep(const CliArgs* args) {
     /* MPI only under a launcher (mpirun sets these); alone, the sweep runs in this process. */
     int use_mpi = getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK");
     if (use_mpi) {
+        /* The sweep's messages are a few integers a case: Open MPI's ob1 messaging (over
+         * shared memory or TCP, any number of machines) serves them, and starting it skips the
+         * probing of UCX and the fabric components, 0.2-0.4 s of every run on a workstation.
+         * A value the user set (OMPI_MCA_pml, mpirun --mca pml) is kept. */
+        setenv("OMPI_MCA_pml", "ob1", 0);
         MPI_Init(NULL, NULL);
         MPI_Comm_rank(MPI_COMM_WORLD, &rank);
         MPI_Comm_size(MPI_COMM_WORLD, &size);
