@@ -73,6 +73,7 @@ set(FB_SOURCES
   src/wamit.c
   src/rng.c
   src/waves.c
+  src/vmath.c
   src/waves_io.c
   src/harmonic.c
   src/forces.c
@@ -86,6 +87,13 @@ set(FB_SOURCES
 if(FB_CORE_ONLY)
   set(FB_SOURCES src/status.c src/water.c src/frame.c src/geometry.c src/deck.c src/swe.c src/stats.c src/extremes.c
     src/numeric.c src/textfile.c src/motions.c src/harmonic.c src/forces.c src/hydro.c src/wamit.c src/api_flat.c)
+endif()
+
+# The vector cosines and sines (src/vmath.c) through glibc's libmvec: only that file, only with
+# GCC on Linux (the declarations need __FAST_MATH__; elsewhere it is plain scalar code).
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set_source_files_properties(src/vmath.c PROPERTIES COMPILE_OPTIONS
+    "-O3;-ffast-math;-fopenmp-simd;-DFB_VMATH_SIMD")
 endif()
 
 list(TRANSFORM FB_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE FB_SOURCES_ABS)

@@ -19,6 +19,7 @@
 
 #include "internal.h"
 #include "rng.h"
+#include "vmath.h"
 
 #define PI 3.14159265358979323846
 #define TWO_PI (2.0 * PI)
@@ -1332,13 +1333,22 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
     double* y = field->rec_y;
     fftw_plan plan = field->rec_plan;
     double* ramp = malloc((size_t)samples * sizeof *ramp);
-    if (ramp == NULL) {
+    size_t* grid = malloc(J * sizeof *grid); /* the components on the grid */
+    double* phi = malloc(3 * J * sizeof *phi);
+    if (ramp == NULL || grid == NULL || phi == NULL) {
+        free(ramp);
+        free(grid);
+        free(phi);
         return FB_ERR_NOMEM;
     }
-    int has_off_grid = 0;
+    double *cphi = phi + J, *sphi = phi + 2 * J;
+    size_t n_grid = 0;
     for (size_t j = 0; j < J; j++) {
-        has_off_grid |= m->m[j] < 0;
+        if (m->m[j] >= 0) {
+            grid[n_grid++] = j;
+        }
     }
+    int has_off_grid = n_grid < J;
     for (int s = 0; s < samples; s++) {
         ramp[s] = fb_waves_ramp_factor(m, t0 + s * dt);
     }
@@ -1347,19 +1357,22 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
         int g_count = n - i0 < GROUP ? n - i0 : GROUP;
 
         /* Each point of the group: the half spectrum at t0, then the transform (the new-array
-         * execute needs the plan's alignment: outputs `stride` doubles apart). */
+         * execute needs the plan's alignment: outputs `stride` doubles apart). The phases of
+         * the grid components first, their cosines and sines in one vector call. */
         for (int g = 0; g < g_count; g++) {
             int i = i0 + g;
             memset(X, 0, half * sizeof *X);
-            for (size_t j = 0; j < J; j++) {
-                if (m->m[j] < 0) {
-                    continue;
-                }
-                double phi = m->e[j] + m->w[j] * t0 -
-                             m->k[j] * (field->x[i] * m->cb[j] + field->y[i] * m->sb[j]);
+            for (size_t q = 0; q < n_grid; q++) {
+                size_t j = grid[q];
+                phi[q] = m->e[j] + m->w[j] * t0 -
+                         m->k[j] * (field->x[i] * m->cb[j] + field->y[i] * m->sb[j]);
+            }
+            fb_cos_sin(phi, n_grid, cphi, sphi);
+            for (size_t q = 0; q < n_grid; q++) {
+                size_t j = grid[q];
                 double a = 0.5 * m->a[j] * (field->nu ? field->nu[(size_t)i * J + j] : 1.0);
-                X[m->m[j]][0] += a * cos(phi);
-                X[m->m[j]][1] += a * sin(phi);
+                X[m->m[j]][0] += a * cphi[q];
+                X[m->m[j]][1] += a * sphi[q];
             }
             fftw_execute_dft_c2r(plan, X, y + (size_t)g * stride);
         }
@@ -1378,6 +1391,8 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
         }
     }
     free(ramp);
+    free(grid);
+    free(phi);
     return FB_OK;
 }
 
