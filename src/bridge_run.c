@@ -131,8 +131,8 @@ fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, fbBri
     if (st == FB_OK && warnings && warnings_size) {
         fb_waves_warnings(r->waves, warnings, warnings_size);
     }
-    /* A coefficient file and WAMIT data, as for one pontoon (the bridge solver has no radiation
-     * memory: it refuses hydro.radiation_memory with a sentence). */
+    /* A coefficient file and WAMIT data, as for one pontoon (with hydro.radiation_memory each
+     * pontoon carries its own convolution). */
     if (st == FB_OK) {
         st = fb_run_load_files(d, case_path, &r->files, msg, msg_size);
     }

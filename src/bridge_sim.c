@@ -31,6 +31,12 @@ struct fbBridgeSim {
     double am, af, beta, gamma, g;
     long steps, first_output;
     int stride;
+    /* The radiation memory per pontoon (docs/theory.md, "The coupled bridge"): its ring's rows
+     * (0 without), the ring's offset in the state's rings, and the part of K0 = K(0) dt / 2 that
+     * the symmetric damping band cannot hold (K0 - sym K0, body frame; applied as a load). */
+    int* mem_rows;   /* np */
+    size_t* mem_off; /* np + 1 */
+    double* K0_skew; /* np x 36 */
 };
 
 struct fbBridgeSimState {
@@ -48,7 +54,14 @@ struct fbBridgeSimState {
     double *ch_now, *ch_prev, *ch_alpha;
     fbForcingCursor** cursor;
     fbBodyLoads* loads; /* the last evaluation (alpha point) */
-    fbDeckLoads* deck;  /* deck loads at the end of the step (and lagged into the next) */
+    /* The radiation memory per pontoon: a ring of its body-frame velocities (dof-major, rows of
+     * the pontoon's model, at m->mem_off[p]), its newest row and rows in use, the part of the
+     * memory integral from earlier velocities at t_{n+1} (hist) and at t_n (hist_prev), and the
+     * history force at the alpha point, -((1 - af) hist + af hist_prev) (body frame). */
+    double* ring;
+    int *newest, *filled;
+    double *hist, *hist_prev, *mem_alpha; /* np x 6 each [N, N m] */
+    fbDeckLoads* deck; /* deck loads at the end of the step (and lagged into the next) */
     int iterations;
     long unconverged, factorisations;
 };
@@ -183,6 +196,9 @@ void fb_bridge_sim_destroy(fbBridgeSim* m) {
     free(m->R);
     free(m->zoff);
     free(m->ncell);
+    free(m->mem_rows);
+    free(m->mem_off);
+    free(m->K0_skew);
     fb_beam_band_destroy(m->M);
     fb_beam_band_destroy(m->C);
     fb_beam_band_destroy(m->K);
@@ -235,7 +251,10 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
     m->R = calloc((size_t)m->np * 9, sizeof *m->R);
     m->zoff = calloc((size_t)m->np + 1, sizeof *m->zoff);
     m->ncell = calloc((size_t)m->np, sizeof *m->ncell);
-    if (!m->body || !m->R || !m->zoff || !m->ncell) {
+    m->mem_rows = calloc((size_t)m->np, sizeof *m->mem_rows);
+    m->mem_off = calloc((size_t)m->np + 1, sizeof *m->mem_off);
+    m->K0_skew = calloc((size_t)m->np * 36, sizeof *m->K0_skew);
+    if (!m->body || !m->R || !m->zoff || !m->ncell || !m->mem_rows || !m->mem_off || !m->K0_skew) {
         fb_bridge_sim_destroy(m);
         return FB_ERR_NOMEM;
     }
@@ -263,12 +282,9 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
             fb_bridge_sim_destroy(m);
             return st;
         }
-        if (fb_sim_memory(m->body[p], NULL)) {
-            fb_bridge_sim_destroy(m);
-            return bs_fail(FB_ERR_INVALID, msg, msg_size,
-                           "hydro.radiation_memory: the bridge solver has no radiation memory; "
-                           "use constant coefficients (radiation_memory off)");
-        }
+        /* The radiation memory: a ring of count x 6 velocities per pontoon in the state. */
+        m->mem_rows[p] = fb_sim_memory_rows(m->body[p]);
+        m->mem_off[p + 1] = m->mem_off[p] + 6 * (size_t)m->mem_rows[p];
         double h = pt->heading * FB_PI / 180.0;
         double* R = m->R + 9 * p;
         R[0] = sin(h), R[1] = -cos(h), R[2] = 0.0;
@@ -299,8 +315,17 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
     fb_beam_band_combine(m->C, def->rayleigh[0], fb_beam_mass(beam), def->rayleigh[1],
                          fb_beam_stiffness(beam), 0.0, NULL);
     for (int p = 0; p < m->np; ++p) {
-        double Mb[36], Bb[36], Cb[36], G[36];
+        double Mb[36], Bb[36], Cb[36], G[36], K0[36];
         fb_sim_matrices(m->body[p], Mb, Bb, Cb);
+        /* The memory's instantaneous part K0 = K(0) dt / 2 is a damping: its symmetric part
+         * goes into the band (and so into the iteration matrix), the rest into the loads. */
+        fb_sim_memory_k0(m->body[p], K0);
+        for (int i = 0; i < 6; ++i) {
+            for (int j = 0; j < 6; ++j) {
+                Bb[6 * i + j] += K0[6 * i + j];
+                m->K0_skew[36 * p + 6 * i + j] = 0.5 * (K0[6 * i + j] - K0[6 * j + i]);
+            }
+        }
         /* Symmetric parts: the band stores the lower triangle. */
         for (int i = 0; i < 6; ++i) {
             for (int j = 0; j < i; ++j) {
@@ -437,6 +462,12 @@ void fb_bridge_sim_state_destroy(fbBridgeSimState* s) {
     free(s->cursor);
     free(s->loads);
     free(s->deck);
+    free(s->ring);
+    free(s->newest);
+    free(s->filled);
+    free(s->hist);
+    free(s->hist_prev);
+    free(s->mem_alpha);
     fb_beam_band_destroy(s->Jw);
     free(s);
 }
@@ -470,8 +501,21 @@ static void body_loads(const fbBridgeSim* m, fbBridgeSimState* s, const double* 
             L->F[3] += D->Mx + D->dMx;
             L->F[4] += D->My + D->dMy;
         }
-        double fg[6];
-        to_global(R, L->F, fg);
+        /* The radiation memory: the history force at the alpha point, and the part of K0 v_f
+         * the symmetric damping band leaves out. */
+        double fb[6], fg[6];
+        memcpy(fb, L->F, sizeof fb);
+        if (m->mem_rows[p] > 0) {
+            const double* Ks = m->K0_skew + 36 * p;
+            for (int i = 0; i < 6; ++i) {
+                double sum = 0.0;
+                for (int j = 0; j < 6; ++j) {
+                    sum += Ks[6 * i + j] * vb[j];
+                }
+                fb[i] += s->mem_alpha[6 * p + i] - sum;
+            }
+        }
+        to_global(R, fb, fg);
         fb_beam_add_load(beam, F, node, fg);
         if (blocks) {
             /* -dF/da and -dF/dx of the deck, symmetrised (the band is symmetric). */
@@ -529,6 +573,13 @@ fbStatus fb_bridge_sim_state_create(const fbBridgeSim* m, fbBridgeSimState** out
     s->cursor = calloc(np + 1, sizeof *s->cursor);
     s->loads = calloc(np, sizeof *s->loads);
     s->deck = calloc(np, sizeof *s->deck);
+    s->ring = calloc(m->mem_off[m->np] > 0 ? m->mem_off[m->np] : 1, sizeof(double));
+    s->newest = calloc(np, sizeof *s->newest);
+    s->filled = calloc(np, sizeof *s->filled);
+    s->hist = calloc(np * 6, sizeof(double));
+    s->hist_prev = calloc(np * 6, sizeof(double));
+    s->mem_alpha = calloc(np * 6, sizeof(double));
+    ok = ok && s->ring && s->newest && s->filled && s->hist && s->hist_prev && s->mem_alpha;
     ok = ok && s->jw_blocks && s->cur_blocks && s->zeta_now && s->zeta_prev && s->zeta_alpha &&
          s->ch_now && s->ch_prev && s->ch_alpha && s->cursor && s->loads && s->deck &&
          fb_beam_band_create(m->bridge->beam, &s->Jw) == FB_OK;
@@ -566,6 +617,26 @@ void fb_bridge_sim_state_set(const fbBridgeSim* m, fbBridgeSimState* s, const do
         memset(s->v, 0, bytes);
     }
     memset(s->a, 0, bytes);
+
+    /* The radiation memory starts afresh: earlier velocities count as zero (as at the start of
+     * a run), the ring's first row holds each body's velocity now. */
+    const fbBeam* beam = m->bridge->beam;
+    memset(s->ring, 0, m->mem_off[m->np] * sizeof(double));
+    memset(s->hist, 0, 6 * (size_t)m->np * sizeof(double));
+    memset(s->hist_prev, 0, 6 * (size_t)m->np * sizeof(double));
+    memset(s->mem_alpha, 0, 6 * (size_t)m->np * sizeof(double));
+    for (int p = 0; p < m->np; ++p) {
+        s->newest[p] = 0;
+        s->filled[p] = 1;
+        if (m->mem_rows[p] > 0) {
+            double ug[6], vb[6];
+            fb_beam_node_motion(beam, s->v, m->bridge->pontoons[p].body_node, ug);
+            to_body(m->R + 9 * p, ug, vb);
+            for (int j = 0; j < 6; ++j) {
+                s->ring[m->mem_off[p] + (size_t)j * (size_t)m->mem_rows[p]] = vb[j];
+            }
+        }
+    }
 
     /* M a = F(x, v, 0) - C v - K x; the deck's water inertia is left out. */
     if (m->Mf) {
@@ -650,6 +721,22 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
         s->zeta_alpha[i] = (1.0 - af) * s->zeta_now[i] + af * s->zeta_prev[i];
     }
 
+    /* Radiation memory: each body's part of the force at t_{n+1} from the velocities before it
+     * (the ring's new row, for v_{n+1}, is skipped), taken at the alpha point with t_n's. */
+    for (int p = 0; p < m->np; ++p) {
+        const int rows = m->mem_rows[p];
+        if (rows == 0) {
+            continue;
+        }
+        s->newest[p] = (s->newest[p] + 1) % rows;
+        s->filled[p] = s->filled[p] < rows ? s->filled[p] + 1 : rows;
+        double* h = s->hist + 6 * p;
+        fb_sim_memory_history(m->body[p], s->ring + m->mem_off[p], s->newest[p], s->filled[p], h);
+        for (int i = 0; i < 6; ++i) {
+            s->mem_alpha[6 * p + i] = -((1.0 - af) * h[i] + af * s->hist_prev[6 * p + i]);
+        }
+    }
+
     /* Newton iterations on the new acceleration, predicted from the last two. */
     for (int i = 0; i < n; ++i) {
         s->a1[i] = s->step > 0 ? 2.0 * s->a[i] - s->a_prev[i] : s->a[i];
@@ -711,6 +798,22 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
     }
     const size_t bytes = (size_t)n * sizeof(double);
     memcpy(s->a_prev, s->a, bytes);
+
+    /* The memory rings take each body's new velocity (body frame). */
+    for (int p = 0; p < m->np; ++p) {
+        const int rows = m->mem_rows[p];
+        if (rows == 0) {
+            continue;
+        }
+        double ug[6], vb[6];
+        fb_beam_node_motion(m->bridge->beam, s->v1, m->bridge->pontoons[p].body_node, ug);
+        to_body(m->R + 9 * p, ug, vb);
+        double* ring = s->ring + m->mem_off[p];
+        for (int j = 0; j < 6; ++j) {
+            ring[(size_t)j * (size_t)rows + (size_t)s->newest[p]] = vb[j];
+        }
+        memcpy(s->hist_prev + 6 * p, s->hist + 6 * p, 6 * sizeof(double));
+    }
     memcpy(s->x, s->x1, bytes);
     memcpy(s->v, s->v1, bytes);
     memcpy(s->a, s->a1, bytes);

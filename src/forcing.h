@@ -80,4 +80,19 @@ int fb_sim_probe_count(const fbSim* sim);
 void fb_sim_body_loads(const fbSim* sim, const double* zeta, const double* ch, const double x[6],
                        const double v[6], const double a[6], int with_deck, fbBodyLoads* out);
 
+/* The radiation memory of a model (docs/theory.md section 8), for a solver that keeps the ring
+ * of body-frame velocities itself (the bridge: one ring per pontoon). The ring's rows (0 without
+ * the memory; the ring is dof-major, ring[j * count + row], as fbSimState's). */
+int fb_sim_memory_rows(const fbSim* sim);
+
+/* The part of the memory integral at t_{n+1} from the velocities before it: the ring's row
+ * `newest` (v_{n+1}, not yet known) is skipped, `filled` rows back from it are used (the
+ * trapezoid's half weight at the far end), over the pairs of free dofs whose K is not
+ * identically zero. The force on the body is -(out + K0 v_{n+1}). Allocates nothing. */
+void fb_sim_memory_history(const fbSim* sim, const double* ring, int newest, int filled,
+                           double out[6]);
+
+/* K0 = K(0) dt / 2 [N s/m ...]: the instantaneous part of the memory (zero without it). */
+void fb_sim_memory_k0(const fbSim* sim, double K0[36]);
+
 #endif

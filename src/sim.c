@@ -1300,3 +1300,20 @@ void fb_sim_body_loads(const fbSim* s, const double* zeta, const double* ch, con
         out->F[4] += out->deck.My + out->deck.dMy;
     }
 }
+
+int fb_sim_memory_rows(const fbSim* sim) {
+    return sim->memory ? sim->memory->count : 0;
+}
+
+void fb_sim_memory_history(const fbSim* sim, const double* ring, int newest, int filled,
+                           double out[6]) {
+    if (!sim->memory) {
+        memset(out, 0, 6 * sizeof out[0]);
+        return;
+    }
+    memory_history(sim, ring, newest, filled, out);
+}
+
+void fb_sim_memory_k0(const fbSim* sim, double K0[36]) {
+    memcpy(K0, sim->K0, sizeof sim->K0);
+}

@@ -149,14 +149,15 @@ check "mixed sweep: exit 1" [ $? -eq 1 ]
 check "mixed sweep: the single-pontoon case fails clearly" grep -q 'all bridges or all single pontoons' MIX/cases/c0001/error.txt
 
 # WAMIT data on a bridge (read as for one pontoon): with radiation memory (the default with
-# hydro.wamit) refused with a sentence, with constant coefficients at a frequency it runs.
+# hydro.wamit) and with constant coefficients at a frequency it runs.
 wamit="$src/../shared/data/wamit/sphere"
 if [ -r "$wamit/sphere.1" ]; then
     mkdir wamitcase && ln -s "$wamit" wamitcase/sphere
     printf 'bridge:\n  pontoons: 2\n  radius: 0\nsimulation:\n  duration: 10\nhydro:\n  wamit: sphere/sphere\n' > wamitcase/mem.yml
     "$fb" simulate wamitcase/mem.yml --out W1 > /dev/null 2> err.txt
-    check "bridge with radiation memory refused" [ $? -ne 0 ]
-    check "the refusal names radiation_memory" grep -q 'radiation_memory' err.txt
+    check "bridge with radiation memory runs" [ $? -eq 0 ]
+    check "it writes its summary" [ -s W1/summary.json ]
+    check "its resolved case keeps the memory on" grep -q 'radiation_memory: true' W1/case.resolved.yml
     printf 'bridge:\n  pontoons: 2\n  radius: 0\nsimulation:\n  duration: 10\nhydro:\n  wamit: sphere/sphere\n  radiation_memory: false\n  frequency: 1.0\n' > wamitcase/fixed.yml
     "$fb" simulate wamitcase/fixed.yml --out W2 > /dev/null 2> err.txt
     check "bridge on WAMIT coefficients runs" [ $? -eq 0 ]
@@ -165,6 +166,7 @@ if [ -r "$wamit/sphere.1" ]; then
     printf 'bridge:\n  pontoons: 2\n  radius: 0\nsimulation:\n  duration: 10\n' > wamitcase/none.yml
     "$fb" simulate wamitcase/none.yml --out W0 > /dev/null 2>&1
     check "the WAMIT data change the motions" sh -c '! cmp -s W0/timeseries.csv W2/timeseries.csv'
+    check "the memory changes the motions" sh -c '! cmp -s W1/timeseries.csv W2/timeseries.csv'
     printf 'bridge:\n  pontoons: 2\nhydro:\n  wamit: nowhere/none\n  radiation_memory: false\n' > wamitcase/bad.yml
     "$fb" simulate wamitcase/bad.yml --out W3 > /dev/null 2> err.txt
     check "missing WAMIT files on a bridge: hydro.wamit named" grep -q 'hydro.wamit' err.txt

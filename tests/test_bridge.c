@@ -1,6 +1,7 @@
 /* The coupled bridge (bridge_sim.h): one pontoon on a massless girder against the single-pontoon
- * solver, the phase of a long-crested wave along a straight bridge, a two-pontoon static case by
- * hand, and the energy of undamped free vibration. */
+ * solver (with constant coefficients and with the radiation memory of the WAMIT hemisphere), the
+ * phase of a long-crested wave along a straight bridge, a two-pontoon static case by hand, the
+ * energy of undamped free vibration, and its loss to radiation damping. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -16,6 +17,9 @@
 #include <freeboard/freeboard.h>
 
 #define PI 3.14159265358979323846
+
+/* The WAMIT hemisphere of the shared data (radius 5 m, 50 m of water). */
+#define SPHERE FB_SHARED_DIR "/data/wamit/sphere/sphere"
 
 /* The pontoon type and the run, as for one pontoon. */
 typedef struct Case {
@@ -126,32 +130,20 @@ static void invert6(double a[36]) {
 
 /* The girder is massless and undamped, so its dofs follow the pontoon statically and the pontoon
  * sees exactly the girder's stiffness condensed to its body node: the single-pontoon solver with
- * that 6x6 spring must give the same motions. Here the girder is ten times the default one
- * (stiff), fixed at both ends 125 m away; oblique regular waves of 8 m at 9 s wet the deck, with
- * drag on. Agreement: 1e-6 of each motion's largest value (observed 1e-11 or less; yaw, which
- * nothing excites, stays at round-off in both). */
-static void test_one_pontoon(void** state) {
-    (void)state;
-    Case c = make_case();
-    straight(&c, 1, 125.0);
-    fbBeamSection* z = &c.bridge.bridge.zones[0];
-    z->EA *= 10.0, z->EIy *= 10.0, z->EIz *= 10.0, z->GJ *= 10.0;
-    z->mass = 0.0;
-    z->polar = 0.0;
-    c.sim.duration = 60.0;
-    c.sim.ramp = 10.0;
-    c.sim.dt = 0.05;
-    c.sim.output_interval = 0.05;
-    fbWaves* waves = regular(&c, 8.0, 9.0, 30.0);
-    fbBridgeSim* m = make_bridge(&c, waves);
+ * that 6x6 spring (turned into the pontoon's body frame) must give the same run. Steps both in the
+ * waves and returns, per motion of the body (and the deck's Fz as the seventh), the largest
+ * difference and the largest value; `wet` receives the steps with water on deck. */
+static void one_pontoon_compare(const Case* c, const fbWaves* waves, double dmax[7], double vmax[7],
+                                int* wet) {
+    fbBridgeSim* m = make_bridge(c, waves);
     const fbBridge* br = fb_bridge_sim_bridge(m);
     const fbBeam* beam = br->beam;
     const int n = fb_beam_dof_count(beam);
     assert_int_equal(fb_bridge_sim_pontoon_count(m), 1);
-    assert_true(fabs(br->pontoons[0].heading - 90.0) < 1e-12); /* body frame = global frame */
 
-    /* The condensed girder stiffness at the body node: (flexibility)^-1 - hydrostatics. */
-    double flex[36], loads[6], Mp[36], Bp[36], Cp[36];
+    /* The condensed girder stiffness at the body node, (flexibility)^-1 in the global frame,
+     * turned into the body frame (Q G Q^T, Q = diag(R, R)), less the hydrostatics. */
+    double flex[36], loads[6], Mp[36], Bp[36], Cp[36], Gb[36];
     double* u = calloc((size_t)n, sizeof *u);
     for (int k = 0; k < 6; ++k) {
         memset(loads, 0, sizeof loads);
@@ -164,12 +156,32 @@ static void test_one_pontoon(void** state) {
         }
     }
     invert6(flex);
-    fb_sim_matrices(fb_bridge_sim_pontoon(m, 0), Mp, Bp, Cp);
-    Case single = c;
+    const double h = br->pontoons[0].heading * PI / 180.0;
+    double Q[36];
+    memset(Q, 0, sizeof Q);
+    const double R[9] = {sin(h), -cos(h), 0.0, cos(h), sin(h), 0.0, 0.0, 0.0, 1.0};
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            Q[6 * i + j] = Q[6 * (i + 3) + j + 3] = R[3 * i + j];
+        }
+    }
     for (int i = 0; i < 6; ++i) {
         for (int j = 0; j < 6; ++j) {
-            double kij = flex[6 * i + j] - Cp[6 * i + j];
-            double kji = flex[6 * j + i] - Cp[6 * j + i];
+            double sum = 0.0;
+            for (int k = 0; k < 6; ++k) {
+                for (int l = 0; l < 6; ++l) {
+                    sum += Q[6 * i + k] * flex[6 * k + l] * Q[6 * j + l];
+                }
+            }
+            Gb[6 * i + j] = sum;
+        }
+    }
+    fb_sim_matrices(fb_bridge_sim_pontoon(m, 0), Mp, Bp, Cp);
+    Case single = *c;
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) {
+            double kij = Gb[6 * i + j] - Cp[6 * i + j];
+            double kji = Gb[6 * j + i] - Cp[6 * j + i];
             single.body.springs[6 * i + j] = 0.5 * (kij + kji);
         }
     }
@@ -181,6 +193,8 @@ static void test_one_pontoon(void** state) {
     assert_int_equal(fb_sim_create(&single.pontoon, &single.deck, &single.model, &single.water,
                                    &single.body, &single.sim, waves, &sim, msg, sizeof msg),
                      FB_OK);
+    assert_true((fb_sim_memory(sim, NULL) != NULL) ==
+                (fb_sim_memory(fb_bridge_sim_pontoon(m, 0), NULL) != NULL));
     fbSimState* ss = NULL;
     fbBridgeSimState* bs = NULL;
     assert_int_equal(fb_sim_state_create(sim, &ss), FB_OK);
@@ -188,8 +202,9 @@ static void test_one_pontoon(void** state) {
     assert_int_equal(fb_sim_step_count(sim), fb_bridge_sim_step_count(m));
 
     /* Step both; the largest difference and value of each motion, and of the deck's Fz. */
-    double dmax[7] = {0}, vmax[7] = {0};
-    int wet_steps = 0;
+    memset(dmax, 0, 7 * sizeof dmax[0]);
+    memset(vmax, 0, 7 * sizeof vmax[0]);
+    *wet = 0;
     for (long k = 0; k < fb_sim_step_count(sim); ++k) {
         assert_int_equal(fb_sim_step(sim, ss, msg, sizeof msg), FB_OK);
         assert_int_equal(fb_bridge_sim_step(m, bs, msg, sizeof msg), FB_OK);
@@ -203,14 +218,44 @@ static void test_one_pontoon(void** state) {
         }
         dmax[6] = fmax(dmax[6], fabs(a.deck.Fz - b.deck.Fz));
         vmax[6] = fmax(vmax[6], fabs(a.deck.Fz));
-        wet_steps += a.deck.wet_cells > 0;
+        *wet += a.deck.wet_cells > 0;
     }
-    print_message("one pontoon: wet steps %d, factorisations %ld\n", wet_steps,
-                  fb_bridge_sim_factorisations(bs));
-    assert_true(wet_steps > 0);
+    print_message("one pontoon (heading %.1f deg): wet steps %d, factorisations %ld\n",
+                  br->pontoons[0].heading, *wet, fb_bridge_sim_factorisations(bs));
     for (int i = 0; i < 7; ++i) {
         print_message("  %s %d: max %.4g, difference %.3g (relative %.3g)\n",
-                      i < 6 ? "eta" : "Fz_deck", i + 1, vmax[i], dmax[i], dmax[i] / vmax[i]);
+                      i < 6 ? "eta" : "Fz_deck", i + 1, vmax[i], dmax[i],
+                      vmax[i] > 0.0 ? dmax[i] / vmax[i] : 0.0);
+    }
+    free(u);
+    fb_sim_state_destroy(ss);
+    fb_sim_destroy(sim);
+    fb_bridge_sim_state_destroy(bs);
+    fb_bridge_sim_destroy(m);
+}
+
+/* Here the girder is ten times the default one (stiff), fixed at both ends 125 m away; oblique
+ * regular waves of 8 m at 9 s wet the deck, with drag on. Agreement: 1e-6 of each motion's
+ * largest value (observed 1e-11 or less; yaw, which nothing excites, stays at round-off in
+ * both). */
+static void test_one_pontoon(void** state) {
+    (void)state;
+    Case c = make_case();
+    straight(&c, 1, 125.0);
+    fbBeamSection* z = &c.bridge.bridge.zones[0];
+    z->EA *= 10.0, z->EIy *= 10.0, z->EIz *= 10.0, z->GJ *= 10.0;
+    z->mass = 0.0;
+    z->polar = 0.0;
+    c.sim.duration = 60.0;
+    c.sim.ramp = 10.0;
+    c.sim.dt = 0.05;
+    c.sim.output_interval = 0.05;
+    fbWaves* waves = regular(&c, 8.0, 9.0, 30.0);
+    double dmax[7], vmax[7];
+    int wet = 0;
+    one_pontoon_compare(&c, waves, dmax, vmax, &wet);
+    assert_true(wet > 0);
+    for (int i = 0; i < 7; ++i) {
         if (i == 5) {
             /* No yaw excitation (built-in loads): yaw stays at round-off in both. */
             assert_true(vmax[i] < 1e-15 && dmax[i] < 1e-15);
@@ -219,12 +264,83 @@ static void test_one_pontoon(void** state) {
         assert_true(vmax[i] > 0.0);
         assert_true(dmax[i] <= 1e-6 * vmax[i]);
     }
-    free(u);
-    fb_sim_state_destroy(ss);
-    fb_sim_destroy(sim);
-    fb_bridge_sim_state_destroy(bs);
-    fb_bridge_sim_destroy(m);
     fb_waves_destroy(waves);
+}
+
+/* Loads the WAMIT hemisphere into d, or returns 0 (the test is skipped with a message). */
+static int load_sphere(fbWamitData* d) {
+    FILE* probe = fopen(SPHERE ".1", "r");
+    if (!probe) {
+        print_message("skipped: %s not found (the shared data is not beside the project)\n",
+                      SPHERE);
+        return 0;
+    }
+    fclose(probe);
+    char msg[512] = "";
+    if (fb_wamit_load(SPHERE, 1025.0, 9.81, 1.0, NULL, d, msg, sizeof msg) != FB_OK) {
+        fail_msg("wamit: %s", msg);
+    }
+    return 1;
+}
+
+/* The same with the radiation memory: the WAMIT hemisphere (mass from its .mmx, A_inf and the
+ * convolution over 40 s of K, its excitation) as the pontoon, turned 35 deg off the girder's
+ * normal so that the rings, the history force and K0 pass through the rotation, on a massless
+ * girder a thousand times softer than the default (so that the body moves at its own frequencies
+ * and the memory matters), in 2 m, 6 s waves at 30 deg; the deck stays dry (freeboard 100 m).
+ * Agreement: 1e-6 of each motion's largest value, as without the memory (observed 1e-11 or
+ * less, heave 1e-15; yaw, moved only by the girder's couplings, against the largest rotation).
+ * Not tighter, for the same reason as without the memory: the two converge to the Newton
+ * tolerance by different iterations (the bridge's is a modified Newton without the drag's
+ * derivative) and the condensed spring carries the round-off of inverting the flexibility. */
+static void test_one_pontoon_memory(void** state) {
+    (void)state;
+    fbWamitData wd;
+    if (!load_sphere(&wd)) {
+        skip();
+    }
+    /* The band is symmetric, so the bridge takes the symmetric part of a pontoon's mass; WAMIT's
+     * A_inf is not quite symmetric (A15 -39.91 against A51 -39.81 kg m), so it is made so here
+     * for both solvers (with it as read they agree to 5e-8). K(0)'s skew part is the bridge's
+     * own business (a load), and is left as it is. */
+    double* Ai = wd.radiation.A_inf;
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < i; ++j) {
+            Ai[6 * i + j] = Ai[6 * j + i] = 0.5 * (Ai[6 * i + j] + Ai[6 * j + i]);
+        }
+    }
+    Case c = make_case();
+    straight(&c, 1, 125.0);
+    c.bridge.bridge.heading_offset[0] = 35.0;
+    fbBeamSection* z = &c.bridge.bridge.zones[0];
+    z->EA *= 1e-3, z->EIy *= 1e-3, z->EIz *= 1e-3, z->GJ *= 1e-3, z->GAy *= 1e-3, z->GAz *= 1e-3;
+    z->mass = 0.0;
+    z->polar = 0.0;
+    c.pontoon.freeboard = 100.0;
+    c.body.wamit = &wd;
+    c.body.excitation = FB_EXCITATION_WAMIT;
+    c.body.radiation_memory = 1;
+    /* The .mmx mass and the displaced volume leave a static heave force; the bridge on a
+     * massless girder starts with a = 0 (its mass band is singular) where the single pontoon
+     * solves for its first acceleration, so the force is cancelled and both start at rest. */
+    c.body.load[2] = -(1025.0 * 9.81 * wd.volume - wd.mass * 9.81);
+    c.sim.duration = 60.0;
+    c.sim.ramp = 10.0;
+    c.sim.dt = 0.05;
+    c.sim.output_interval = 0.05;
+    fbWaves* waves = regular(&c, 2.0, 6.0, 30.0);
+    double dmax[7], vmax[7];
+    int wet = 0;
+    one_pontoon_compare(&c, waves, dmax, vmax, &wet);
+    const double rot = fmax(vmax[3], fmax(vmax[4], vmax[5]));
+    for (int i = 0; i < 6; ++i) {
+        /* Yaw (no excitation or memory of its own: the girder's couplings) against the largest
+         * rotation. */
+        assert_true(vmax[i] > 0.0);
+        assert_true(dmax[i] <= 1e-6 * (i == 5 ? rot : vmax[i]));
+    }
+    fb_waves_destroy(waves);
+    fb_wamit_free(&wd);
 }
 
 /* ---- The phase k dx along a straight bridge ---------------------------------------------- */
@@ -727,6 +843,151 @@ static void test_energy(void** state) {
     fb_bridge_sim_destroy(m);
 }
 
+/* Free decay of a bridge whose pontoons are the WAMIT hemisphere with the radiation memory on (or
+ * with a kernel of zero, B(w) = 0): three pontoons on the straight default girder, fixed ends,
+ * rho_inf = 1, no structural damping, drag, waves or deck, started in the first mode of the bands
+ * (mass with A_inf) at 0.5 m. Returns the energy (v^T M v + u^T K u) / 2 at the end of each of
+ * `periods` periods of that mode (e[0] the start) and its largest rise above the start. */
+static void memory_decay(const fbWamitData* wd, int periods, double* e, double* rise,
+                         fbBeamMode* mode_out, double* zeta) {
+    Case c = make_case();
+    straight(&c, 3, 125.0);
+    c.pontoon.freeboard = 100.0;
+    c.body.wamit = wd;
+    c.body.excitation = FB_EXCITATION_NONE;
+    c.body.viscous = FB_VISCOUS_NONE;
+    c.body.radiation_memory = 1;
+    c.body.load[2] = -(1025.0 * 9.81 * wd->volume - wd->mass * 9.81); /* in equilibrium at 0 */
+    c.sim.deck = FB_DECK_OFF;
+    c.sim.rho_inf = 1.0;
+    c.sim.ramp = 0.0;
+    fbBridgeSim* m = make_bridge(&c, NULL);
+    const fbBridge* br = fb_bridge_sim_bridge(m);
+    const int n = fb_beam_dof_count(br->beam);
+    fbBeamMode mode;
+    double* phi = calloc((size_t)n, sizeof *phi);
+    assert_int_equal(
+        fb_beam_modes(br->beam, fb_bridge_sim_stiffness(m), fb_bridge_sim_mass(m), 1, &mode, phi),
+        FB_OK);
+    *mode_out = mode;
+
+    /* The mode's damping ratio by the frequency-domain damping at its frequency: zeta =
+     * sum_p phi_p^T B_p(w) phi_p / (2 w phi^T M phi), phi_p the mode at pontoon p's body origin
+     * in its body frame. */
+    double Ar[36], Br[36], num = 0.0;
+    const double w = 2.0 * PI / mode.period;
+    fb_radiation_at(&wd->radiation, w, Ar, Br);
+    for (int p = 0; p < 3; ++p) {
+        double ug[6], ub[6];
+        fb_beam_node_motion(br->beam, phi, br->pontoons[p].body_node, ug);
+        double h = br->pontoons[p].heading * PI / 180.0;
+        const double R[9] = {sin(h), -cos(h), 0.0, cos(h), sin(h), 0.0, 0.0, 0.0, 1.0};
+        for (int g = 0; g < 2; ++g) {
+            for (int i = 0; i < 3; ++i) {
+                ub[3 * g + i] = R[3 * i] * ug[3 * g] + R[3 * i + 1] * ug[3 * g + 1] +
+                                R[3 * i + 2] * ug[3 * g + 2];
+            }
+        }
+        for (int i = 0; i < 6; ++i) {
+            for (int j = 0; j < 6; ++j) {
+                num += ub[i] * Br[6 * i + j] * ub[j];
+            }
+        }
+    }
+    double* Mphi = calloc((size_t)n, sizeof *Mphi);
+    fb_beam_band_multiply(fb_bridge_sim_mass(m), phi, Mphi);
+    double den = 0.0;
+    for (int i = 0; i < n; ++i) {
+        den += phi[i] * Mphi[i];
+    }
+    free(Mphi);
+    *zeta = num / (2.0 * w * den);
+    fb_bridge_sim_destroy(m);
+
+    /* Again with 40 steps a period. */
+    const int per = 40;
+    c.sim.dt = mode.period / per;
+    c.sim.output_interval = c.sim.dt;
+    c.sim.duration = periods * mode.period;
+    m = make_bridge(&c, NULL);
+    assert_non_null(fb_sim_memory(fb_bridge_sim_pontoon(m, 0), NULL));
+    double big = 0.0;
+    for (int i = 0; i < n; ++i) {
+        big = fmax(big, fabs(phi[i]));
+    }
+    for (int i = 0; i < n; ++i) {
+        phi[i] *= 0.5 / big;
+    }
+    fbBridgeSimState* bs = NULL;
+    assert_int_equal(fb_bridge_sim_state_create(m, &bs), FB_OK);
+    fb_bridge_sim_state_set(m, bs, phi, NULL);
+    e[0] = fb_bridge_sim_energy(m, bs);
+    *rise = 0.0;
+    char msg[256];
+    for (long s = 0; s < fb_bridge_sim_step_count(m); ++s) {
+        assert_int_equal(fb_bridge_sim_step(m, bs, msg, sizeof msg), FB_OK);
+        double en = fb_bridge_sim_energy(m, bs);
+        *rise = fmax(*rise, en - e[0]);
+        if ((s + 1) % per == 0 && (s + 1) / per <= periods) {
+            e[(s + 1) / per] = en;
+        }
+    }
+    free(phi);
+    fb_bridge_sim_state_destroy(bs);
+    fb_bridge_sim_destroy(m);
+}
+
+/* The radiation memory takes energy out of a free decay and gives none back: over 20 periods of
+ * the first mode (7.54 s, vertical) the energy at the end of each period is below the one
+ * before, and it never rises above its start (beyond 1e-9 of it). Its rate is the radiation
+ * damping's: from period 5 to 20 the energy falls by exp(-r) a period with r within 5 % of
+ * 4 pi zeta, zeta the mode's damping ratio by B(w) at its frequency (observed 0.2294 against
+ * 0.2333: 1.7 %, the mode with A(w) against A_inf). The same bridge with B(w) = 0 (so K = 0: A_inf
+ * alone) keeps its energy within 1e-9 (observed 7e-14), as test_energy does without the
+ * memory. */
+static void test_memory_energy(void** state) {
+    (void)state;
+    fbWamitData wd;
+    if (!load_sphere(&wd)) {
+        skip();
+    }
+    enum { PERIODS = 20 };
+    double e[PERIODS + 1], rise;
+    fbBeamMode mode;
+    double zeta, zeta0;
+    memory_decay(&wd, PERIODS, e, &rise, &mode, &zeta);
+    double rate = log(e[5] / e[PERIODS]) / (PERIODS - 5);
+    print_message("memory decay: first mode %.3f s (%s), E0 %.6g J, after 1, 5, 20 periods %.6f, "
+                  "%.6f, %.6f of it, largest rise %.3g\n",
+                  mode.period, fb_beam_direction_str(mode.direction), e[0], e[1] / e[0],
+                  e[5] / e[0], e[PERIODS] / e[0], rise / e[0]);
+    print_message("  decay per period from 5 to 20 periods %.5f, 4 pi zeta from B(w) at the mode "
+                  "%.5f (zeta %.5f)\n",
+                  rate, 4.0 * PI * zeta, zeta);
+    for (int k = 1; k <= PERIODS; ++k) {
+        assert_true(e[k] < e[k - 1]);
+    }
+    assert_true(rise <= 1e-9 * e[0]);
+    assert_true(fabs(rate - 4.0 * PI * zeta) <= 0.05 * 4.0 * PI * zeta);
+
+    /* B = 0: the memory's machinery with a zero kernel. */
+    fbWamitData zero = wd;
+    const size_t nb = (size_t)wd.radiation.count * 36;
+    zero.radiation.B = calloc(nb, sizeof(double));
+    assert_non_null(zero.radiation.B);
+    double e0[PERIODS + 1], rise0;
+    memory_decay(&zero, PERIODS, e0, &rise0, &mode, &zeta0);
+    double drift = 0.0;
+    for (int k = 1; k <= PERIODS; ++k) {
+        drift = fmax(drift, fabs(e0[k] - e0[0]));
+    }
+    print_message("zero kernel: largest change %.3g of E0 at the period ends, largest rise %.3g\n",
+                  drift / e0[0], rise0 / e0[0]);
+    assert_true(drift <= 1e-9 * e0[0]);
+    free(zero.radiation.B);
+    fb_wamit_free(&wd);
+}
+
 /* nu: table with an auto heading on a curved bridge: each pontoon takes the memo's Tables 1-2 at
  * the sea's direction relative to its own long axis. */
 static void test_nu_heading_per_pontoon(void** state) {
@@ -760,6 +1021,7 @@ static void test_nu_heading_per_pontoon(void** state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_one_pontoon),
+        cmocka_unit_test(test_one_pontoon_memory),
         cmocka_unit_test(test_phase),
         cmocka_unit_test(test_two_pontoon_static),
         cmocka_unit_test(test_mooring_static),
@@ -768,6 +1030,7 @@ int main(void) {
         cmocka_unit_test(test_case_spring_end_is_fixed),
         cmocka_unit_test(test_case_mooring),
         cmocka_unit_test(test_energy),
+        cmocka_unit_test(test_memory_energy),
         cmocka_unit_test(test_nu_heading_per_pontoon),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

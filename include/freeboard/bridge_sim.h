@@ -76,10 +76,12 @@ typedef struct fbBridgeSim fbBridgeSim;
  * top of them), the global bands and the factored iteration matrix. sim gives the run (duration,
  * dt, output, ramp, rho_inf, tolerance, iterations, deck coupling, current); its position, heading,
  * dofs and initial motion are not used (the bridge starts at rest, or from
- * fb_bridge_sim_state_set). waves (may be NULL) must outlive the model. Not supported: the
- * radiation memory (use constant coefficients), the shallow-water deck model (FB_ERR_INVALID with a
- * sentence). A mooring at a pontoon that does not exist, or with a non-finite or non-symmetric
- * stiffness, is FB_ERR_INVALID naming it. */
+ * fb_bridge_sim_state_set). waves (may be NULL) must outlive the model. With WAMIT data and
+ * body->radiation_memory each pontoon carries A_inf in its mass and Cummins' convolution over
+ * its own body-frame velocities (a ring of memory_time / dt + 1 rows of 6 in the state, as for one
+ * pontoon). Not supported: the shallow-water deck model (FB_ERR_INVALID with a sentence). A mooring
+ * at a pontoon that does not exist, or with a non-finite or non-symmetric stiffness, is
+ * FB_ERR_INVALID naming it. */
 FB_API fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pontoon,
                                      const fbDeckDef* deck, const fbDeckModelDef* model,
                                      const fbWaterDef* water, const fbBodyDef* body,
@@ -99,7 +101,8 @@ FB_API const fbSim* fb_bridge_sim_pontoon(const fbBridgeSim* model, int p);
 FB_API int fb_bridge_sim_pontoon_count(const fbBridgeSim* model);
 
 /** The global bands [SI] (owned; not factored): mass M (girder + pontoon mass and added mass),
- * damping C (Rayleigh of the girder + pontoon damping), stiffness K (girder + hydrostatics and
+ * damping C (Rayleigh of the girder + pontoon damping + with the radiation memory the symmetric
+ * part of its instantaneous term K(0) dt / 2), stiffness K (girder + hydrostatics and
  * springs, and the moorings). The damping's and stiffness's pontoon blocks are the linear ones
  * (no drag, no deck). */
 FB_API const fbBeamBand* fb_bridge_sim_mass(const fbBridgeSim* model);
@@ -128,7 +131,8 @@ FB_API void fb_bridge_sim_state_destroy(fbBridgeSimState* state);
 
 /** Sets the displacement u and velocity v (reduced vectors; v may be NULL: at rest) of a state at
  * its current time, and its acceleration from M a = F - C v - K u (the deck's water inertia left
- * out; zero when M is singular, e.g. a massless girder). */
+ * out; zero when M is singular, e.g. a massless girder). The radiation memory starts afresh:
+ * velocities before this time count as zero. */
 FB_API void fb_bridge_sim_state_set(const fbBridgeSim* model, fbBridgeSimState* state,
                                     const double* u, const double* v);
 
