@@ -36,6 +36,8 @@ struct fbBridgeSim {
      * the symmetric damping band cannot hold (K0 - sym K0, body frame; applied as a load). */
     int* mem_rows;   /* np */
     size_t* mem_off; /* np + 1 */
+    int* mem_body;   /* np: the first pontoon with the same kernel, whose model sums the history
+                        (pontoons of one type share it, so one kernel stays in the cache) */
     double* K0_skew; /* np x 36 */
 };
 
@@ -198,6 +200,7 @@ void fb_bridge_sim_destroy(fbBridgeSim* m) {
     free(m->ncell);
     free(m->mem_rows);
     free(m->mem_off);
+    free(m->mem_body);
     free(m->K0_skew);
     fb_beam_band_destroy(m->M);
     fb_beam_band_destroy(m->C);
@@ -253,8 +256,10 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
     m->ncell = calloc((size_t)m->np, sizeof *m->ncell);
     m->mem_rows = calloc((size_t)m->np, sizeof *m->mem_rows);
     m->mem_off = calloc((size_t)m->np + 1, sizeof *m->mem_off);
+    m->mem_body = calloc((size_t)m->np, sizeof *m->mem_body);
     m->K0_skew = calloc((size_t)m->np * 36, sizeof *m->K0_skew);
-    if (!m->body || !m->R || !m->zoff || !m->ncell || !m->mem_rows || !m->mem_off || !m->K0_skew) {
+    if (!m->body || !m->R || !m->zoff || !m->ncell || !m->mem_rows || !m->mem_off || !m->mem_body ||
+        !m->K0_skew) {
         fb_bridge_sim_destroy(m);
         return FB_ERR_NOMEM;
     }
@@ -285,6 +290,15 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
         /* The radiation memory: a ring of count x 6 velocities per pontoon in the state. */
         m->mem_rows[p] = fb_sim_memory_rows(m->body[p]);
         m->mem_off[p + 1] = m->mem_off[p] + 6 * (size_t)m->mem_rows[p];
+        m->mem_body[p] = p;
+        const fbMemory* mp = fb_sim_memory(m->body[p], NULL);
+        for (int q = 0; mp && q < p && m->mem_body[p] == p; ++q) {
+            const fbMemory* mq = fb_sim_memory(m->body[q], NULL);
+            if (mq && mq->count == mp->count && mq->dt == mp->dt &&
+                memcmp(mq->K, mp->K, 36 * (size_t)mp->count * sizeof mp->K[0]) == 0) {
+                m->mem_body[p] = q;
+            }
+        }
         double h = pt->heading * FB_PI / 180.0;
         double* R = m->R + 9 * p;
         R[0] = sin(h), R[1] = -cos(h), R[2] = 0.0;
@@ -731,7 +745,8 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
         s->newest[p] = (s->newest[p] + 1) % rows;
         s->filled[p] = s->filled[p] < rows ? s->filled[p] + 1 : rows;
         double* h = s->hist + 6 * p;
-        fb_sim_memory_history(m->body[p], s->ring + m->mem_off[p], s->newest[p], s->filled[p], h);
+        fb_sim_memory_history(m->body[m->mem_body[p]], s->ring + m->mem_off[p], s->newest[p],
+                              s->filled[p], h);
         for (int i = 0; i < 6; ++i) {
             s->mem_alpha[6 * p + i] = -((1.0 - af) * h[i] + af * s->hist_prev[6 * p + i]);
         }

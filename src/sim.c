@@ -286,6 +286,23 @@ static fbStatus build_memory_pairs(fbSim* s) {
     return FB_OK;
 }
 
+/* sum_{q < n} K[q] v[-q], in four interleaved partial sums (independent chains of additions; the
+ * order is fixed, so the result does not depend on the compiler). */
+static double dot_reversed(const double* K, const double* v, int n) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int q = 0;
+    for (; q + 3 < n; q += 4) {
+        s0 += K[q] * v[-q];
+        s1 += K[q + 1] * v[-q - 1];
+        s2 += K[q + 2] * v[-q - 2];
+        s3 += K[q + 3] * v[-q - 3];
+    }
+    for (; q < n; ++q) {
+        s0 += K[q] * v[-q];
+    }
+    return (s0 + s1) + (s2 + s3);
+}
+
 /* The memory integral of the velocities before the newest ring row (which holds v_{n+1}, not
  * yet known, and is skipped): sum_{k=1}^{filled-1} c_k K_k v(t_{n+1} - k dt) dt, c = 1/2 at the
  * far end; the same sum as fb_memory_force with a zero newest row, over the coupled pairs. */
@@ -307,9 +324,7 @@ static void memory_history(const fbSim* s, const double* ring, int newest, int f
                 row += count;
             }
             int run = row + 1 < filled - k ? row + 1 : filled - k;
-            for (int q = 0; q < run; ++q) {
-                sum += K[k + q] * v[row - q];
-            }
+            sum += dot_reversed(K + k, v + row, run);
             k += run;
             row -= run;
         }
