@@ -287,9 +287,11 @@ static int load_sphere(fbWamitData* d) {
  * convolution over 40 s of K, its excitation) as the pontoon, turned 35 deg off the girder's
  * normal so that the rings, the history force and K0 pass through the rotation, on a massless
  * girder a thousand times softer than the default (so that the body moves at its own frequencies
- * and the memory matters), in 2 m, 6 s waves at 30 deg; the deck stays dry (freeboard 100 m).
- * Agreement: 1e-6 of each motion's largest value, as without the memory (observed 1e-11 or
- * less, heave 1e-15; yaw, moved only by the girder's couplings, against the largest rotation).
+ * and the memory matters), in 2 m, 6 s waves at 30 deg that wet its deck (667 of 1400 steps).
+ * Agreement: 1e-6 of each motion's and the deck Fz's largest value, as without the memory
+ * (observed 2.4e-12 or less, deck Fz 5e-14; yaw, moved only by the girder's couplings, against
+ * the largest rotation). (The hemisphere under the default pontoon's 53 m deck is unstable in
+ * the single-pontoon solver itself: a deck's water far heavier than the body.)
  * Not tighter, for the same reason as without the memory: the two converge to the Newton
  * tolerance by different iterations (the bridge's is a modified Newton without the drag's
  * derivative) and the condensed spring carries the round-off of inverting the flexibility. */
@@ -316,7 +318,10 @@ static void test_one_pontoon_memory(void** state) {
     z->EA *= 1e-3, z->EIy *= 1e-3, z->EIz *= 1e-3, z->GJ *= 1e-3, z->GAy *= 1e-3, z->GAz *= 1e-3;
     z->mass = 0.0;
     z->polar = 0.0;
-    c.pontoon.freeboard = 100.0;
+    /* A deck of the hemisphere's size (a 10 m circle, 0.8 m above still water), so that the
+     * water on deck and the memory act together. */
+    c.pontoon.length = c.pontoon.beam = 10.0;
+    c.pontoon.freeboard = 0.8;
     c.body.wamit = &wd;
     c.body.excitation = FB_EXCITATION_WAMIT;
     c.body.radiation_memory = 1;
@@ -332,8 +337,9 @@ static void test_one_pontoon_memory(void** state) {
     double dmax[7], vmax[7];
     int wet = 0;
     one_pontoon_compare(&c, waves, dmax, vmax, &wet);
+    assert_true(wet > 0);
     const double rot = fmax(vmax[3], fmax(vmax[4], vmax[5]));
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 7; ++i) {
         /* Yaw (no excitation or memory of its own: the girder's couplings) against the largest
          * rotation. */
         assert_true(vmax[i] > 0.0);
