@@ -3,8 +3,9 @@
  * (docs/theory.md, "The coupled bridge").
  *
  * Every pontoon keeps what the single-pontoon solver gives it (rigid-body mass, constant added
- * mass and damping, hydrostatics, springs, its own wave channels at its global position and
- * heading, drag, the water-on-deck load and restoring correction resolved in the step); its 6x6
+ * mass and damping or A_inf and the radiation memory, hydrostatics, springs, its own wave
+ * channels at its global position and heading, drag, the water-on-deck load and restoring
+ * correction resolved in the step); its 6x6
  * matrices and loads are rotated from its body frame to the global frame by its heading and act
  * at its body node. The girder has Rayleigh damping C = a M + b K of its own matrices. One wave
  * field for the whole bridge; hydrodynamic interaction between pontoons is neglected.
