@@ -281,8 +281,9 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
         if (isnan(md.nu_heading) && !isnan(def->nu_sea_direction)) {
             md.nu_heading = def->nu_sea_direction - pt->heading;
         }
-        st = fb_sim_create_body(pontoon, deck, &md, water, body, &sd, waves, m->body + p, msg,
-                                msg_size);
+        /* The first pontoon's radiation memory is copied to the others (the same data). */
+        st = fb_sim_create_body(pontoon, deck, &md, water, body, &sd, waves,
+                                p > 0 ? m->body[0] : NULL, m->body + p, msg, msg_size);
         if (st != FB_OK) {
             fb_bridge_sim_destroy(m);
             return st;

@@ -64,11 +64,13 @@ typedef struct fbBodyLoads {
 } fbBodyLoads;
 
 /* fb_sim_create without the check that every free dof has stiffness of its own (a pontoon of a
- * bridge is held by the girder). */
+ * bridge is held by the girder). `like` (may be NULL): a model made from the same WAMIT data
+ * (body->wamit), dt and memory time, whose radiation memory is copied rather than computed
+ * again (the same numbers). */
 fbStatus fb_sim_create_body(const fbPontoonDef* pontoon, const fbDeckDef* deck,
                             const fbDeckModelDef* model, const fbWaterDef* water,
                             const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
-                            fbSim** out, char* msg, size_t msg_size);
+                            const fbSim* like, fbSim** out, char* msg, size_t msg_size);
 
 /* The wave channels of a model and its number of shallow-water edge points. */
 const fbForcing* fb_sim_forcing(const fbSim* sim);

@@ -338,12 +338,32 @@ static void memory_history(const fbSim* s, const double* ring, int newest, int f
     }
 }
 
+/* A copy of a radiation memory (freed by fb_memory_destroy). */
+static fbStatus memory_copy(const fbMemory* src, fbMemory** out) {
+    *out = NULL;
+    fbMemory* m = malloc(sizeof *m);
+    if (!m) {
+        return FB_ERR_NOMEM;
+    }
+    *m = *src;
+    m->K = malloc(36 * (size_t)src->count * sizeof *m->K);
+    if (!m->K) {
+        free(m);
+        return FB_ERR_NOMEM;
+    }
+    memcpy(m->K, src->K, 36 * (size_t)src->count * sizeof *m->K);
+    *out = m;
+    return FB_OK;
+}
+
 /* fb_sim_create; with check_dofs 0 a free dof may lack stiffness (a body of the bridge, held
- * by the girder). */
+ * by the girder); `like` (may be NULL) is a model whose radiation memory is copied when it was
+ * made from the same WAMIT data, dt and memory time. */
 static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
                            const fbDeckModelDef* model, const fbWaterDef* water,
                            const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
-                           int check_dofs, fbSim** out, char* msg, size_t msg_size) {
+                           int check_dofs, const fbSim* like, fbSim** out, char* msg,
+                           size_t msg_size) {
     *out = NULL;
     char text[256];
 
@@ -427,8 +447,14 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
          * whose weight term (WAMIT's mass at its centre of gravity) is replaced by the case's. */
         double A[36], B[36];
         if (body->radiation_memory) {
-            st = fb_memory_create(&wd->radiation, def->dt, body->memory_time, &s->memory,
-                                  &s->memory_report, msg, msg_size);
+            if (like && like->memory && like->body.wamit == wd && like->def.dt == def->dt &&
+                like->body.memory_time == body->memory_time) {
+                st = memory_copy(like->memory, &s->memory);
+                s->memory_report = like->memory_report;
+            } else {
+                st = fb_memory_create(&wd->radiation, def->dt, body->memory_time, &s->memory,
+                                      &s->memory_report, msg, msg_size);
+            }
             if (st != FB_OK) {
                 fb_sim_destroy(s);
                 return st;
@@ -644,14 +670,16 @@ fbStatus fb_sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
                        const fbDeckModelDef* model, const fbWaterDef* water, const fbBodyDef* body,
                        const fbSimDef* def, const fbWaves* waves, fbSim** out, char* msg,
                        size_t msg_size) {
-    return sim_create(pontoon, deck_def, model, water, body, def, waves, 1, out, msg, msg_size);
+    return sim_create(pontoon, deck_def, model, water, body, def, waves, 1, NULL, out, msg,
+                      msg_size);
 }
 
 fbStatus fb_sim_create_body(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
                             const fbDeckModelDef* model, const fbWaterDef* water,
                             const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
-                            fbSim** out, char* msg, size_t msg_size) {
-    return sim_create(pontoon, deck_def, model, water, body, def, waves, 0, out, msg, msg_size);
+                            const fbSim* like, fbSim** out, char* msg, size_t msg_size) {
+    return sim_create(pontoon, deck_def, model, water, body, def, waves, 0, like, out, msg,
+                      msg_size);
 }
 
 void fb_sim_destroy(fbSim* sim) {
