@@ -286,6 +286,23 @@ static fbStatus build_memory_pairs(fbSim* s) {
     return FB_OK;
 }
 
+/* sum_{q < n} K[q] v[-q], in four interleaved partial sums (independent chains of additions; the
+ * order is fixed, so the result does not depend on the compiler). */
+static double dot_reversed(const double* K, const double* v, int n) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int q = 0;
+    for (; q + 3 < n; q += 4) {
+        s0 += K[q] * v[-q];
+        s1 += K[q + 1] * v[-q - 1];
+        s2 += K[q + 2] * v[-q - 2];
+        s3 += K[q + 3] * v[-q - 3];
+    }
+    for (; q < n; ++q) {
+        s0 += K[q] * v[-q];
+    }
+    return (s0 + s1) + (s2 + s3);
+}
+
 /* The memory integral of the velocities before the newest ring row (which holds v_{n+1}, not
  * yet known, and is skipped): sum_{k=1}^{filled-1} c_k K_k v(t_{n+1} - k dt) dt, c = 1/2 at the
  * far end; the same sum as fb_memory_force with a zero newest row, over the coupled pairs. */
@@ -307,9 +324,7 @@ static void memory_history(const fbSim* s, const double* ring, int newest, int f
                 row += count;
             }
             int run = row + 1 < filled - k ? row + 1 : filled - k;
-            for (int q = 0; q < run; ++q) {
-                sum += K[k + q] * v[row - q];
-            }
+            sum += dot_reversed(K + k, v + row, run);
             k += run;
             row -= run;
         }
@@ -323,12 +338,32 @@ static void memory_history(const fbSim* s, const double* ring, int newest, int f
     }
 }
 
+/* A copy of a radiation memory (freed by fb_memory_destroy). */
+static fbStatus memory_copy(const fbMemory* src, fbMemory** out) {
+    *out = NULL;
+    fbMemory* m = malloc(sizeof *m);
+    if (!m) {
+        return FB_ERR_NOMEM;
+    }
+    *m = *src;
+    m->K = malloc(36 * (size_t)src->count * sizeof *m->K);
+    if (!m->K) {
+        free(m);
+        return FB_ERR_NOMEM;
+    }
+    memcpy(m->K, src->K, 36 * (size_t)src->count * sizeof *m->K);
+    *out = m;
+    return FB_OK;
+}
+
 /* fb_sim_create; with check_dofs 0 a free dof may lack stiffness (a body of the bridge, held
- * by the girder). */
+ * by the girder); `like` (may be NULL) is a model whose radiation memory is copied when it was
+ * made from the same WAMIT data, dt and memory time. */
 static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
                            const fbDeckModelDef* model, const fbWaterDef* water,
                            const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
-                           int check_dofs, fbSim** out, char* msg, size_t msg_size) {
+                           int check_dofs, const fbSim* like, fbSim** out, char* msg,
+                           size_t msg_size) {
     *out = NULL;
     char text[256];
 
@@ -412,8 +447,14 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
          * whose weight term (WAMIT's mass at its centre of gravity) is replaced by the case's. */
         double A[36], B[36];
         if (body->radiation_memory) {
-            st = fb_memory_create(&wd->radiation, def->dt, body->memory_time, &s->memory,
-                                  &s->memory_report, msg, msg_size);
+            if (like && like->memory && like->body.wamit == wd && like->def.dt == def->dt &&
+                like->body.memory_time == body->memory_time) {
+                st = memory_copy(like->memory, &s->memory);
+                s->memory_report = like->memory_report;
+            } else {
+                st = fb_memory_create(&wd->radiation, def->dt, body->memory_time, &s->memory,
+                                      &s->memory_report, msg, msg_size);
+            }
             if (st != FB_OK) {
                 fb_sim_destroy(s);
                 return st;
@@ -629,14 +670,16 @@ fbStatus fb_sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
                        const fbDeckModelDef* model, const fbWaterDef* water, const fbBodyDef* body,
                        const fbSimDef* def, const fbWaves* waves, fbSim** out, char* msg,
                        size_t msg_size) {
-    return sim_create(pontoon, deck_def, model, water, body, def, waves, 1, out, msg, msg_size);
+    return sim_create(pontoon, deck_def, model, water, body, def, waves, 1, NULL, out, msg,
+                      msg_size);
 }
 
 fbStatus fb_sim_create_body(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
                             const fbDeckModelDef* model, const fbWaterDef* water,
                             const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
-                            fbSim** out, char* msg, size_t msg_size) {
-    return sim_create(pontoon, deck_def, model, water, body, def, waves, 0, out, msg, msg_size);
+                            const fbSim* like, fbSim** out, char* msg, size_t msg_size) {
+    return sim_create(pontoon, deck_def, model, water, body, def, waves, 0, like, out, msg,
+                      msg_size);
 }
 
 void fb_sim_destroy(fbSim* sim) {
@@ -1299,4 +1342,21 @@ void fb_sim_body_loads(const fbSim* s, const double* zeta, const double* ch, con
         out->F[3] += out->deck.Mx + out->deck.dMx;
         out->F[4] += out->deck.My + out->deck.dMy;
     }
+}
+
+int fb_sim_memory_rows(const fbSim* sim) {
+    return sim->memory ? sim->memory->count : 0;
+}
+
+void fb_sim_memory_history(const fbSim* sim, const double* ring, int newest, int filled,
+                           double out[6]) {
+    if (!sim->memory) {
+        memset(out, 0, 6 * sizeof out[0]);
+        return;
+    }
+    memory_history(sim, ring, newest, filled, out);
+}
+
+void fb_sim_memory_k0(const fbSim* sim, double K0[36]) {
+    memcpy(K0, sim->K0, sizeof sim->K0);
 }
