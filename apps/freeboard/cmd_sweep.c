@@ -579,6 +579,23 @@ static int distribute(Sweep* s) {
         }
         return rc;
     }
+    /* Every worker's first request answered before rank 0 starts a case of its own: it would
+     * otherwise wait for rank 0's first preparation, the slowest of the run. */
+    if (s->size > 1) {
+        char* answered = calloc((size_t)s->size, 1);
+        int left = s->size - 1;
+        while (answered && left > 0) {
+            MPI_Status status;
+            int req[3];
+            MPI_Recv(req, 3, MPI_INT, MPI_ANY_SOURCE, TAG_REQUEST, MPI_COMM_WORLD, &status);
+            answer(s, req, status.MPI_SOURCE);
+            if (!answered[status.MPI_SOURCE]) {
+                answered[status.MPI_SOURCE] = 1;
+                --left;
+            }
+        }
+        free(answered);
+    }
 #endif
     for (;;) {
 #ifdef FB_HAVE_MPI
@@ -640,6 +657,9 @@ static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir
     }
     sd_compute_stats(&d);
 
+    /* The figures drawn in the background while the tables and results.nc are written. */
+    plot_sweep(&d, sweep, dir);
+
     /* The tables and results.nc. */
     int rc = CLI_EXIT_OK;
     snprintf(path, sizeof path, "%s/cases.csv", dir);
@@ -653,8 +673,8 @@ static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir
         rc = CLI_EXIT_ERROR;
     }
 
-    /* Figures and the report. */
-    plot_sweep(&d, sweep, dir);
+    /* The report, with the figures once drawn. */
+    plot_sweep_wait();
     report_write(&d, sweep, sweep_path, dir);
 
     /* The table, and the failed cases by name. */

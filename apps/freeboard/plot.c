@@ -3,9 +3,13 @@
 #include "plot.h"
 
 #include <math.h>
+#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+
+extern char** environ;
 
 /* The terminals of every script: the same figure as SVG and as PNG. */
 static void script_begin(FILE* f, const char* name, int width, int height) {
@@ -34,6 +38,7 @@ int plot_available(void) {
 #define BATCH_MAX 64
 static struct {
     int on, count;
+    pid_t pid; /* the batch's gnuplot while it runs (plot_batch_start), else 0 */
     char dir[2048];
     char names[BATCH_MAX][64];
 } batch;
@@ -60,24 +65,44 @@ void plot_batch_begin(const char* dir) {
     snprintf(batch.dir, sizeof batch.dir, "%s", dir);
 }
 
-int plot_batch_end(void) {
+void plot_batch_start(void) {
     batch.on = 0;
+    batch.pid = 0;
     if (batch.count == 0) {
-        return 0;
+        return;
     }
-    /* All scripts in one process, each after a reset (as if run alone); when that fails, each
-     * on its own, so that a failing figure keeps its NAME.log and the others are drawn. */
+    /* All scripts in one process, each after a reset (as if run alone), started in the
+     * background. */
     char cmd[8192];
     size_t n = (size_t)snprintf(cmd, sizeof cmd, "cd '%s' && gnuplot", batch.dir);
     for (int i = 0; i < batch.count && n < sizeof cmd; ++i) {
         n += (size_t)snprintf(cmd + n, sizeof cmd - n, " -e reset '%s.gp'", batch.names[i]);
     }
-    if (n < sizeof cmd) {
-        snprintf(cmd + n, sizeof cmd - n, " >plots.log 2>&1 && rm -f plots.log");
-        if (system(cmd) == 0) {
-            return 0;
-        }
+    if (n >= sizeof cmd) {
+        batch.pid = -1; /* too long a command: one figure at a time at plot_batch_wait */
+        return;
     }
+    snprintf(cmd + n, sizeof cmd - n, " >plots.log 2>&1 && rm -f plots.log");
+    char* argv[] = {"sh", "-c", cmd, NULL};
+    if (posix_spawn(&batch.pid, "/bin/sh", NULL, NULL, argv, environ) != 0) {
+        batch.pid = -1;
+    }
+}
+
+int plot_batch_wait(void) {
+    if (batch.count == 0) {
+        return 0;
+    }
+    int status = 0;
+    if (batch.pid > 0 && waitpid(batch.pid, &status, 0) == batch.pid && WIFEXITED(status) &&
+        WEXITSTATUS(status) == 0) {
+        batch.pid = 0;
+        batch.count = 0;
+        return 0;
+    }
+    batch.pid = 0;
+    /* The batch failed: each figure on its own, so that a failing one keeps its NAME.log and
+     * the others are drawn. */
     int rc = 0;
     for (int i = 0; i < batch.count; ++i) {
         rc |= run_one(batch.dir, batch.names[i]);
@@ -85,7 +110,13 @@ int plot_batch_end(void) {
     char log[2100];
     snprintf(log, sizeof log, "%s/plots.log", batch.dir);
     remove(log);
+    batch.count = 0;
     return rc;
+}
+
+int plot_batch_end(void) {
+    plot_batch_start();
+    return plot_batch_wait();
 }
 
 /* Opens dir/NAME.EXT for writing. */
@@ -598,7 +629,11 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
     free(labels);
     free(with);
     free(without);
-    plot_batch_end();
+    plot_batch_start(); /* plot_sweep_wait waits for it */
+}
+
+void plot_sweep_wait(void) {
+    plot_batch_wait();
 }
 
 /* ---- report.html ----------------------------------------------------------------------- */

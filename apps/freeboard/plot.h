@@ -18,6 +18,11 @@ int plot_run(const char* dir, const char* name);
 void plot_batch_begin(const char* dir);
 int plot_batch_end(void);
 
+/* plot_batch_end in two halves: the batch's gnuplot started in the background, then waited for
+ * (with the same fallback); plot_batch_wait returns 0 when all were drawn. */
+void plot_batch_start(void);
+int plot_batch_wait(void);
+
 /* The time window [t - half, t + half] of a CSV with timeseries.csv's columns: incident wave,
  * relative elevation and exceedance H, deck force Fz, heave, roll. Writes dir/NAME.gp and draws
  * it. `title` heads the figure. Returns 0 when drawn. */
@@ -50,6 +55,9 @@ int plot_bridge_bars(const char* dir, const char* name, const char* title, const
 /* The sweep's figures into DIR/plots/: the window around the largest event (kept by its case),
  * Gumbel probability plots, bars of the 90 % fractiles. Prints a note when gnuplot is absent. */
 void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir);
+
+/* Waits for the figures plot_sweep started in the background (before report.html embeds them). */
+void plot_sweep_wait(void);
 
 /* DIR/report.html: one self-contained page (figures inline) with the case, the statistics
  * tables and the figures. Returns 0 on success. */
