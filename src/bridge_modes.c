@@ -60,40 +60,16 @@ fbBridgeModesDef fb_bridge_modes_def_default(void) {
     return d;
 }
 
-/* G = Q^T A Q with Q = diag(R, R) (R's rows the body axes in the global frame), of A's
- * symmetric part: a body-frame 6x6 matrix in the global frame (as bridge_sim.c does). */
+/* G = Q^T S Q with Q = diag(R, R) (R's rows the body axes in the global frame) and S the
+ * symmetric part of A: a body-frame 6x6 matrix in the global frame, as bridge_sim.c does. */
 static void rotate_block(const double R[9], const double A[36], double G[36]) {
-    double S[36], Q[36], SQ[36];
-    memset(Q, 0, sizeof Q);
+    double S[36];
     for (int i = 0; i < 6; ++i) {
         for (int j = 0; j < 6; ++j) {
             S[6 * i + j] = 0.5 * (A[6 * i + j] + A[6 * j + i]);
         }
     }
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-            Q[6 * i + j] = R[3 * i + j];
-            Q[6 * (i + 3) + j + 3] = R[3 * i + j];
-        }
-    }
-    for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) {
-            double s = 0.0;
-            for (int k = 0; k < 6; ++k) {
-                s += S[6 * i + k] * Q[6 * k + j];
-            }
-            SQ[6 * i + j] = s;
-        }
-    }
-    for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) {
-            double s = 0.0;
-            for (int k = 0; k < 6; ++k) {
-                s += Q[6 * k + i] * SQ[6 * k + j];
-            }
-            G[6 * i + j] = s;
-        }
-    }
+    fb_bridge_rotate_block(R, S, G);
 }
 
 /* x^T y over n values. */

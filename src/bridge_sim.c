@@ -123,8 +123,7 @@ static fbStatus moorings_check(const fbBridgeSimDef* def, char* msg, size_t msg_
     return FB_OK;
 }
 
-/* G = Q^T A Q with Q = diag(R, R): a body-frame 6x6 matrix in the global frame. */
-static void rotate_block(const double R[9], const double A[36], double G[36]) {
+void fb_bridge_rotate_block(const double R[9], const double A[36], double G[36]) {
     double Q[36];
     memset(Q, 0, sizeof Q);
     for (int i = 0; i < 3; ++i) {
@@ -352,11 +351,11 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
             }
         }
         const int node = br->pontoons[p].body_node;
-        rotate_block(m->R + 9 * p, Mb, G);
+        fb_bridge_rotate_block(m->R + 9 * p, Mb, G);
         fb_beam_band_add_block(beam, m->M, node, G);
-        rotate_block(m->R + 9 * p, Bb, G);
+        fb_bridge_rotate_block(m->R + 9 * p, Bb, G);
         fb_beam_band_add_block(beam, m->C, node, G);
-        rotate_block(m->R + 9 * p, Cb, G);
+        fb_bridge_rotate_block(m->R + 9 * p, Cb, G);
         fb_beam_band_add_block(beam, m->K, node, G);
     }
 
@@ -364,7 +363,7 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
     for (int i = 0; i < def->mooring_count; ++i) {
         const fbBridgeMooring* mo = def->moorings + i;
         double G[36];
-        rotate_block(m->R + 9 * mo->pontoon, mo->stiffness, G);
+        fb_bridge_rotate_block(m->R + 9 * mo->pontoon, mo->stiffness, G);
         fb_beam_band_add_block(beam, m->K, br->pontoons[mo->pontoon].body_node, G);
     }
 
@@ -699,7 +698,7 @@ static const fbBeamBand* iteration_matrix(const fbBridgeSim* m, fbBridgeSimState
             }
         }
         if (wet) {
-            rotate_block(m->R + 9 * p, B, G);
+            fb_bridge_rotate_block(m->R + 9 * p, B, G);
             fb_beam_band_add_block(m->bridge->beam, s->Jw, m->bridge->pontoons[p].body_node, G);
         }
     }

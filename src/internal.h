@@ -17,4 +17,8 @@ __attribute__((format(printf, 4, 5)))
 fbStatus
 fb_fail(fbStatus status, char* msg, size_t msg_size, const char* fmt, ...);
 
+/* G = Q^T A Q with Q = diag(R, R), R's rows a body's axes in the global frame: a body-frame
+ * 6x6 matrix (row-major) in the global frame (src/bridge_sim.c; used by bridge_modes.c too). */
+void fb_bridge_rotate_block(const double R[9], const double A[36], double G[36]);
+
 #endif
