@@ -1570,14 +1570,7 @@ static fbStatus advance(const fbSwe* s, fbSweState* st, double dt, const fbDeckI
         EdgeRates e0, e1;
         rates(s, st, st->h, st->hu, st->hv, &f0, 0.0, &e0);
         keep_stage_rates(st);
-        double rmax = 0.0;
-        for (int j = 0; j < s->ny; ++j) {
-            for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
-                int k = i + s->nx * j;
-                double r = 0.5 * st->rate[k] * s->inv_cap[k];
-                rmax = r > rmax ? r : rmax;
-            }
-        }
+        double rmax = rate_max(s, st);
         double h = dt - done;
         if (rmax > 0.0 && s->def.cfl / rmax < h) {
             h = s->def.cfl / rmax;
