@@ -34,28 +34,7 @@ typedef struct Line {
 } Line;
 
 /* The state of one parse. */
-typedef struct Parser {
-    char* text;       /* zero-terminated private copy */
-    char* end;        /* text + length */
-    char* next;       /* start of the next unread line */
-    long line_no;     /* 1-based number of the line last read */
-    const char* name; /* file name for messages */
-    char* msg;        /* message buffer, may be NULL */
-    size_t msg_size;
-} Parser;
-
-/* Writes "name:line: sentence" (or "name: sentence" for line 0) and returns `status`. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 4, 5)))
-#endif
-static fbStatus
-fail(const Parser* p, fbStatus status, long line_no, const char* fmt, ...) {
-    va_list args;
-    va_start(args, fmt);
-    fb_text_vfail(p->msg, p->msg_size, status, p->name, line_no, fmt, args);
-    va_end(args);
-    return status;
-}
+typedef fbTextParser Parser;
 
 /* Reads the next line that is not blank. Sets *comment when it starts with '#'. Returns 0 at
  * the end of the text. */
@@ -151,9 +130,9 @@ static fbStatus csv_header(const Parser* p, const Line* line, const fbForceSelec
         lay->columns += *c == ',';
     }
     if (lay->columns < 2) {
-        return fail(p, FB_ERR_PARSE, p->line_no,
-                    "the header has one column; time and a force "
-                    "are needed");
+        return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                   "the header has one column; time and a force "
+                                   "are needed");
     }
 
     /* Each name: trimmed and unquoted; the first must be time, the chosen one the force. */
@@ -173,16 +152,18 @@ static fbStatus csv_header(const Parser* p, const Line* line, const fbForceSelec
             fb_text_trim(&b, &e);
         }
         if (j == 0 && !same_word(b, e, "t") && !same_word(b, e, "time")) {
-            return fail(p, FB_ERR_PARSE, p->line_no,
-                        "the first column is '%.*s%s'; it must be time, named 't' or 'time'",
-                        fb_text_quote_length(b, e), b, fb_text_ellipsis(b, e));
+            return fb_text_parser_fail(
+                p, FB_ERR_PARSE, p->line_no,
+                "the first column is '%.*s%s'; it must be time, named 't' or 'time'",
+                fb_text_quote_length(b, e), b, fb_text_ellipsis(b, e));
         }
         int wanted = sel->column != NULL ? (size_t)(e - b) == strlen(sel->column) &&
                                                memcmp(b, sel->column, (size_t)(e - b)) == 0
                                          : j == 1;
         if (wanted && j > 0) {
             if (sel->column != NULL && found) {
-                return fail(p, FB_ERR_PARSE, p->line_no, "column '%s' appears twice", sel->column);
+                return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "column '%s' appears twice",
+                                           sel->column);
             }
             found = 1;
             lay->f_col = j;
@@ -190,7 +171,8 @@ static fbStatus csv_header(const Parser* p, const Line* line, const fbForceSelec
         }
     }
     if (!found) {
-        return fail(p, FB_ERR_PARSE, p->line_no, "no column '%s' in the header", sel->column);
+        return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "no column '%s' in the header",
+                                   sel->column);
     }
     return FB_OK;
 }
@@ -214,8 +196,8 @@ static fbStatus com_header(const Parser* p, const Line* comment, long comment_li
         }
         size_t n = split_words(b, comment->end, wb, we, COM_MAX_COLUMNS);
         if (n > COM_MAX_COLUMNS) {
-            return fail(p, FB_ERR_PARSE, comment_line, "more than %d columns in the header",
-                        COM_MAX_COLUMNS);
+            return fb_text_parser_fail(p, FB_ERR_PARSE, comment_line,
+                                       "more than %d columns in the header", COM_MAX_COLUMNS);
         }
         lay->header_line = comment_line;
         lay->columns = n;
@@ -225,7 +207,8 @@ static fbStatus com_header(const Parser* p, const Line* comment, long comment_li
                 return FB_OK;
             }
         }
-        return fail(p, FB_ERR_PARSE, comment_line, "no column '%s' in the header", wanted);
+        return fb_text_parser_fail(p, FB_ERR_PARSE, comment_line, "no column '%s' in the header",
+                                   wanted);
     }
 
     /* Without: Time, then total, pressure and viscous x y z, as openfoam.com writes them. */
@@ -234,10 +217,11 @@ static fbStatus com_header(const Parser* p, const Line* comment, long comment_li
     lay->columns = n;
     lay->f_col = 1 + 3 * (size_t)sel->part + (size_t)sel->component;
     if (lay->f_col >= n) {
-        return fail(p, FB_ERR_PARSE, p->line_no,
-                    "no column comment ('# Time total_x ...') and %zu fields: '%s' would be "
-                    "field %zu",
-                    n, wanted, lay->f_col + 1);
+        return fb_text_parser_fail(
+            p, FB_ERR_PARSE, p->line_no,
+            "no column comment ('# Time total_x ...') and %zu fields: '%s' would be "
+            "field %zu",
+            n, wanted, lay->f_col + 1);
     }
     return FB_OK;
 }
@@ -256,8 +240,8 @@ static fbStatus org_line(const Parser* p, const Line* line, const fbForceSelect*
         c++;
     }
     if (!fb_text_number(tb, c, t)) {
-        return fail(p, FB_ERR_PARSE, p->line_no, "time '%.*s%s' is not a number",
-                    fb_text_quote_length(tb, c), tb, fb_text_ellipsis(tb, c));
+        return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "time '%.*s%s' is not a number",
+                                   fb_text_quote_length(tb, c), tb, fb_text_ellipsis(tb, c));
     }
 
     /* Groups of vectors: ( (a b c) (a b c) ... ). */
@@ -271,8 +255,8 @@ static fbStatus org_line(const Parser* p, const Line* line, const fbForceSelect*
             break;
         }
         if (*c != '(') {
-            return fail(p, FB_ERR_PARSE, p->line_no, "expected '(' at '%.*s%s'",
-                        fb_text_quote_length(c, end), c, fb_text_ellipsis(c, end));
+            return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "expected '(' at '%.*s%s'",
+                                       fb_text_quote_length(c, end), c, fb_text_ellipsis(c, end));
         }
         c++;
         int v = 0;
@@ -281,21 +265,24 @@ static fbStatus org_line(const Parser* p, const Line* line, const fbForceSelect*
                 c++;
             }
             if (c == end) {
-                return fail(p, FB_ERR_PARSE, p->line_no,
-                            "the line ends inside group %d (truncated line?)", g + 1);
+                return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                           "the line ends inside group %d (truncated line?)",
+                                           g + 1);
             }
             if (*c == ')') {
                 c++;
                 break;
             }
             if (*c != '(') {
-                return fail(p, FB_ERR_PARSE, p->line_no, "expected '(' at '%.*s%s'",
-                            fb_text_quote_length(c, end), c, fb_text_ellipsis(c, end));
+                return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "expected '(' at '%.*s%s'",
+                                           fb_text_quote_length(c, end), c,
+                                           fb_text_ellipsis(c, end));
             }
             c++;
             if (v >= ORG_MAX_VECTORS) {
-                return fail(p, FB_ERR_PARSE, p->line_no, "more than %d vectors in group %d",
-                            ORG_MAX_VECTORS, g + 1);
+                return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                           "more than %d vectors in group %d", ORG_MAX_VECTORS,
+                                           g + 1);
             }
 
             /* A vector: three numbers and ')'. */
@@ -308,18 +295,19 @@ static fbStatus org_line(const Parser* p, const Line* line, const fbForceSelect*
                     c++;
                 }
                 if (nb == c && c == end) {
-                    return fail(p, FB_ERR_PARSE, p->line_no,
-                                "the line ends inside a vector (truncated line?)");
+                    return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                               "the line ends inside a vector (truncated line?)");
                 }
                 if (nb == c) {
-                    return fail(p, FB_ERR_PARSE, p->line_no,
-                                "a vector of group %d has %d number%s; 3 are needed", g + 1, k,
-                                k == 1 ? "" : "s");
+                    return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                               "a vector of group %d has %d number%s; 3 are needed",
+                                               g + 1, k, k == 1 ? "" : "s");
                 }
                 double x = 0.0;
                 if (!fb_text_number(nb, c, &x)) {
-                    return fail(p, FB_ERR_PARSE, p->line_no, "'%.*s%s' is not a number",
-                                fb_text_quote_length(nb, c), nb, fb_text_ellipsis(nb, c));
+                    return fb_text_parser_fail(
+                        p, FB_ERR_PARSE, p->line_no, "'%.*s%s' is not a number",
+                        fb_text_quote_length(nb, c), nb, fb_text_ellipsis(nb, c));
                 }
                 if (g == 0) {
                     part[v][k] = x;
@@ -330,31 +318,32 @@ static fbStatus org_line(const Parser* p, const Line* line, const fbForceSelect*
                 c++;
             }
             if (c == end) {
-                return fail(p, FB_ERR_PARSE, p->line_no,
-                            "the line ends inside a vector (truncated line?)");
+                return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                           "the line ends inside a vector (truncated line?)");
             }
             if (*c != ')') {
-                return fail(p, FB_ERR_PARSE, p->line_no,
-                            "a vector of group %d has more than 3 numbers", g + 1);
+                return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                           "a vector of group %d has more than 3 numbers", g + 1);
             }
             c++;
             v++;
         }
         if (v < 2) {
-            return fail(p, FB_ERR_PARSE, p->line_no,
-                        "group %d has %d vector%s; pressure and viscous are needed", g + 1, v,
-                        v == 1 ? "" : "s");
+            return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                       "group %d has %d vector%s; pressure and viscous are needed",
+                                       g + 1, v, v == 1 ? "" : "s");
         }
         if (vec_first < 0) {
             vec_first = v;
         } else if (v != vec_first) {
-            return fail(p, FB_ERR_PARSE, p->line_no, "group %d has %d vectors, group 1 has %d",
-                        g + 1, v, vec_first);
+            return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                       "group %d has %d vectors, group 1 has %d", g + 1, v,
+                                       vec_first);
         }
         g++;
     }
     if (g == 0) {
-        return fail(p, FB_ERR_PARSE, p->line_no, "no force group after the time");
+        return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "no force group after the time");
     }
 
     /* The chosen part of the forces (group 1). */
@@ -411,18 +400,20 @@ static fbStatus columns_line(const Parser* p, const Layout* lay, const Line* lin
         }
     }
     if (n != lay->columns) {
-        return fail(p, FB_ERR_PARSE, p->line_no, "%zu field%s, the header has %zu%s", n,
-                    n == 1 ? "" : "s", lay->columns, n < lay->columns ? " (truncated line?)" : "");
+        return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "%zu field%s, the header has %zu%s",
+                                   n, n == 1 ? "" : "s", lay->columns,
+                                   n < lay->columns ? " (truncated line?)" : "");
     }
 
     /* The two numbers. */
     if (!fb_text_number(tb, te, t)) {
-        return fail(p, FB_ERR_PARSE, p->line_no, "time '%.*s%s' is not a number",
-                    fb_text_quote_length(tb, te), tb, fb_text_ellipsis(tb, te));
+        return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "time '%.*s%s' is not a number",
+                                   fb_text_quote_length(tb, te), tb, fb_text_ellipsis(tb, te));
     }
     if (!fb_text_number(fb, fe, f)) {
-        return fail(p, FB_ERR_PARSE, p->line_no, "column %zu: '%.*s%s' is not a number",
-                    lay->f_col + 1, fb_text_quote_length(fb, fe), fb, fb_text_ellipsis(fb, fe));
+        return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                   "column %zu: '%.*s%s' is not a number", lay->f_col + 1,
+                                   fb_text_quote_length(fb, fe), fb, fb_text_ellipsis(fb, fe));
     }
     return FB_OK;
 }
@@ -456,7 +447,8 @@ static fbStatus find_layout(Parser* p, const fbForceSelect* sel, Layout* lay, ch
         char* before = p->next;
         long before_no = p->line_no;
         if (!next_line(p, &line, &is_comment)) {
-            return fail(p, FB_ERR_PARSE, p->line_no > 0 ? p->line_no : 1, "no data lines");
+            return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no > 0 ? p->line_no : 1,
+                                       "no data lines");
         }
         if (is_comment) {
             char* b = line.begin;
@@ -488,14 +480,16 @@ static fbStatus find_layout(Parser* p, const fbForceSelect* sel, Layout* lay, ch
         format = FB_FORCES_OPENFOAM_ORG;
     }
     if (sel->format != FB_FORCES_AUTO && sel->format != format) {
-        return fail(p, FB_ERR_PARSE, p->line_no + 1, "this is not a %s file (it reads as %s)",
-                    fb_forces_format_name(sel->format), fb_forces_format_name(format));
+        return fb_text_parser_fail(
+            p, FB_ERR_PARSE, p->line_no + 1, "this is not a %s file (it reads as %s)",
+            fb_forces_format_name(sel->format), fb_forces_format_name(format));
     }
     lay->format = format;
     if (format != FB_FORCES_CSV && sel->column != NULL) {
-        return fail(p, FB_ERR_PARSE, 0,
-                    "a column name is for CSV files; this %s file is read by part and component",
-                    fb_forces_format_name(format));
+        return fb_text_parser_fail(
+            p, FB_ERR_PARSE, 0,
+            "a column name is for CSV files; this %s file is read by part and component",
+            fb_forces_format_name(format));
     }
 
     /* The header of each format. */
@@ -543,15 +537,15 @@ static fbStatus parse_buffer(char* text, size_t length, const char* name, const 
         rows++;
     }
     if (rows == 0) {
-        return fail(&p, FB_ERR_PARSE, lay.header_line > 0 ? lay.header_line : p.line_no,
-                    "no data lines");
+        return fb_text_parser_fail(
+            &p, FB_ERR_PARSE, lay.header_line > 0 ? lay.header_line : p.line_no, "no data lines");
     }
     if (rows > LONG_MAX / 2 || rows > SIZE_MAX / sizeof(double)) {
-        return fail(&p, FB_ERR_PARSE, 0, "too many data lines (%zu)", rows);
+        return fb_text_parser_fail(&p, FB_ERR_PARSE, 0, "too many data lines (%zu)", rows);
     }
     fbForceSignal* sig = signal_create(rows);
     if (sig == NULL) {
-        return fail(&p, FB_ERR_NOMEM, 0, "out of memory for %zu samples", rows);
+        return fb_text_parser_fail(&p, FB_ERR_NOMEM, 0, "out of memory for %zu samples", rows);
     }
     sig->format = lay.format;
     snprintf(sig->column, sizeof sig->column, "%s", column);
@@ -571,17 +565,19 @@ static fbStatus parse_buffer(char* text, size_t length, const char* name, const 
                 lay.groups = groups;
                 lay.vectors = vectors;
             } else if (status == FB_OK && (groups != lay.groups || vectors != lay.vectors)) {
-                status = fail(&p, FB_ERR_PARSE, p.line_no,
-                              "%d group%s of %d vectors, the first line has %d of %d%s", groups,
-                              groups == 1 ? "" : "s", vectors, lay.groups, lay.vectors,
-                              groups < lay.groups ? " (truncated line?)" : "");
+                status = fb_text_parser_fail(
+                    &p, FB_ERR_PARSE, p.line_no,
+                    "%d group%s of %d vectors, the first line has %d of %d%s", groups,
+                    groups == 1 ? "" : "s", vectors, lay.groups, lay.vectors,
+                    groups < lay.groups ? " (truncated line?)" : "");
             }
         } else {
             status = columns_line(&p, &lay, &line, &t, &f);
         }
         if (status == FB_OK && r > 0 && !(t > sig->t[r - 1])) {
-            status = fail(&p, FB_ERR_PARSE, p.line_no, "time %.17g is not after the previous %.17g",
-                          t, sig->t[r - 1]);
+            status =
+                fb_text_parser_fail(&p, FB_ERR_PARSE, p.line_no,
+                                    "time %.17g is not after the previous %.17g", t, sig->t[r - 1]);
         }
         sig->t[r] = t;
         sig->f[r] = f;

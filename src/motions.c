@@ -49,28 +49,7 @@ typedef struct Line {
 } Line;
 
 /* The state of one parse: the text, where we are in it, and where messages go. */
-typedef struct Parser {
-    char* text;       /* zero-terminated private copy (owned by the caller of parse_buffer) */
-    char* end;        /* text + length */
-    char* next;       /* start of the next unread line */
-    long line_no;     /* 1-based number of the line last read */
-    const char* name; /* file name for messages */
-    char* msg;        /* message buffer, may be NULL */
-    size_t msg_size;
-} Parser;
-
-/* Writes "name:line: sentence" into the parser's message buffer and returns `status`. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 4, 5)))
-#endif
-static fbStatus
-fail(const Parser* p, fbStatus status, long line_no, const char* fmt, ...) {
-    va_list args;
-    va_start(args, fmt);
-    fb_text_vfail(p->msg, p->msg_size, status, p->name, line_no, fmt, args);
-    va_end(args);
-    return status;
-}
+typedef fbTextParser Parser;
 
 /* Reads the next line that is neither blank nor a comment. Returns 0 at the end of the text. */
 static int next_line(Parser* p, Line* line) {
@@ -155,13 +134,13 @@ static fbStatus parse_header(const Parser* p, const Line* line, int cell_count, 
     h->columns = count_fields(line);
     h->role = malloc(h->columns * sizeof *h->role);
     if (h->role == NULL) {
-        return fail(p, FB_ERR_NOMEM, 0, "out of memory");
+        return fb_text_parser_fail(p, FB_ERR_NOMEM, 0, "out of memory");
     }
 
     /* Which zeta_k columns we have seen: one flag per cell. */
     unsigned char* seen = calloc((size_t)cell_count, 1);
     if (seen == NULL) {
-        return fail(p, FB_ERR_NOMEM, 0, "out of memory");
+        return fb_text_parser_fail(p, FB_ERR_NOMEM, 0, "out of memory");
     }
 
     /* Give each column its role, refusing a used name twice. */
@@ -182,18 +161,21 @@ static fbStatus parse_header(const Parser* p, const Line* line, int cell_count, 
         int role = role_of(b, e, &k);
         int len = fb_text_quote_length(b, e);
         if (role == ROLE_BAD_CELL) {
-            status = fail(p, FB_ERR_PARSE, h->line_no,
-                          "column '%.*s': cell numbers are written without leading zeros", len, b);
+            status = fb_text_parser_fail(
+                p, FB_ERR_PARSE, h->line_no,
+                "column '%.*s': cell numbers are written without leading zeros", len, b);
         } else if (role == ROLE_CELL) {
             if (k < 1) {
-                status = fail(p, FB_ERR_PARSE, h->line_no,
-                              "column '%.*s': cells are numbered from 1", len, b);
+                status = fb_text_parser_fail(p, FB_ERR_PARSE, h->line_no,
+                                             "column '%.*s': cells are numbered from 1", len, b);
             } else if (k > cell_count) {
-                status = fail(p, FB_ERR_PARSE, h->line_no,
-                              "column '%.*s' exceeds the case's %d cells (zeta_1 .. zeta_%d)", len,
-                              b, cell_count, cell_count);
+                status = fb_text_parser_fail(
+                    p, FB_ERR_PARSE, h->line_no,
+                    "column '%.*s' exceeds the case's %d cells (zeta_1 .. zeta_%d)", len, b,
+                    cell_count, cell_count);
             } else if (seen[k - 1]) {
-                status = fail(p, FB_ERR_PARSE, h->line_no, "column '%.*s' appears twice", len, b);
+                status = fb_text_parser_fail(p, FB_ERR_PARSE, h->line_no,
+                                             "column '%.*s' appears twice", len, b);
             } else {
                 seen[k - 1] = 1;
                 h->per_cell = 1;
@@ -201,8 +183,8 @@ static fbStatus parse_header(const Parser* p, const Line* line, int cell_count, 
             }
         } else if (role >= 0) {
             if (h->present[role]) {
-                status = fail(p, FB_ERR_PARSE, h->line_no, "column '%s' appears twice",
-                              ROLE_NAMES[role]);
+                status = fb_text_parser_fail(p, FB_ERR_PARSE, h->line_no,
+                                             "column '%s' appears twice", ROLE_NAMES[role]);
             }
             h->present[role] = 1;
             h->role[j] = role;
@@ -214,17 +196,18 @@ static fbStatus parse_header(const Parser* p, const Line* line, int cell_count, 
 
     /* Time is required. */
     if (status == FB_OK && !h->present[ROLE_T]) {
-        status = fail(p, FB_ERR_PARSE, h->line_no, "no column 't' in the header");
+        status = fb_text_parser_fail(p, FB_ERR_PARSE, h->line_no, "no column 't' in the header");
     }
 
     /* Per-cell elevations: all of zeta_1 .. zeta_N or none. */
     if (status == FB_OK && h->per_cell) {
         for (int k = 0; k < cell_count; k++) {
             if (!seen[k]) {
-                status = fail(p, FB_ERR_PARSE, h->line_no,
-                              "no column 'zeta_%d' in the header (per-cell elevations need all "
-                              "of zeta_1 .. zeta_%d)",
-                              k + 1, cell_count);
+                status = fb_text_parser_fail(
+                    p, FB_ERR_PARSE, h->line_no,
+                    "no column 'zeta_%d' in the header (per-cell elevations need all "
+                    "of zeta_1 .. zeta_%d)",
+                    k + 1, cell_count);
                 break;
             }
         }
@@ -288,8 +271,8 @@ static fbStatus parse_row(const Parser* p, const Header* h, const Line* line, in
     /* Field count first: it decides how the rest of the row is read. */
     size_t fields = count_fields(line);
     if (fields != h->columns) {
-        return fail(p, FB_ERR_PARSE, p->line_no, "%zu field%s, the header has %zu", fields,
-                    fields == 1 ? "" : "s", h->columns);
+        return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no, "%zu field%s, the header has %zu",
+                                   fields, fields == 1 ? "" : "s", h->columns);
     }
 
     /* Each used field: one finite number, stored where its role says. Ignored fields are
@@ -315,19 +298,20 @@ static fbStatus parse_row(const Parser* p, const Header* h, const Line* line, in
         if (!ok) {
             char name[32];
             column_name(role, name, sizeof name);
-            return fail(p, FB_ERR_PARSE, p->line_no, "column '%s': '%.*s%s' is not a number", name,
-                        fb_text_quote_length(b, e), b, fb_text_ellipsis(b, e));
+            return fb_text_parser_fail(p, FB_ERR_PARSE, p->line_no,
+                                       "column '%s': '%.*s%s' is not a number", name,
+                                       fb_text_quote_length(b, e), b, fb_text_ellipsis(b, e));
         }
 
         /* Store it where its role says; time must increase strictly. */
         double* zeta_row = rec->zeta + r * (size_t)rec->cells;
         if (role == ROLE_T) {
             if (r > 0 && !(v > rec->t[r - 1])) {
-                return fail(p, FB_ERR_PARSE, p->line_no,
-                            "time %.*s%s is not after the previous %.*s%s",
-                            fb_text_quote_length(b, e), b, fb_text_ellipsis(b, e),
-                            fb_text_quote_length(previous->begin, previous->end), previous->begin,
-                            fb_text_ellipsis(previous->begin, previous->end));
+                return fb_text_parser_fail(
+                    p, FB_ERR_PARSE, p->line_no, "time %.*s%s is not after the previous %.*s%s",
+                    fb_text_quote_length(b, e), b, fb_text_ellipsis(b, e),
+                    fb_text_quote_length(previous->begin, previous->end), previous->begin,
+                    fb_text_ellipsis(previous->begin, previous->end));
             }
             rec->t[r] = v;
             previous->begin = b;
@@ -360,14 +344,15 @@ static fbStatus finish_record(const Parser* p, const Header* h, fbFrame frame,
             continue; /* given, or a missing motion: zero, and so is its acceleration */
         }
         if (fb_second_derivative(rec->rows, rec->t, rec->eta[k], rec->acc[k]) != FB_OK) {
-            return fail(p, FB_ERR_INVALID, 0, "time does not increase");
+            return fb_text_parser_fail(p, FB_ERR_INVALID, 0, "time does not increase");
         }
         for (int r = 0; r < rec->rows; r++) {
             if (!isfinite(rec->acc[k][r])) {
-                return fail(p, FB_ERR_NUMERIC, 0,
-                            "the acceleration computed from column '%s' is not finite at time "
-                            "%.17g s (time steps too small?); give column '%s'",
-                            ROLE_NAMES[ROLE_ETA3 + k], rec->t[r], ROLE_NAMES[ROLE_ACC3 + k]);
+                return fb_text_parser_fail(
+                    p, FB_ERR_NUMERIC, 0,
+                    "the acceleration computed from column '%s' is not finite at time "
+                    "%.17g s (time steps too small?); give column '%s'",
+                    ROLE_NAMES[ROLE_ETA3 + k], rec->t[r], ROLE_NAMES[ROLE_ACC3 + k]);
             }
         }
     }
@@ -397,8 +382,8 @@ static fbStatus parse_buffer(char* text, size_t length, const char* name, int ce
 
     /* Header: the first line that is not blank or a comment. */
     if (!next_line(&p, &line)) {
-        return fail(&p, FB_ERR_PARSE, p.line_no > 0 ? p.line_no : 1,
-                    "no header line (the file is empty)");
+        return fb_text_parser_fail(&p, FB_ERR_PARSE, p.line_no > 0 ? p.line_no : 1,
+                                   "no header line (the file is empty)");
     }
     fbStatus status = parse_header(&p, &line, cell_count, &h);
     if (status != FB_OK) {
@@ -415,16 +400,16 @@ static fbStatus parse_buffer(char* text, size_t length, const char* name, int ce
     }
     if (rows == 0) {
         free(h.role);
-        return fail(&p, FB_ERR_PARSE, h.line_no, "no data rows");
+        return fb_text_parser_fail(&p, FB_ERR_PARSE, h.line_no, "no data rows");
     }
     if (rows > INT_MAX || rows > SIZE_MAX / sizeof(double) / (size_t)cell_count) {
         free(h.role);
-        return fail(&p, FB_ERR_PARSE, h.line_no, "too many data rows (%zu)", rows);
+        return fb_text_parser_fail(&p, FB_ERR_PARSE, h.line_no, "too many data rows (%zu)", rows);
     }
     fbMotionRecord* rec = record_create(rows, cell_count);
     if (rec == NULL) {
         free(h.role);
-        return fail(&p, FB_ERR_NOMEM, 0, "out of memory for %zu rows", rows);
+        return fb_text_parser_fail(&p, FB_ERR_NOMEM, 0, "out of memory for %zu rows", rows);
     }
 
     /* Second pass: parse each row. */

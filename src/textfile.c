@@ -135,3 +135,12 @@ int fb_text_quote_length(const char* begin, const char* end) {
 const char* fb_text_ellipsis(const char* begin, const char* end) {
     return end - begin > FB_TEXT_QUOTE_MAX ? "..." : "";
 }
+
+fbStatus fb_text_parser_fail(const fbTextParser* p, fbStatus status, long line_no, const char* fmt,
+                             ...) {
+    va_list args;
+    va_start(args, fmt);
+    fb_text_vfail(p->msg, p->msg_size, status, p->name, line_no, fmt, args);
+    va_end(args);
+    return status;
+}

@@ -46,4 +46,24 @@ int fb_text_number(const char* begin, const char* end, double* value);
 int fb_text_quote_length(const char* begin, const char* end);
 const char* fb_text_ellipsis(const char* begin, const char* end);
 
+/* A text read line by line (the force and motion readers): the copy, the cursor and where
+ * messages go. */
+typedef struct fbTextParser {
+    char* text;       /* zero-terminated private copy */
+    char* end;        /* text + length */
+    char* next;       /* start of the next unread line */
+    long line_no;     /* 1-based number of the line last read */
+    const char* name; /* file name for messages */
+    char* msg;        /* message buffer, may be NULL */
+    size_t msg_size;
+} fbTextParser;
+
+/* Writes "name:line: sentence" (or "name: sentence" for line 0) into the parser's message
+ * buffer and returns `status`. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+fbStatus
+fb_text_parser_fail(const fbTextParser* p, fbStatus status, long line_no, const char* fmt, ...);
+
 #endif
