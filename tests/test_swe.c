@@ -33,9 +33,11 @@ static fbSwe* build(const fbPontoonDef* p, const fbSweDef* d) {
 
 /* L1 error [m^2] of the 1-D dam break against the exact solution at time t. */
 static double dambreak_l1(double h0, double h1, double length, double dx, double t,
-                          fbSweReconstruction rec, double* gate_h, double* gate_u) {
+                          fbSweReconstruction rec, fbSweScheme scheme, double* gate_h,
+                          double* gate_u) {
     fbSweDef d = fb_swe_def_default();
     d.reconstruction = rec;
+    d.scheme = scheme;
     int n = 0;
     double *x = NULL, *h = NULL, *u = NULL;
     char msg[256];
@@ -64,21 +66,24 @@ static double dambreak_l1(double h0, double h1, double length, double dx, double
 static void test_ritter(void** state) {
     (void)state;
     const double h0 = 1.0, L = 40.0, t = 2.0, c0 = sqrt(G * h0);
-    double dxs[3] = {0.1, 0.05, 0.025}, e2[3], e1[3], gh = 0.0, gu = 0.0;
+    double dxs[3] = {0.1, 0.05, 0.025}, e2[3], e1[3], eh[3], gh = 0.0, gu = 0.0;
     for (int k = 0; k < 3; ++k) {
-        e2[k] = dambreak_l1(h0, 0.0, L, dxs[k], t, FB_SWE_MUSCL_MINMOD, &gh, &gu);
-        e1[k] = dambreak_l1(h0, 0.0, L, dxs[k], t, FB_SWE_FIRST_ORDER, NULL, NULL);
+        eh[k] = dambreak_l1(h0, 0.0, L, dxs[k], t, FB_SWE_MUSCL_MINMOD, FB_SWE_HEUN, NULL, NULL);
+        e2[k] = dambreak_l1(h0, 0.0, L, dxs[k], t, FB_SWE_MUSCL_MINMOD, FB_SWE_HANCOCK, &gh, &gu);
+        e1[k] = dambreak_l1(h0, 0.0, L, dxs[k], t, FB_SWE_FIRST_ORDER, FB_SWE_HANCOCK, NULL, NULL);
     }
-    double p2 = log2(e2[1] / e2[2]), p1 = log2(e1[1] / e1[2]);
+    double p2 = log2(e2[1] / e2[2]), p1 = log2(e1[1] / e1[2]), ph = log2(eh[1] / eh[2]);
     printf("ritter: L1 %.3e %.3e %.3e m^2 (order %.2f); first order %.3e %.3e %.3e (order %.2f); "
-           "gate h %.5f u %.4f at dx %.3f\n",
-           e2[0], e2[1], e2[2], p2, e1[0], e1[1], e1[2], p1, gh, gu, dxs[2]);
+           "Heun %.3e %.3e %.3e (order %.2f); gate h %.5f u %.4f at dx %.3f\n",
+           e2[0], e2[1], e2[2], p2, e1[0], e1[1], e1[2], p1, eh[0], eh[1], eh[2], ph, gh, gu,
+           dxs[2]);
     /* Gate: within 0.2 % of 4/9 h0 and 1 % of 2/3 c0 at dx = 0.025 m. */
     assert_true(fabs(gh - 4.0 / 9.0 * h0) < 2e-3 * h0);
     assert_true(fabs(gu - 2.0 / 3.0 * c0) < 1e-2 * c0);
     /* Order: at least 0.9 for the second-order scheme, above the first-order scheme's, whose
      * error is at least 4 times larger at 0.025 m. */
     assert_true(p2 > 0.9);
+    assert_true(ph > 0.9);
     assert_true(p2 > p1);
     assert_true(e1[2] > 4.0 * e2[2]);
     assert_true(e2[2] < 1.5e-2); /* 0.03 % of the 40 m^2 of water */
@@ -122,11 +127,12 @@ static void test_ritter(void** state) {
 static void test_stoker(void** state) {
     (void)state;
     const double h0 = 1.0, h1 = 0.1, L = 40.0, t = 2.0;
-    double dxs[3] = {0.1, 0.05, 0.025}, e[3];
+    double dxs[3] = {0.1, 0.05, 0.025}, e[3], eh[3];
     for (int k = 0; k < 3; ++k) {
-        e[k] = dambreak_l1(h0, h1, L, dxs[k], t, FB_SWE_MUSCL_MINMOD, NULL, NULL);
+        e[k] = dambreak_l1(h0, h1, L, dxs[k], t, FB_SWE_MUSCL_MINMOD, FB_SWE_HANCOCK, NULL, NULL);
+        eh[k] = dambreak_l1(h0, h1, L, dxs[k], t, FB_SWE_MUSCL_MINMOD, FB_SWE_HEUN, NULL, NULL);
     }
-    double p = log2(e[1] / e[2]);
+    double p = log2(e[1] / e[2]), ph = log2(eh[1] / eh[2]);
 
     /* The exact middle state: Riemann invariant from the reservoir and Rankine-Hugoniot. */
     double um, hm = fb_swe_stoker(h0, h1, 0.5 * sqrt(G * h0) * t, t, G, &um);
@@ -145,10 +151,11 @@ static void test_stoker(void** state) {
                      FB_OK);
     double xm = 0.5 * ((um - sqrt(G * hm)) * t + S * t); /* between fan tail and bore */
     int im = (int)((xm + 0.5 * L) / (L / n));
-    printf("stoker: L1 %.3e %.3e %.3e m^2 (order %.2f); middle h %.5f (exact %.5f) u %.4f (%.4f), "
-           "bore speed %.4f m/s\n",
-           e[0], e[1], e[2], p, h[im], hm, u[im], um, S);
+    printf("stoker: L1 %.3e %.3e %.3e m^2 (order %.2f; Heun %.3e %.3e %.3e, order %.2f); middle "
+           "h %.5f (exact %.5f) u %.4f (%.4f), bore speed %.4f m/s\n",
+           e[0], e[1], e[2], p, eh[0], eh[1], eh[2], ph, h[im], hm, u[im], um, S);
     assert_true(p > 0.8);
+    assert_true(ph > 0.8);
     assert_true(fabs(h[im] - hm) < 1e-2 * hm);
     assert_true(fabs(u[im] - um) < 1e-2 * um);
     free(x);
