@@ -3,34 +3,73 @@
  * planned with FFTW_ESTIMATE) and read back by index; otherwise the components are summed
  * directly, stepping each component's phasor e^{i w t} along the time grid (re-anchored exactly
  * every FB_FORCING_ANCHOR steps). */
+#define _DEFAULT_SOURCE /* madvise, posix_memalign */
 #include "forcing.h"
 
 #include <fftw3.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "internal.h"
 
 /* Steps between exact recomputations of the phasors. */
 #define FB_FORCING_ANCHOR 1024
 
+/* The synthesised repeat period, shared by the models whose channels have the same complex
+ * amplitudes on the same grid (a run's model and its baseline without deck loads). */
+typedef struct ForcingTable {
+    int refs;
+    double* values; /* rows x M, time major (table_alloc) */
+} ForcingTable;
+
+/* A table's values. A large one (tens of MB for hours of record) is aligned to and marked for
+ * transparent huge pages on Linux: its first touch, while it is synthesised, costs a page
+ * fault per 2 MiB rather than per 4 kiB, which was a third of a default case's preparation. */
+static double* table_alloc(size_t count) {
+    size_t bytes = count * sizeof(double);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= 4 * huge) {
+        void* p = NULL;
+        size_t rounded = (bytes + huge - 1) / huge * huge;
+        if (posix_memalign(&p, huge, rounded) != 0) {
+            return NULL;
+        }
+        (void)madvise(p, rounded, MADV_HUGEPAGE); /* advice only: ignored where unsupported */
+        return p;
+    }
+#endif
+    return malloc(bytes);
+}
+
+static void table_release(ForcingTable* t) {
+    if (t && --t->refs == 0) {
+        free(t->values);
+        free(t);
+    }
+}
+
 struct fbForcing {
     const fbWaves* waves; /* NULL: still water */
     int components;       /* J */
     int rows;             /* channels + cells + 1 */
     int cells;
-    int probes;        /* extra elevation points after the origin */
-    double t0, dt;     /* the grid */
-    double* w;         /* J frequencies */
-    double* cr;        /* rows x J: real parts of c_qj */
-    double* ci;        /* rows x J: imaginary parts */
-    double inertia[2]; /* (rho V + A_kk) for the horizontal inertia force, k = x, y */
-    double lever;      /* mid-draft depth D / 2 [m] */
-    int excitation;    /* 0: none, 1: built in, 2: WAMIT */
-    long period;       /* FFT path: samples per repeat period M (0: direct sums) */
-    long nu_outside;   /* (cell, component) pairs whose nu came from outside the tables */
-    double* table;     /* FFT path: rows x M values without the ramp */
+    int probes;           /* extra elevation points after the origin */
+    double t0, dt;        /* the grid */
+    double* w;            /* J frequencies */
+    double* cr;           /* rows x J: real parts of c_qj */
+    double* ci;           /* rows x J: imaginary parts */
+    double inertia[2];    /* (rho V + A_kk) for the horizontal inertia force, k = x, y */
+    double lever;         /* mid-draft depth D / 2 [m] */
+    int excitation;       /* 0: none, 1: built in, 2: WAMIT */
+    long period;          /* FFT path: samples per repeat period M (0: direct sums) */
+    long nu_outside;      /* (cell, component) pairs whose nu came from outside the tables */
+    ForcingTable* shared; /* FFT path: the table's owner record (NULL: direct sums) */
+    const double* table;  /* FFT path: rows x M values without the ramp (shared->values) */
 };
 
 struct fbForcingCursor {
@@ -83,9 +122,13 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
     fftw_complex* X = fftw_malloc(half * sizeof *X);
     double* y = fftw_malloc((size_t)GROUP * stride * sizeof *y);
     double* rot = malloc(2 * (size_t)J * sizeof *rot);
-    f->table = malloc((size_t)f->rows * (size_t)M * sizeof *f->table);
+    f->shared = malloc(sizeof *f->shared);
+    if (f->shared) {
+        f->shared->refs = 1;
+        f->shared->values = table_alloc((size_t)f->rows * (size_t)M);
+    }
     fftw_plan plan = X && y ? fftw_plan_dft_c2r_1d((int)M, X, y, FFTW_ESTIMATE) : NULL;
-    if (!X || !y || !rot || !f->table || !plan) {
+    if (!X || !y || !rot || !f->shared || !f->shared->values || !plan) {
         if (plan) {
             fftw_destroy_plan(plan);
         }
@@ -93,8 +136,10 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
         fftw_free(y);
         free(rot);
         free(bin);
-        free(f->table);
-        f->table = NULL;
+        if (f->shared) {
+            table_release(f->shared);
+        }
+        f->shared = NULL;
         return FB_ERR_NOMEM;
     }
     for (int j = 0; j < J; ++j) {
@@ -107,6 +152,7 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
      * Hermitian c2r transform gives exactly that. The table is time major (table[s rows + q]),
      * so that a step reads its rows from one stretch of memory. */
     const size_t rows = (size_t)f->rows;
+    double* table = f->shared->values;
     for (size_t q0 = 0; q0 < rows; q0 += GROUP) {
         size_t count = rows - q0 < GROUP ? rows - q0 : GROUP;
         for (size_t g = 0; g < count; ++g) {
@@ -122,7 +168,7 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
             fftw_execute_dft_c2r(plan, X, y + g * stride);
         }
         for (size_t s = 0; s < (size_t)M; ++s) {
-            double* row = f->table + s * rows + q0;
+            double* row = table + s * rows + q0;
             for (size_t g = 0; g < count; ++g) {
                 row[g] = y[g * stride + s];
             }
@@ -133,15 +179,31 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
     fftw_free(y);
     free(rot);
     free(bin);
+    f->table = table;
     f->period = M;
     return FB_OK;
+}
+
+/* Whether `a` and `b` give the same channels: the same amplitudes of the same components on the
+ * same grid of the same wave field (the table is a function of these alone), and the same
+ * constants of the loads. */
+static int same_channels(const fbForcing* a, const fbForcing* b) {
+    size_t J = (size_t)(a->components > 0 ? a->components : 1);
+    size_t n = J * (size_t)a->rows;
+    return a->waves == b->waves && a->components == b->components && a->rows == b->rows &&
+           a->cells == b->cells && a->probes == b->probes && a->t0 == b->t0 && a->dt == b->dt &&
+           a->inertia[0] == b->inertia[0] && a->inertia[1] == b->inertia[1] &&
+           a->lever == b->lever && a->excitation == b->excitation &&
+           a->nu_outside == b->nu_outside && memcmp(a->w, b->w, J * sizeof *a->w) == 0 &&
+           memcmp(a->cr, b->cr, n * sizeof *a->cr) == 0 &&
+           memcmp(a->ci, b->ci, n * sizeof *a->ci) == 0;
 }
 
 fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, const fbWaterDef* water,
                            const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
                            int probes, const double* px, const double* py,
-                           const unsigned char* pregion, fbForcing** out, char* msg,
-                           size_t msg_size) {
+                           const unsigned char* pregion, const fbForcing* like, fbForcing** out,
+                           char* msg, size_t msg_size) {
     (void)msg;
     (void)msg_size;
     *out = NULL;
@@ -273,7 +335,13 @@ fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, cons
     }
     free(nu);
     free(nu_probe);
-    if (waves && wc.count > 0 && synthesise(f, waves) == FB_ERR_NOMEM) {
+    if (like && like->shared && same_channels(f, like)) {
+        /* The same numbers: the table is shared, not synthesised again. */
+        f->shared = like->shared;
+        f->shared->refs++;
+        f->table = like->table;
+        f->period = like->period;
+    } else if (waves && wc.count > 0 && synthesise(f, waves) == FB_ERR_NOMEM) {
         fb_forcing_destroy(f);
         return FB_ERR_NOMEM;
     }
@@ -285,7 +353,7 @@ void fb_forcing_destroy(fbForcing* f) {
     if (!f) {
         return;
     }
-    free(f->table);
+    table_release(f->shared);
     free(f->w);
     free(f->cr);
     free(f->ci);

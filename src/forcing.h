@@ -26,12 +26,15 @@ typedef struct fbForcingCursor fbForcingCursor;
 /* Builds the channels of one body on the grid t_n = -ramp + n dt. `waves` may be NULL. The
  * elevation rows are the deck cells, the origin, then `probes` extra body-frame points
  * (px, py; may be 0 and NULL) with their regions for nu per component (the shallow-water
- * model's edge points). */
+ * model's edge points). `like` (may be NULL): channels made before; when they have the same
+ * complex amplitudes on the same grid of the same wave field (a model and its baseline without
+ * deck loads), their synthesised table is shared (counted references: create and destroy the
+ * models sharing one in one thread) instead of computed again, the same numbers. */
 fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, const fbWaterDef* water,
                            const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
                            int probes, const double* px, const double* py,
-                           const unsigned char* pregion, fbForcing** out, char* msg,
-                           size_t msg_size);
+                           const unsigned char* pregion, const fbForcing* like, fbForcing** out,
+                           char* msg, size_t msg_size);
 void fb_forcing_destroy(fbForcing* forcing);
 
 /* (cell, component) pairs whose per-component nu came from outside memo Tables 1-2. */
@@ -63,10 +66,19 @@ typedef struct fbBodyLoads {
     fbDeckLoads deck; /* water-on-deck loads, correction, inertia and tangents (zero without) */
 } fbBodyLoads;
 
+/* fb_sim_create; `like` (may be NULL) is a model made before (the same case's model with deck
+ * loads, for its baseline) whose radiation memory (same WAMIT data, dt and memory time) and
+ * wave-channel table (same amplitudes on the same grid) are taken rather than computed again:
+ * the same numbers, half the memory and preparation. */
+fbStatus fb_sim_create_like(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
+                            const fbDeckModelDef* model, const fbWaterDef* water,
+                            const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
+                            const fbSim* like, fbSim** out, char* msg, size_t msg_size);
+
 /* fb_sim_create without the check that every free dof has stiffness of its own (a pontoon of a
- * bridge is held by the girder). `like` (may be NULL): a model made from the same WAMIT data
- * (body->wamit), dt and memory time, whose radiation memory is copied rather than computed
- * again (the same numbers). */
+ * bridge is held by the girder). `like` (may be NULL): a model made before, whose radiation
+ * memory (same WAMIT data, dt and memory time) and wave-channel table (same amplitudes on the
+ * same grid) are taken rather than computed again (the same numbers). */
 fbStatus fb_sim_create_body(const fbPontoonDef* pontoon, const fbDeckDef* deck,
                             const fbDeckModelDef* model, const fbWaterDef* water,
                             const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "forcing.h"
 #include "yamltree.h"
 
 struct fbRun {
@@ -142,8 +143,8 @@ fbStatus fb_run_create(const fbCaseDef* def, const char* case_path, int baseline
     if (st == FB_OK && baseline) {
         fbSimDef bdef = d->sim;
         bdef.deck = FB_DECK_OFF;
-        st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &bdef, r->waves,
-                           &r->baseline, msg, msg_size);
+        st = fb_sim_create_like(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &bdef,
+                                r->waves, r->sim, &r->baseline, msg, msg_size);
     }
     if (st != FB_OK) {
         fb_run_destroy(r);

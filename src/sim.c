@@ -358,7 +358,8 @@ static fbStatus memory_copy(const fbMemory* src, fbMemory** out) {
 
 /* fb_sim_create; with check_dofs 0 a free dof may lack stiffness (a body of the bridge, held
  * by the girder); `like` (may be NULL) is a model whose radiation memory is copied when it was
- * made from the same WAMIT data, dt and memory time. */
+ * made from the same WAMIT data, dt and memory time, and whose wave-channel table is shared
+ * when the channels are the same (fb_forcing_create). */
 static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
                            const fbDeckModelDef* model, const fbWaterDef* water,
                            const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
@@ -654,7 +655,7 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
         }
     }
     st = fb_forcing_create(s->deck, pontoon, water, body, def, waves, s->probes, px, py, pregion,
-                           &s->forcing, msg, msg_size);
+                           like ? like->forcing : NULL, &s->forcing, msg, msg_size);
     free(px);
     free(py);
     free(pregion);
@@ -671,6 +672,14 @@ fbStatus fb_sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
                        const fbSimDef* def, const fbWaves* waves, fbSim** out, char* msg,
                        size_t msg_size) {
     return sim_create(pontoon, deck_def, model, water, body, def, waves, 1, NULL, out, msg,
+                      msg_size);
+}
+
+fbStatus fb_sim_create_like(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,
+                            const fbDeckModelDef* model, const fbWaterDef* water,
+                            const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
+                            const fbSim* like, fbSim** out, char* msg, size_t msg_size) {
+    return sim_create(pontoon, deck_def, model, water, body, def, waves, 1, like, out, msg,
                       msg_size);
 }
 

@@ -629,6 +629,47 @@ static void test_nu_per_component(void** state) {
 
 /* model.deck: swe in the solver: the baseline (no deck loads) is bit-identical to the cell
  * model's, the water on deck balances inflow minus outflow, and water does get on deck. */
+/* A run's baseline takes the wave-channel table of the model with deck loads (the same
+ * amplitudes on the same grid) instead of synthesising its own: it must equal, bit for bit, a
+ * model without deck loads made on its own. */
+static void test_baseline_shares_channels(void** state) {
+    (void)state;
+    fbCaseDef def = fb_case_def_default();
+    def.sim.duration = 600.0;
+    fbCaseDef alone_def = def;
+    alone_def.sim.deck = FB_DECK_OFF;
+    fbRun *run = NULL, *alone = NULL;
+    char msg[512];
+    assert_int_equal(fb_run_create(&def, NULL, 1, &run, msg, sizeof msg, NULL, 0), FB_OK);
+    assert_int_equal(fb_run_create(&alone_def, NULL, 0, &alone, msg, sizeof msg, NULL, 0), FB_OK);
+    const fbSim* sim[2] = {fb_run_baseline(run), fb_run_sim(alone)};
+    fbSimState* st[2];
+    for (int m = 0; m < 2; ++m) {
+        assert_int_equal(fb_sim_state_create(sim[m], &st[m]), FB_OK);
+    }
+    long n = fb_sim_step_count(sim[0]), differ = 0;
+    double zeta_max = 0.0;
+    assert_int_equal(n, fb_sim_step_count(sim[1]));
+    for (long k = 0; k < n; ++k) {
+        fbSimSample a, b;
+        for (int m = 0; m < 2; ++m) {
+            assert_int_equal(fb_sim_step(sim[m], st[m], msg, sizeof msg), FB_OK);
+        }
+        fb_sim_sample(sim[0], st[0], &a);
+        fb_sim_sample(sim[1], st[1], &b);
+        differ += !(memcmp(a.eta, b.eta, sizeof a.eta) == 0 && a.zeta == b.zeta &&
+                    a.deck.H_max == b.deck.H_max && a.deck.exceedance == b.deck.exceedance);
+        zeta_max = fmax(zeta_max, fabs(a.zeta));
+    }
+    assert_true(zeta_max > 0.1); /* a real sea, not still water */
+    assert_int_equal(differ, 0);
+    for (int m = 0; m < 2; ++m) {
+        fb_sim_state_destroy(st[m]);
+    }
+    fb_run_destroy(run);
+    fb_run_destroy(alone);
+}
+
 static void test_swe_in_solver(void** state) {
     (void)state;
     fbCaseDef def[2];
@@ -702,6 +743,7 @@ int main(void) {
         cmocka_unit_test(test_wamit_sphere_regular),
         cmocka_unit_test(test_cfd_rule),
         cmocka_unit_test(test_nu_per_component),
+        cmocka_unit_test(test_baseline_shares_channels),
         cmocka_unit_test(test_swe_in_solver),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
