@@ -629,6 +629,27 @@ static int distribute(Sweep* s) {
     return rc;
 }
 
+#ifdef FB_HAVE_MPI
+/* Waits for `req`; a rank other than 0, which has nothing else to do, tests it every
+ * millisecond and sleeps in between instead of polling in MPI_Wait (Open MPI's blocking calls
+ * poll), so that its core is free for rank 0's work on the same machine. */
+static void wait_idle(MPI_Request* req, int rank) {
+    if (rank == 0) {
+        MPI_Wait(req, MPI_STATUS_IGNORE);
+        return;
+    }
+    const struct timespec pause = {0, 1000000};
+    for (;;) {
+        int done = 0;
+        MPI_Test(req, &done, MPI_STATUS_IGNORE);
+        if (done) {
+            return;
+        }
+        nanosleep(&pause, NULL);
+    }
+}
+#endif
+
 /* ---- Collection ------------------------------------------------------------------------ */
 
 /* The history attribute: the command and the date (the only place a date goes). */
@@ -806,7 +827,9 @@ static int run_sweep(const CliArgs* args) {
     }
 #ifdef FB_HAVE_MPI
     if (use_mpi) {
-        MPI_Allreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+        MPI_Request req;
+        MPI_Iallreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD, &req);
+        wait_idle(&req, rank);
     }
 #endif
     if (rc == 130) {
@@ -818,7 +841,11 @@ static int run_sweep(const CliArgs* args) {
     }
 #ifdef FB_HAVE_MPI
     if (use_mpi) {
-        MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        /* The other ranks wait for the collection's exit status asleep, not polling: the
+         * collection and its gnuplot have the cores to themselves. */
+        MPI_Request req;
+        MPI_Ibcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD, &req);
+        wait_idle(&req, rank);
         MPI_Finalize();
     }
 #endif
