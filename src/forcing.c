@@ -20,10 +20,14 @@
 #define FB_FORCING_ANCHOR 1024
 
 /* The synthesised repeat period, shared by the models whose channels have the same complex
- * amplitudes on the same grid (a run's model and its baseline without deck loads). */
+ * amplitudes on the same grid (a run's model and its baseline without deck loads). A row
+ * whose amplitudes are all zero (the WAMIT excitation rows with the built-in excitation, the
+ * Froude-Krylov rows with WAMIT's) is not stored: it reads as zero. */
 typedef struct ForcingTable {
     int refs;
-    double* values; /* rows x M, time major (table_alloc) */
+    int stored;     /* rows kept */
+    int* row;       /* stored: the row of each kept column */
+    double* values; /* stored x M, time major (table_alloc) */
 } ForcingTable;
 
 /* A table's values. A large one (tens of MB for hours of record) is aligned to and marked for
@@ -49,6 +53,7 @@ static double* table_alloc(size_t count) {
 static void table_release(ForcingTable* t) {
     if (t && --t->refs == 0) {
         free(t->values);
+        free(t->row);
         free(t);
     }
 }
@@ -68,8 +73,8 @@ struct fbForcing {
     int excitation;       /* 0: none, 1: built in, 2: WAMIT */
     long period;          /* FFT path: samples per repeat period M (0: direct sums) */
     long nu_outside;      /* (cell, component) pairs whose nu came from outside the tables */
-    ForcingTable* shared; /* FFT path: the table's owner record (NULL: direct sums) */
-    const double* table;  /* FFT path: rows x M values without the ramp (shared->values) */
+    ForcingTable* shared; /* FFT path: the synthesised period without the ramp (NULL: direct
+                             sums) */
 };
 
 struct fbForcingCursor {
@@ -122,13 +127,27 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
     fftw_complex* X = fftw_malloc(half * sizeof *X);
     double* y = fftw_malloc((size_t)GROUP * stride * sizeof *y);
     double* rot = malloc(2 * (size_t)J * sizeof *rot);
-    f->shared = malloc(sizeof *f->shared);
+    f->shared = calloc(1, sizeof *f->shared);
     if (f->shared) {
         f->shared->refs = 1;
-        f->shared->values = table_alloc((size_t)f->rows * (size_t)M);
+        f->shared->row = malloc((size_t)f->rows * sizeof *f->shared->row);
+    }
+    for (int q = 0; f->shared && f->shared->row && q < f->rows; ++q) {
+        int zero = 1;
+        for (size_t j = 0; j < (size_t)J && zero; ++j) {
+            zero =
+                f->cr[(size_t)q * (size_t)J + j] == 0.0 && f->ci[(size_t)q * (size_t)J + j] == 0.0;
+        }
+        if (!zero) {
+            f->shared->row[f->shared->stored++] = q;
+        }
+    }
+    if (f->shared && f->shared->row) {
+        size_t n = (size_t)(f->shared->stored > 0 ? f->shared->stored : 1);
+        f->shared->values = table_alloc(n * (size_t)M);
     }
     fftw_plan plan = X && y ? fftw_plan_dft_c2r_1d((int)M, X, y, FFTW_ESTIMATE) : NULL;
-    if (!X || !y || !rot || !f->shared || !f->shared->values || !plan) {
+    if (!X || !y || !rot || !f->shared || !f->shared->row || !f->shared->values || !plan) {
         if (plan) {
             fftw_destroy_plan(plan);
         }
@@ -149,14 +168,15 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
     }
 
     /* Row q: y[s] = sum_j Re[c_qj e^{i w_j (t0 + s dt)}]; with X[m] = c e^{i w t0} / 2 the
-     * Hermitian c2r transform gives exactly that. The table is time major (table[s rows + q]),
-     * so that a step reads its rows from one stretch of memory. */
-    const size_t rows = (size_t)f->rows;
+     * Hermitian c2r transform gives exactly that. The table is time major (kept column k of
+     * sample s at values[s stored + k]), so that a step reads its rows from one stretch of
+     * memory. */
+    const size_t rows = (size_t)f->shared->stored;
     double* table = f->shared->values;
     for (size_t q0 = 0; q0 < rows; q0 += GROUP) {
         size_t count = rows - q0 < GROUP ? rows - q0 : GROUP;
         for (size_t g = 0; g < count; ++g) {
-            size_t q = q0 + g;
+            size_t q = (size_t)f->shared->row[q0 + g];
             memset(X, 0, half * sizeof *X);
             for (int j = 0; j < J; ++j) {
                 double cr = f->cr[q * (size_t)J + (size_t)j];
@@ -179,7 +199,6 @@ static fbStatus synthesise(fbForcing* f, const fbWaves* waves) {
     fftw_free(y);
     free(rot);
     free(bin);
-    f->table = table;
     f->period = M;
     return FB_OK;
 }
@@ -339,7 +358,6 @@ fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, cons
         /* The same numbers: the table is shared, not synthesised again. */
         f->shared = like->shared;
         f->shared->refs++;
-        f->table = like->table;
         f->period = like->period;
     } else if (waves && wc.count > 0 && synthesise(f, waves) == FB_ERR_NOMEM) {
         fb_forcing_destroy(f);
@@ -415,9 +433,11 @@ void fb_forcing_at(const fbForcing* f, fbForcingCursor* c, long n, double* chann
 
     /* The FFT path: read the synthesised period. */
     if (f->period > 0) {
-        long s = n % f->period;
-        for (int q = 0; q < f->rows; ++q) {
-            double v = ramp * f->table[(size_t)s * (size_t)f->rows + (size_t)q];
+        const ForcingTable* tb = f->shared;
+        const double* row = tb->values + (size_t)(n % f->period) * (size_t)tb->stored;
+        for (int k = 0; k < tb->stored; ++k) {
+            int q = tb->row[k];
+            double v = ramp * row[k];
             if (q < FB_FORCING_MAX_CHANNELS) {
                 channels[q] = v;
             } else {
