@@ -46,6 +46,7 @@ plain_t=""
 one_t=""
 two_t=""
 busy_list=""
+equal_list=""
 i=0
 while [ "$i" -lt "$repeat" ]; do
     i=$((i + 1))
@@ -59,13 +60,21 @@ while [ "$i" -lt "$repeat" ]; do
     # the run's wall time the cases kept both cores busy (the rest: Open MPI's start, each
     # rank's first case's warm-up, the last case's tail, the collection, the exit).
     line=$(per_rank two | awk -v wall="$t" '
-        { c = $3 + $4 + $5; busy += $2 * c; txt = txt sprintf("rank %s: %d cases, %.3f s a case; ", $1, $2, c) }
-        END { printf "%scores busy with cases %.1f %% of the run", txt, 100 * busy / (2 * wall) }')
+        { c = $3 + $4 + $5; busy += $2 * c; txt = txt sprintf("rank %s: %d cases, %.3f s a case; ", $1, $2, c)
+          lo = (NR == 1 || c < lo) ? c : lo; hi = (NR == 1 || c > hi) ? c : hi }
+        END { printf "%scores %s; cores busy with cases %.1f %% of the run", txt,
+              hi <= 1.1 * lo ? "equal" : sprintf("unequal (one %.0f %% slower)", 100 * (hi / lo - 1)),
+              100 * busy / (2 * wall) }')
     busy=$(echo "$line" | awk '{ v = $(NF - 4); print v }')
     busy_list="$busy_list $busy"
     printf 'run %d: 1 process %.2f s, 1 rank %.2f s, 2 ranks %.2f s; speed-up %.2f (over 1 process %.2f)\n' \
         "$i" "$p" "$o" "$t" "$(awk "BEGIN { print $o / $t }")" "$(awk "BEGIN { print $p / $t }")"
     printf '       %s\n' "$line"
+    # The runs whose two ranks did a case equally fast (within 10 %): the speed-up the code
+    # gives when the machine gives it two cores' worth.
+    case $line in
+    *"cores equal"*) equal_list="$equal_list $(awk "BEGIN { print $o / $t }")" ;;
+    esac
 done
 cmp -s plain/cases.csv two/cases.csv && cmp -s one/cases.csv two/cases.csv && same=yes || same=no
 
@@ -105,4 +114,10 @@ printf 'speed-up, 2 ranks over 1 rank:    best %.2f, median %.2f (target >= 1.8)
 printf 'speed-up, 2 ranks over 1 process: best %.2f, median %.2f\n' \
     "$(awk "BEGIN { print $pb / $tb }")" "$(awk "BEGIN { print $pm / $tm }")"
 printf '2 ranks: the cores busy with cases %.1f %% of the run (median)\n' "$bm"
+if [ -n "$equal_list" ]; then
+    printf 'speed-up over 1 rank in the runs whose cores were equal (within 10 %%):%s\n' \
+        "$(echo "$equal_list" | awk '{ for (i = 1; i <= NF; ++i) printf " %.2f", $i }')"
+else
+    printf 'no run had two equally fast cores\n'
+fi
 printf 'cases.csv identical for 1 process, 1 rank and 2 ranks: %s\n' "$same"
