@@ -21,8 +21,8 @@
 
 /* The synthesised repeat period, shared by the models whose channels have the same complex
  * amplitudes on the same grid (a run's model and its baseline without deck loads). A row
- * whose amplitudes are all zero (the WAMIT excitation rows with the built-in excitation, the
- * Froude-Krylov rows with WAMIT's) is not stored: it reads as zero. */
+ * whose amplitudes are all zero (the WAMIT excitation rows with the built-in excitation, every
+ * load row without excitation) is not stored: it reads as zero. */
 typedef struct ForcingTable {
     int refs;
     int stored;     /* rows kept */
