@@ -104,9 +104,10 @@ static void progress(Sweep* s, int force) {
  * never needs the case run again): a ring of the last WINDOW_HALF seconds and, from the largest
  * event so far, the samples up to WINDOW_HALF after it. */
 typedef struct EventWindow {
-    fbSimSample* ring; /* WINDOW_MAX samples */
+    fbSimSample* ring; /* capacity samples (allocated WINDOW_MAX) */
+    int capacity;      /* 2 WINDOW_HALF at the case's output interval, at most WINDOW_MAX */
     int ring_head, ring_count;
-    fbSimSample* kept; /* WINDOW_MAX samples: the window of the largest event so far */
+    fbSimSample* kept; /* capacity samples: the window of the largest event so far */
     int kept_count;
     double best;   /* its score: 1e6 + H_max when the deck was wet, else -clearance_min */
     double best_t; /* its time [s] */
@@ -119,25 +120,32 @@ typedef struct CaseLoop {
     EventWindow* window; /* NULL for the baseline */
 } CaseLoop;
 
+/* The samples a window holds: 2 WINDOW_HALF at the output interval, at most WINDOW_MAX (a ring
+ * no longer than that stays in the cache: a sample is written to it every output step). */
+static int window_capacity(double interval) {
+    double rows = interval > 0.0 ? ceil(2.0 * WINDOW_HALF / interval) + 2.0 : WINDOW_MAX;
+    return rows < WINDOW_MAX ? (int)rows : WINDOW_MAX;
+}
+
 /* Adds a recorded sample to the window. */
 static void window_add(EventWindow* w, const fbSimSample* smp) {
     double score = smp->deck.H_max > 0.0 ? 1e6 + smp->deck.H_max : -smp->deck.clearance_min;
     /* The ring of the recent past. */
     w->ring[w->ring_head] = *smp;
-    w->ring_head = (w->ring_head + 1) % WINDOW_MAX;
-    w->ring_count = w->ring_count < WINDOW_MAX ? w->ring_count + 1 : WINDOW_MAX;
+    w->ring_head = (w->ring_head + 1) % w->capacity;
+    w->ring_count = w->ring_count < w->capacity ? w->ring_count + 1 : w->capacity;
     if (w->kept_count == 0 || score > w->best) {
         /* A new largest event: its window starts from the ring's last WINDOW_HALF seconds. */
         w->best = score;
         w->best_t = smp->t;
         w->kept_count = 0;
         for (int k = w->ring_count - 1; k >= 0; --k) {
-            const fbSimSample* r = &w->ring[(w->ring_head - 1 - k + 2 * WINDOW_MAX) % WINDOW_MAX];
-            if (r->t >= smp->t - WINDOW_HALF && w->kept_count < WINDOW_MAX) {
+            const fbSimSample* r = &w->ring[(w->ring_head - 1 - k + 2 * w->capacity) % w->capacity];
+            if (r->t >= smp->t - WINDOW_HALF && w->kept_count < w->capacity) {
                 w->kept[w->kept_count++] = *r;
             }
         }
-    } else if (smp->t <= w->best_t + WINDOW_HALF && w->kept_count < WINDOW_MAX) {
+    } else if (smp->t <= w->best_t + WINDOW_HALF && w->kept_count < w->capacity) {
         w->kept[w->kept_count++] = *smp;
     }
 }
@@ -297,9 +305,7 @@ static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, cha
     RowWindow window;
     memset(&window, 0, sizeof window);
     window.width = 1 + fb_bridge_run_channel_count(run);
-    double interval = fb_bridge_run_case(run)->sim.output_interval;
-    double rows = interval > 0.0 ? ceil(2.0 * WINDOW_HALF / interval) + 2.0 : WINDOW_MAX;
-    window.capacity = rows < WINDOW_MAX ? (int)rows : WINDOW_MAX;
+    window.capacity = window_capacity(fb_bridge_run_case(run)->sim.output_interval);
     window.ring = malloc((size_t)window.capacity * window.width * sizeof(double));
     window.kept = malloc((size_t)window.capacity * window.width * sizeof(double));
 
@@ -430,6 +436,7 @@ static int run_case(Sweep* s, long index) {
         window.ring = malloc(WINDOW_MAX * sizeof *window.ring);
         window.kept = malloc(WINDOW_MAX * sizeof *window.kept);
     }
+    window.capacity = window_capacity(resolved->sim.output_interval);
     window.ring_head = window.ring_count = window.kept_count = 0;
     CaseLoop cl = {s, files[F_SERIES].stream, fb_run_sim(run),
                    window.ring && window.kept ? &window : NULL};
