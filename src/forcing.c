@@ -21,8 +21,9 @@
 
 /* The synthesised repeat period, shared by the models whose channels have the same complex
  * amplitudes on the same grid (a run's model and its baseline without deck loads). A row
- * whose amplitudes are all zero (the WAMIT excitation rows with the built-in excitation, every
- * load row without excitation) is not stored: it reads as zero. */
+ * whose amplitudes are all zero (the WAMIT excitation rows with the built-in excitation, the
+ * built-in ones, Froude-Krylov and acceleration, with WAMIT's; every load row without
+ * excitation) is not stored: it reads as zero. */
 typedef struct ForcingTable {
     int refs;
     int stored;     /* rows kept */
@@ -331,6 +332,17 @@ fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, cons
                 f->ci[C(FB_CH_EXC + d)] = xr[d] * ai + xi[d] * ar;
             }
         }
+        /* Velocity at the origin at mid-draft, in phase with the elevation (the drag's, with
+         * either excitation). */
+        double u = w * velocity_factor(k, -f->lever, depth);
+        double ur = a * cos(phase0) * u, ui = a * sin(phase0) * u;
+        f->cr[C(FB_CH_VEL_X)] = ur * cos(bb);
+        f->ci[C(FB_CH_VEL_X)] = ui * cos(bb);
+        f->cr[C(FB_CH_VEL_Y)] = ur * sin(bb);
+        f->ci[C(FB_CH_VEL_Y)] = ui * sin(bb);
+        if (f->excitation == 2) {
+            continue; /* WAMIT's excitation replaces the built-in loads: their rows stay zero */
+        }
         /* Froude-Krylov: the dynamic pressure rho g zeta Z(-D) on each bottom. */
         double pz = rg * pressure_factor(k, -pontoon->draft, depth);
         f->cr[C(FB_CH_FK_FZ)] = pz * fz_r;
@@ -339,13 +351,7 @@ fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, cons
         f->ci[C(FB_CH_FK_MX)] = pz * mx_i;
         f->cr[C(FB_CH_FK_MY)] = pz * my_r;
         f->ci[C(FB_CH_FK_MY)] = pz * my_i;
-        /* Velocity at the origin at mid-draft, in phase with the elevation; acceleration i w u. */
-        double u = w * velocity_factor(k, -f->lever, depth);
-        double ur = a * cos(phase0) * u, ui = a * sin(phase0) * u;
-        f->cr[C(FB_CH_VEL_X)] = ur * cos(bb);
-        f->ci[C(FB_CH_VEL_X)] = ui * cos(bb);
-        f->cr[C(FB_CH_VEL_Y)] = ur * sin(bb);
-        f->ci[C(FB_CH_VEL_Y)] = ui * sin(bb);
+        /* The fluid acceleration at mid-draft, i w u, for the horizontal inertia force. */
         f->cr[C(FB_CH_ACC_X)] = -w * ui * cos(bb);
         f->ci[C(FB_CH_ACC_X)] = w * ur * cos(bb);
         f->cr[C(FB_CH_ACC_Y)] = -w * ui * sin(bb);
