@@ -457,6 +457,10 @@ const char* fb_flat_case_name(const fbCaseDef* def) {
     return def->name;
 }
 
+int fb_flat_case_pontoon_count(const fbCaseDef* def) {
+    return def->bridge.bridge.pontoon_count;
+}
+
 fbStatus fb_flat_case_set(fbCaseDef* def, const char* key, double value, char* msg,
                           size_t msg_size) {
     if (strcmp(key, "simulation.duration") == 0 || strcmp(key, "simulation.dt") == 0) {

@@ -55,6 +55,9 @@ FB_API void fb_flat_case_destroy(fbCaseDef* def);
 /** The case's name (owned by the definition). */
 FB_API const char* fb_flat_case_name(const fbCaseDef* def);
 
+/** The number of pontoons of the case's bridge (bridge.pontoons); 0 for one pontoon. */
+FB_API int fb_flat_case_pontoon_count(const fbCaseDef* def);
+
 /** Overrides one setting as `freeboard simulate` does: "simulation.duration" [s] > 0,
  * "simulation.dt" [s] > 0 (the output interval is raised to dt if smaller), "waves.seed" (a
  * whole number >= 0). FB_ERR_INVALID with a sentence for an unknown key or a bad value. */

@@ -158,6 +158,11 @@ c_long_p = ctypes.POINTER(ctypes.c_long)
 c_void_pp = ctypes.POINTER(ctypes.c_void_p)
 
 
+# fbBridgeRunSampleFn: (user, t, values or NULL, state, step, steps) -> non-zero to stop.
+BRIDGE_SAMPLE_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, c_double_p,
+                                    ctypes.c_void_p, ctypes.c_long, ctypes.c_long)
+
+
 def dptr(array):
     """A double* to a C-contiguous float64 NumPy array (None for None)."""
     if array is None:
@@ -253,6 +258,16 @@ def _declare(L):
         "fb_sim_step_count": (l, [p]),
         "fb_flat_sim_advance": (i, [p, p, c_long_p, l, c_double_p, c_double_p, c_long_p, s,
                                     sz]),
+        "fb_flat_case_pontoon_count": (i, [p]),
+        "fb_bridge_run_create": (i, [p, s, c_void_pp, s, sz, s, sz]),
+        "fb_bridge_run_destroy": (None, [p]),
+        "fb_bridge_run_pontoon_count": (i, [p]),
+        "fb_bridge_run_station_count": (i, [p]),
+        "fb_bridge_run_channel_count": (i, [p]),
+        "fb_bridge_run_channel_name": (s, [p, i, s, sz]),
+        "fb_bridge_run_stats_create": (i, [p, c_void_pp]),
+        "fb_bridge_run_stats_destroy": (None, [p]),
+        "fb_bridge_run_model": (i, [p, i, p, BRIDGE_SAMPLE_FN, p, c_int_p, s, sz]),
     }
     for name, (restype, argtypes) in sigs.items():
         fn = getattr(L, name)

@@ -4,6 +4,7 @@ import csv
 import json
 import math
 import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -146,6 +147,28 @@ def test_simulate_equals_freeboard_simulate(cli, tmp_path, grid_case):
             got = result[name]
         np.testing.assert_allclose(got, data[:, k], rtol=1e-14, atol=1e-300, err_msg=name)
     assert np.max(result["H_max"]) > 0, "the case should put water on the deck"
+
+
+BRIDGE_CASE = Path(__file__).resolve().parents[2] / "tests" / "data" / "bridge_tiny" / "case.yml"
+
+
+def test_simulate_bridge_equals_freeboard_simulate(cli, tmp_path):
+    out = tmp_path / "bridge"
+    cli("simulate", BRIDGE_CASE, "--duration", 20, "--no-baseline", "--out", out)
+    header, rows = read_csv(out / "timeseries.csv")
+    result = fb.simulate(BRIDGE_CASE, duration=20, block=37)
+    assert isinstance(result, fb.BridgeResult)
+    assert result.case_name == "tiny-bridge" and result.pontoons == 3 and result.stations == 3
+    assert len(result.t) == len(rows) == 201
+    assert header[1:] == list(result.channels)
+    data = np.array([[float(v) for v in row] for row in rows])
+    # timeseries.csv holds 15 significant digits: a relative 1e-14 is its rounding.
+    for k, name in enumerate(header):
+        np.testing.assert_allclose(result[name], data[:, k], rtol=1e-14, atol=1e-300,
+                                   err_msg=name)
+    assert np.max(np.abs(result["p02_eta3"])) > 0.01, "the bridge should move"
+    with pytest.raises(ValueError, match="one pontoon"):
+        fb.simulate(BRIDGE_CASE, duration=1, cells=True)
 
 
 def test_simulate_overrides_and_seed(grid_case):
