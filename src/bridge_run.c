@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bridge_private.h"
 #include "yamltree.h"
 
 struct fbBridgeRun {
@@ -81,10 +82,14 @@ static fbStatus build_model(fbBridgeRun* r, int variant, char* msg, size_t msg_s
     if (variant) {
         sdef.deck = FB_DECK_OFF;
     }
+    /* The new model takes the old one's wave-channel tables (the same channels: deck loads
+     * change nothing in them) before the old one goes. */
+    fbBridgeSim* model = NULL;
+    fbStatus st =
+        fb_bridge_sim_create_like(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water, &d->body,
+                                  &sdef, r->waves, r->model, &model, msg, msg_size);
     fb_bridge_sim_destroy(r->model);
-    r->model = NULL;
-    fbStatus st = fb_bridge_sim_create(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water,
-                                       &d->body, &sdef, r->waves, &r->model, msg, msg_size);
+    r->model = model;
     r->variant = st == FB_OK ? variant : -1;
     return st;
 }

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "forcing.h"
+#include "bridge_private.h"
 #include "internal.h"
 
 /* ---- Model and state -------------------------------------------------------------------- */
@@ -215,6 +216,16 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
                               const fbDeckDef* deck, const fbDeckModelDef* model,
                               const fbWaterDef* water, const fbBodyDef* body, const fbSimDef* sim,
                               const fbWaves* waves, fbBridgeSim** out, char* msg, size_t msg_size) {
+    return fb_bridge_sim_create_like(def, pontoon, deck, model, water, body, sim, waves, NULL, out,
+                                     msg, msg_size);
+}
+
+fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef* pontoon,
+                                   const fbDeckDef* deck, const fbDeckModelDef* model,
+                                   const fbWaterDef* water, const fbBodyDef* body,
+                                   const fbSimDef* sim, const fbWaves* waves,
+                                   const fbBridgeSim* like, fbBridgeSim** out, char* msg,
+                                   size_t msg_size) {
     *out = NULL;
     char text[256];
     if (model->flow == FB_DECK_SWE) {
@@ -280,9 +291,12 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
         if (isnan(md.nu_heading) && !isnan(def->nu_sea_direction)) {
             md.nu_heading = def->nu_sea_direction - pt->heading;
         }
-        /* The first pontoon's radiation memory is copied to the others (the same data). */
-        st = fb_sim_create_body(pontoon, deck, &md, water, body, &sd, waves,
-                                p > 0 ? m->body[0] : NULL, m->body + p, msg, msg_size);
+        /* The first pontoon's radiation memory is copied to the others (the same data); with
+         * `like`, its pontoon p gives the radiation memory and, when its channels are the
+         * same, its wave-channel table. */
+        const fbSim* from = like && p < like->np ? like->body[p] : p > 0 ? m->body[0] : NULL;
+        st = fb_sim_create_body(pontoon, deck, &md, water, body, &sd, waves, from, m->body + p, msg,
+                                msg_size);
         if (st != FB_OK) {
             fb_bridge_sim_destroy(m);
             return st;

@@ -1,0 +1,19 @@
+/* Private entry points of the bridge solver shared by the bridge run (src/bridge_sim.c,
+ * src/bridge_run.c). */
+#ifndef FREEBOARD_BRIDGE_PRIVATE_H
+#define FREEBOARD_BRIDGE_PRIVATE_H
+
+#include <freeboard/bridge_sim.h>
+
+/* fb_bridge_sim_create; `like` (may be NULL) is a model of the same bridge made before (the
+ * same case with other deck loads: a run's baseline), whose pontoons give each pontoon its
+ * radiation memory and, where the channels are the same, their wave-channel tables
+ * (fb_sim_create_body), instead of these being computed again (src/bridge_sim.c). */
+fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef* pontoon,
+                                   const fbDeckDef* deck, const fbDeckModelDef* model,
+                                   const fbWaterDef* water, const fbBodyDef* body,
+                                   const fbSimDef* sim, const fbWaves* waves,
+                                   const fbBridgeSim* like, fbBridgeSim** out, char* msg,
+                                   size_t msg_size);
+
+#endif
