@@ -286,8 +286,33 @@ static fbStatus build_memory_pairs(fbSim* s) {
     return FB_OK;
 }
 
-/* sum_{q < n} K[q] v[-q], in four interleaved partial sums (independent chains of additions; the
- * order is fixed, so the result does not depend on the compiler). */
+/* sum_{q < n} K[q] v[-q], in four interleaved partial sums s_l over q = l mod 4 (independent
+ * chains of additions; the order is fixed, so the result does not depend on the compiler or the
+ * machine). With GCC the four sums are the lanes of one vector (the same products and sums,
+ * lane by lane), and memory_history, its caller, is compiled for AVX2 as well as for plain
+ * x86-64, chosen when the library loads: the radiation memory is most of a step of a bridge
+ * on WAMIT data. */
+#if defined(__GNUC__) && !defined(__clang__)
+typedef double fbVec4 __attribute__((vector_size(32)));
+typedef long long fbVec4i __attribute__((vector_size(32)));
+static inline __attribute__((always_inline)) double dot_reversed(const double* K, const double* v,
+                                                                 int n) {
+    fbVec4 acc = {0.0, 0.0, 0.0, 0.0};
+    const fbVec4i reverse = {3, 2, 1, 0};
+    int q = 0;
+    for (; q + 3 < n; q += 4) {
+        fbVec4 k, x;
+        memcpy(&k, K + q, sizeof k);     /* K[q], ..., K[q + 3] */
+        memcpy(&x, v - q - 3, sizeof x); /* v[-q - 3], ..., v[-q] */
+        acc += k * __builtin_shuffle(x, reverse);
+    }
+    double s0 = acc[0], s1 = acc[1], s2 = acc[2], s3 = acc[3];
+    for (; q < n; ++q) {
+        s0 += K[q] * v[-q];
+    }
+    return (s0 + s1) + (s2 + s3);
+}
+#else
 static double dot_reversed(const double* K, const double* v, int n) {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     int q = 0;
@@ -302,12 +327,19 @@ static double dot_reversed(const double* K, const double* v, int n) {
     }
     return (s0 + s1) + (s2 + s3);
 }
+#endif
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define FB_MEMORY_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define FB_MEMORY_CLONES
+#endif
 
 /* The memory integral of the velocities before the newest ring row (which holds v_{n+1}, not
  * yet known, and is skipped): sum_{k=1}^{filled-1} c_k K_k v(t_{n+1} - k dt) dt, c = 1/2 at the
  * far end; the same sum as fb_memory_force with a zero newest row, over the coupled pairs. */
-static void memory_history(const fbSim* s, const double* ring, int newest, int filled,
-                           double out[6]) {
+FB_MEMORY_CLONES static void memory_history(const fbSim* s, const double* ring, int newest,
+                                            int filled, double out[6]) {
     const int count = s->memory->count;
     memset(out, 0, 6 * sizeof out[0]);
     if (filled < 2) {
