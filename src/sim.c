@@ -849,7 +849,7 @@ static void viscous_loads(const fbSim* s, const double v[6], const double u[2], 
 
 /* Solves the n x n system J x = r in place (Gaussian elimination with partial pivoting);
  * returns 0 when singular. */
-static int solve_dense(int n, double* J, double* r) {
+static inline __attribute__((always_inline)) int solve_dense_n(int n, double* J, double* r) {
     for (int c = 0; c < n; ++c) {
         int p = c;
         for (int i = c + 1; i < n; ++i) {
@@ -886,6 +886,12 @@ static int solve_dense(int n, double* J, double* r) {
         r[c] = sum / J[c * n + c];
     }
     return 1;
+}
+
+/* The common case, six free dofs, with n known to the compiler (its loops unrolled: the same
+ * operations in the same order). */
+static int solve_dense(int n, double* J, double* r) {
+    return n == 6 ? solve_dense_n(6, J, r) : solve_dense_n(n, J, r);
 }
 
 /* The water-on-deck loads and correction as 6-vectors, with their matrices. */
