@@ -629,6 +629,36 @@ static void test_nu_per_component(void** state) {
 
 /* model.deck: swe in the solver: the baseline (no deck loads) is bit-identical to the cell
  * model's, the water on deck balances inflow minus outflow, and water does get on deck. */
+/* Steps two models side by side from rest to the end; returns the number of steps whose samples
+ * differ in any motion, the incident elevation, H_max or the exceedance (0: equal bit for bit),
+ * and the largest |zeta| of the first in *zeta_max. */
+static long lockstep_differences(const fbSim* a, const fbSim* b, double* zeta_max) {
+    fbSimState* st[2];
+    const fbSim* sim[2] = {a, b};
+    char msg[512];
+    for (int m = 0; m < 2; ++m) {
+        assert_int_equal(fb_sim_state_create(sim[m], &st[m]), FB_OK);
+    }
+    long n = fb_sim_step_count(a), differ = 0;
+    assert_int_equal(n, fb_sim_step_count(b));
+    *zeta_max = 0.0;
+    for (long k = 0; k < n; ++k) {
+        fbSimSample x, y;
+        for (int m = 0; m < 2; ++m) {
+            assert_int_equal(fb_sim_step(sim[m], st[m], msg, sizeof msg), FB_OK);
+        }
+        fb_sim_sample(a, st[0], &x);
+        fb_sim_sample(b, st[1], &y);
+        differ += !(memcmp(x.eta, y.eta, sizeof x.eta) == 0 && x.zeta == y.zeta &&
+                    x.deck.H_max == y.deck.H_max && x.deck.exceedance == y.deck.exceedance);
+        *zeta_max = fmax(*zeta_max, fabs(x.zeta));
+    }
+    for (int m = 0; m < 2; ++m) {
+        fb_sim_state_destroy(st[m]);
+    }
+    return differ;
+}
+
 /* A run's baseline takes the wave-channel table of the model with deck loads (the same
  * amplitudes on the same grid) instead of synthesising its own: it must equal, bit for bit, a
  * model without deck loads made on its own. */
@@ -642,30 +672,10 @@ static void test_baseline_shares_channels(void** state) {
     char msg[512];
     assert_int_equal(fb_run_create(&def, NULL, 1, &run, msg, sizeof msg, NULL, 0), FB_OK);
     assert_int_equal(fb_run_create(&alone_def, NULL, 0, &alone, msg, sizeof msg, NULL, 0), FB_OK);
-    const fbSim* sim[2] = {fb_run_baseline(run), fb_run_sim(alone)};
-    fbSimState* st[2];
-    for (int m = 0; m < 2; ++m) {
-        assert_int_equal(fb_sim_state_create(sim[m], &st[m]), FB_OK);
-    }
-    long n = fb_sim_step_count(sim[0]), differ = 0;
-    double zeta_max = 0.0;
-    assert_int_equal(n, fb_sim_step_count(sim[1]));
-    for (long k = 0; k < n; ++k) {
-        fbSimSample a, b;
-        for (int m = 0; m < 2; ++m) {
-            assert_int_equal(fb_sim_step(sim[m], st[m], msg, sizeof msg), FB_OK);
-        }
-        fb_sim_sample(sim[0], st[0], &a);
-        fb_sim_sample(sim[1], st[1], &b);
-        differ += !(memcmp(a.eta, b.eta, sizeof a.eta) == 0 && a.zeta == b.zeta &&
-                    a.deck.H_max == b.deck.H_max && a.deck.exceedance == b.deck.exceedance);
-        zeta_max = fmax(zeta_max, fabs(a.zeta));
-    }
+    double zeta_max;
+    long differ = lockstep_differences(fb_run_baseline(run), fb_run_sim(alone), &zeta_max);
     assert_true(zeta_max > 0.1); /* a real sea, not still water */
     assert_int_equal(differ, 0);
-    for (int m = 0; m < 2; ++m) {
-        fb_sim_state_destroy(st[m]);
-    }
     fb_run_destroy(run);
     fb_run_destroy(alone);
 }
@@ -685,26 +695,10 @@ static void test_swe_in_solver(void** state) {
         }
     }
     /* The baselines, step by step. */
-    fbSimState* st[2];
-    for (int m = 0; m < 2; ++m) {
-        assert_int_equal(fb_sim_state_create(fb_run_baseline(run[m]), &st[m]), FB_OK);
-    }
+    double zeta_max;
+    assert_int_equal(
+        lockstep_differences(fb_run_baseline(run[0]), fb_run_baseline(run[1]), &zeta_max), 0);
     long n = fb_sim_step_count(fb_run_baseline(run[0]));
-    int identical = 1;
-    for (long k = 0; k < n; ++k) {
-        fbSimSample a, b;
-        for (int m = 0; m < 2; ++m) {
-            assert_int_equal(fb_sim_step(fb_run_baseline(run[m]), st[m], msg, sizeof msg), FB_OK);
-        }
-        fb_sim_sample(fb_run_baseline(run[0]), st[0], &a);
-        fb_sim_sample(fb_run_baseline(run[1]), st[1], &b);
-        identical &= memcmp(a.eta, b.eta, sizeof a.eta) == 0 && a.zeta == b.zeta &&
-                     a.deck.H_max == b.deck.H_max;
-    }
-    assert_true(identical);
-    for (int m = 0; m < 2; ++m) {
-        fb_sim_state_destroy(st[m]);
-    }
     /* The shallow-water run: water on deck, and its balance. */
     const fbSim* sim = fb_run_sim(run[1]);
     fbSimState* s = NULL;
