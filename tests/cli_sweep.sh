@@ -187,6 +187,20 @@ if command -v gnuplot > /dev/null 2>&1; then
         check "plot $f: script, SVG and PNG" [ -s run1/plots/$f.gp ] && [ -s run1/plots/$f.svg ] && [ -s run1/plots/$f.png ]
     done
     check "report: figures inline" grep -q '<figure id="fig-window"><svg\|<figure id="fig-window">' run1/report.html
+    # A figure gnuplot fails on: the others are still drawn (each batch that failed is redrawn
+    # one figure at a time), the failing one keeps its log, and no batch log is left.
+    mkdir fakebin
+    printf '#!/bin/sh\ncase "$*" in *gumbel_eta3.gp*) echo "fake failure" >&2; exit 1 ;; esac\nexec %s "$@"\n' \
+        "$(command -v gnuplot)" > fakebin/gnuplot
+    chmod +x fakebin/gnuplot
+    PATH="$tmp/fakebin:$PATH" "$fb" sweep sweep.yml --out plotfail > /dev/null 2>&1
+    check "a failing figure: its log kept" grep -q "fake failure" plotfail/plots/gumbel_eta3.log
+    check "a failing figure: no SVG of it" [ ! -s plotfail/plots/gumbel_eta3.svg ]
+    for f in window gumbel_H_max gumbel_eta4 gumbel_Fz_deck p90_H_max p90_eta4; do
+        check "a failing figure: $f still drawn" [ -s plotfail/plots/$f.svg ] && [ -s plotfail/plots/$f.png ]
+    done
+    check "a failing figure: no batch log left" sh -c "! ls plotfail/plots | grep -q '^plots'"
+    check "a failing figure: the report written" [ -s plotfail/report.html ]
     "$fb" simulate --duration 60 --out simw > /dev/null 2>&1
     check "simulate: the time-window plot" [ -s simw/window.svg ] && [ -s simw/window.png ] && [ -s simw/window.gp ]
 else

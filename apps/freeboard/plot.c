@@ -1,5 +1,5 @@
 /* gnuplot figures from generated scripts, and the sweep's self-contained report (plot.h). */
-#define _POSIX_C_SOURCE 200809L
+#define _GNU_SOURCE /* sched_setaffinity, CPU_COUNT */
 #include "plot.h"
 
 #include <math.h>
@@ -7,7 +7,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 extern char** environ;
 
@@ -33,12 +37,15 @@ int plot_available(void) {
     return system("command -v gnuplot >/dev/null 2>&1") == 0;
 }
 
-/* Figures deferred to one gnuplot process (plot_batch_begin .. plot_batch_end): starting
- * gnuplot and its PNG terminal is most of a figure's cost. */
+/* Figures deferred to a batch (plot_batch_begin .. plot_batch_end): starting gnuplot and its
+ * PNG terminal is most of a small figure's cost, so the batch's figures share a few gnuplot
+ * processes, one for each core the process may use (at most BATCH_PROCS). */
 #define BATCH_MAX 64
+#define BATCH_PROCS 2
 static struct {
-    int on, count;
-    pid_t pid; /* the batch's gnuplot while it runs (plot_batch_start), else 0 */
+    int on, count, procs;
+    pid_t pid[BATCH_PROCS]; /* each process's gnuplot while it runs, else 0 (-1: not started) */
+    int proc[BATCH_MAX];    /* the process that draws each figure */
     char dir[2048];
     char names[BATCH_MAX][64];
 } batch;
@@ -65,51 +72,133 @@ void plot_batch_begin(const char* dir) {
     snprintf(batch.dir, sizeof batch.dir, "%s", dir);
 }
 
+/* A figure's cost in units of a small figure's, for sharing the figures among the processes:
+ * one, plus one for each 50 kB of its data (NAME.csv), which is what the time window's
+ * thousands of samples cost gnuplot beside a Gumbel plot's forty points. */
+static double figure_cost(const char* name) {
+    char path[2200];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/%s.csv", batch.dir, name);
+    return 1.0 + (stat(path, &st) == 0 ? (double)st.st_size / 50e3 : 0.0);
+}
+
+/* Widens this process's cores to all it may use, saving the old set in `own`. Under mpirun a
+ * rank is bound to one core, and its children with it: the figures, drawn once the cases are
+ * done and the other ranks wait, would then share rank 0's core with the writing of results.nc.
+ * Returns the number of cores now usable (1 where that is not known). */
+#ifdef __linux__
+static int widen_cores(cpu_set_t* own, int* saved) {
+    cpu_set_t all;
+    *saved = sched_getaffinity(0, sizeof *own, own) == 0;
+    CPU_ZERO(&all);
+    for (int c = 0; c < CPU_SETSIZE; ++c) {
+        CPU_SET(c, &all); /* the kernel keeps those the cpuset (cgroup) allows */
+    }
+    if (!*saved || sched_setaffinity(0, sizeof all, &all) != 0) {
+        *saved = 0;
+        return 1;
+    }
+    int n = sched_getaffinity(0, sizeof all, &all) == 0 ? CPU_COUNT(&all) : 1;
+    return n > 1 ? n : 1;
+}
+#endif
+
+/* The command of process p: its figures in one gnuplot, each after a reset (as if run alone).
+ * Returns 0, or -1 when it does not fit `size`. */
+static int batch_command(int p, char* cmd, size_t size) {
+    size_t n = (size_t)snprintf(cmd, size, "cd '%s' && gnuplot", batch.dir);
+    for (int i = 0; i < batch.count && n < size; ++i) {
+        if (batch.proc[i] == p) {
+            n += (size_t)snprintf(cmd + n, size - n, " -e reset '%s.gp'", batch.names[i]);
+        }
+    }
+    if (n < size) {
+        n += (size_t)snprintf(cmd + n, size - n, " >plots%d.log 2>&1 && rm -f plots%d.log", p, p);
+    }
+    return n < size ? 0 : -1;
+}
+
 void plot_batch_start(void) {
     batch.on = 0;
-    batch.pid = 0;
+    batch.procs = 0;
+    for (int p = 0; p < BATCH_PROCS; ++p) {
+        batch.pid[p] = 0;
+    }
     if (batch.count == 0) {
         return;
     }
-    /* All scripts in one process, each after a reset (as if run alone), started in the
-     * background. */
+    int cores = 1;
+#ifdef __linux__
+    cpu_set_t own;
+    int saved = 0;
+    cores = widen_cores(&own, &saved);
+#endif
+    batch.procs = cores < BATCH_PROCS ? cores : BATCH_PROCS;
+    if (batch.procs > batch.count) {
+        batch.procs = batch.count;
+    }
+    /* The figures shared out, the costliest first, each to the least loaded process. */
+    double cost[BATCH_MAX], load[BATCH_PROCS] = {0};
+    int order[BATCH_MAX];
+    for (int i = 0; i < batch.count; ++i) {
+        cost[i] = figure_cost(batch.names[i]);
+        order[i] = i;
+    }
+    for (int i = 1; i < batch.count; ++i) { /* by cost, costliest first; ties in order */
+        int k = order[i], j = i;
+        for (; j > 0 && cost[order[j - 1]] < cost[k]; --j) {
+            order[j] = order[j - 1];
+        }
+        order[j] = k;
+    }
+    for (int i = 0; i < batch.count; ++i) {
+        int best = 0;
+        for (int p = 1; p < batch.procs; ++p) {
+            best = load[p] < load[best] ? p : best;
+        }
+        batch.proc[order[i]] = best;
+        load[best] += cost[order[i]];
+    }
     char cmd[8192];
-    size_t n = (size_t)snprintf(cmd, sizeof cmd, "cd '%s' && gnuplot", batch.dir);
-    for (int i = 0; i < batch.count && n < sizeof cmd; ++i) {
-        n += (size_t)snprintf(cmd + n, sizeof cmd - n, " -e reset '%s.gp'", batch.names[i]);
+    for (int p = 0; p < batch.procs; ++p) {
+        char* argv[] = {"sh", "-c", cmd, NULL};
+        if (batch_command(p, cmd, sizeof cmd) != 0 ||
+            posix_spawn(&batch.pid[p], "/bin/sh", NULL, NULL, argv, environ) != 0) {
+            batch.pid[p] = -1; /* drawn one figure at a time at plot_batch_wait */
+        }
     }
-    if (n >= sizeof cmd) {
-        batch.pid = -1; /* too long a command: one figure at a time at plot_batch_wait */
-        return;
+#ifdef __linux__
+    if (saved) {
+        sched_setaffinity(0, sizeof own, &own); /* the figures keep the wider set */
     }
-    snprintf(cmd + n, sizeof cmd - n, " >plots.log 2>&1 && rm -f plots.log");
-    char* argv[] = {"sh", "-c", cmd, NULL};
-    if (posix_spawn(&batch.pid, "/bin/sh", NULL, NULL, argv, environ) != 0) {
-        batch.pid = -1;
-    }
+#endif
 }
 
 int plot_batch_wait(void) {
     if (batch.count == 0) {
         return 0;
     }
-    int status = 0;
-    if (batch.pid > 0 && waitpid(batch.pid, &status, 0) == batch.pid && WIFEXITED(status) &&
-        WEXITSTATUS(status) == 0) {
-        batch.pid = 0;
-        batch.count = 0;
-        return 0;
-    }
-    batch.pid = 0;
-    /* The batch failed: each figure on its own, so that a failing one keeps its NAME.log and
-     * the others are drawn. */
     int rc = 0;
-    for (int i = 0; i < batch.count; ++i) {
-        rc |= run_one(batch.dir, batch.names[i]);
+    for (int p = 0; p < batch.procs; ++p) {
+        int status = 0;
+        if (batch.pid[p] > 0 && waitpid(batch.pid[p], &status, 0) == batch.pid[p] &&
+            WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+            continue;
+        }
+        /* This process failed: each of its figures on its own, so that a failing one keeps
+         * its NAME.log and the others are drawn. */
+        for (int i = 0; i < batch.count; ++i) {
+            if (batch.proc[i] == p) {
+                rc |= run_one(batch.dir, batch.names[i]);
+            }
+        }
+        char log[2100];
+        snprintf(log, sizeof log, "%s/plots%d.log", batch.dir, p);
+        remove(log);
     }
-    char log[2100];
-    snprintf(log, sizeof log, "%s/plots.log", batch.dir);
-    remove(log);
+    for (int p = 0; p < BATCH_PROCS; ++p) {
+        batch.pid[p] = 0;
+    }
     batch.count = 0;
     return rc;
 }

@@ -13,8 +13,10 @@ int plot_available(void);
 /* Runs `gnuplot NAME.gp` in `dir`. Returns 0 when NAME.svg was drawn. */
 int plot_run(const char* dir, const char* name);
 
-/* Defers the figures of `dir` run by plot_run to one gnuplot process at plot_batch_end (which
- * falls back to one process a figure when the batch fails); returns 0 when all were drawn. */
+/* Defers the figures of `dir` run by plot_run to plot_batch_end, which draws them in one gnuplot
+ * process for each core this process may use (at most two; under mpirun, beyond the rank's own
+ * core), the figures shared by their data's size, and falls back to one process a figure for a
+ * batch that fails; returns 0 when all were drawn. */
 void plot_batch_begin(const char* dir);
 int plot_batch_end(void);
 
