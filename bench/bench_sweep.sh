@@ -70,6 +70,8 @@ while [ "$i" -lt "$repeat" ]; do
     printf 'run %d: 1 process %.2f s, 1 rank %.2f s, 2 ranks %.2f s; speed-up %.2f (over 1 process %.2f)\n' \
         "$i" "$p" "$o" "$t" "$(awk "BEGIN { print $o / $t }")" "$(awk "BEGIN { print $p / $t }")"
     printf '       %s\n' "$line"
+    # The 2-rank run's collection on rank 0, step by step, from the sweep's own log.txt.
+    printf '       %s\n' "$(sed -n 's/.*; \(collection .*\)/\1/p' two/log.txt)"
     # The runs whose two ranks did a case equally fast (within 10 %): the speed-up the code
     # gives when the machine gives it two cores' worth.
     case $line in
@@ -84,15 +86,17 @@ t0=$(now)
 "$fb" sweep sweep.yml --out plain > /dev/null 2>&1 || true
 t1=$(now)
 collect=$(awk "BEGIN { print $t1 - $t0 }")
+steps=$(tail -n 1 plain/log.txt | sed -n 's/.*; collection [0-9.]* s: \(.*\)/\1/p')
 
 # Per case, from the plain run's log.txt: the overhead is the writing of a case's files and its
 # share of the collection, against the case itself (preparation: wave synthesis and models,
 # what simulate does too; and the runs with and without deck loads).
-cat plain/cases/*/log.txt | awk -v collect="$collect" '
+cat plain/cases/*/log.txt | awk -v collect="$collect" -v steps="$steps" '
     { prep += $4; run += $7; write += $10; n++ }
     END {
         printf "per case: prepare %.4f s, run (with and without deck loads) %.3f s, write %.5f s\n", prep / n, run / n, write / n
-        printf "collection (index, tables, results.nc, plots, report): %.2f s, %.4f s per case\n", collect, collect / n
+        printf "collection alone (a rerun, process start included): %.2f s, %.4f s per case\n", collect, collect / n
+        printf "  its steps [s]: %s\n", steps
         oh = write / n + collect / n
         printf "per-case overhead (write, collect): %.4f s = %.2f %% of a case'"'"'s %.3f s (target < 5 %%)\n", oh, 100 * oh / ((prep + run) / n), (prep + run) / n
     }'

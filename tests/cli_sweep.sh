@@ -34,6 +34,8 @@ for f in cases.csv results.nc statistics.csv report.html cases/c0000/summary.jso
     check "writes $f" [ -s "run1/$f" ]
 done
 check "no time series without --keep-timeseries" [ ! -e run1/cases/c0000/timeseries.csv ]
+check "log.txt: a line for the run" [ "$(wc -l < run1/log.txt)" -eq 1 ]
+check "log.txt: ranks, cases, collection" grep -q ' 1 rank, 8 of 8 cases run (0 failed), [0-9.]* s; collection [0-9.]* s: index ' run1/log.txt
 check "cases.csv: a row per case" [ "$(wc -l < run1/cases.csv)" -eq 9 ]
 check "cases.csv columns" [ "$(head -n 1 run1/cases.csv | cut -d, -f1-5)" = "case,waves.seed,waves.direction,status,H_max_max" ]
 check "cases.csv: the last axis fastest" [ "$(sed -n 3p run1/cases.csv | cut -d, -f1-4)" = "c0001,1,30,finished" ]
@@ -85,6 +87,7 @@ if command -v mpirun > /dev/null 2>&1; then
     ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 "$fb" sweep sweep.yml --out mpi > /dev/null 2> mpi.err
     check "mpirun -n 2 exits 0" [ $? -eq 0 ]
     check "mpirun: identical cases.csv" cmp -s run1/cases.csv mpi/cases.csv
+    check "mpirun: log.txt says 2 ranks" grep -q ' 2 ranks, 8 of 8 cases run' mpi/log.txt
     same=1
     for c in run1/cases/*; do
         cmp -s "$c/summary.json" "mpi/cases/$(basename "$c")/summary.json" || same=0
@@ -121,6 +124,7 @@ check "killed part way ($partial of 12 finished)" [ "$partial" -ge 3 ] && [ "$pa
 "$fb" sweep long.yml --out killed > /dev/null 2> restart.err
 check "restart exits 0" [ $? -eq 0 ]
 check "restart skips the finished cases" grep -q "$partial of 12 cases already finished" restart.err
+check "restart: log.txt has the restart's line only" sh -c "[ \$(wc -l < killed/log.txt) -eq 1 ] && grep -q ' $((12 - partial)) of 12 cases run' killed/log.txt"
 check "restart: every case once" [ "$(cut -d, -f1 killed/cases.csv | sort -u | wc -l)" -eq 13 ]
 check "restart: every case finished" [ "$(grep -c ',finished,' killed/cases.csv)" -eq 12 ]
 check "restart: cases.csv equal to an uninterrupted run" cmp -s full/cases.csv killed/cases.csv

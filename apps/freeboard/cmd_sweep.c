@@ -669,9 +669,37 @@ static void history_text(const char* sweep_path, char* buf, size_t size) {
     snprintf(buf, size, "%s: freeboard sweep %s", date, sweep_path);
 }
 
+/* Appends this run's line to DIR/log.txt (a log: wall times and the date, never in the tables):
+ * the ranks, the cases run here, the wall time since the sweep started, and the collection's
+ * steps [s] (t: the times after each step of `collect`, from its start). */
+static void sweep_log(const Sweep* s, const char* sweep_path, const double t[6]) {
+    char path[2048], date[64];
+    snprintf(path, sizeof path, "%s/log.txt", s->dir);
+    FILE* f = fopen(path, "a");
+    if (!f) {
+        return;
+    }
+    time_t now_t = time(NULL);
+    struct tm tm;
+    gmtime_r(&now_t, &tm);
+    strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    fprintf(f,
+            "%s freeboard sweep %s: %d rank%s, %ld of %ld cases run (%ld failed), %.3f s; "
+            "collection %.3f s: index %.3f, tables %.3f, results.nc %.3f, figures waited for "
+            "%.3f, report %.3f\n",
+            date, sweep_path, s->size, s->size == 1 ? "" : "s", s->done_here, s->total, s->failed,
+            now() - s->start, t[5] - t[0], t[1] - t[0], t[2] - t[1], t[3] - t[2], t[4] - t[3],
+            t[5] - t[4]);
+    fclose(f);
+}
+
 /* Builds the index from the case directories and writes the tables, results.nc, the plots and
- * report.html. Returns the exit status. */
-static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir) {
+ * report.html, and logs the run. Returns the exit status. */
+static int collect(const Sweep* s, const char* sweep_path) {
+    const fbSweep* sweep = s->sweep;
+    const char* dir = s->dir;
+    double t[6];
+    t[0] = now();
     SweepData d;
     char path[2048], msg[1024], history[1024];
     if (sd_alloc(&d, fb_sweep_case_count(sweep), fb_sweep_group_count(sweep)) != 0 ||
@@ -684,6 +712,7 @@ static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir
         sd_read_case(&d, c, dir);
     }
     sd_compute_stats(&d);
+    t[1] = now();
 
     /* The figures drawn in the background while the tables and results.nc are written. */
     plot_sweep(&d, sweep, dir);
@@ -694,6 +723,7 @@ static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir
     rc |= sd_write_cases_csv(&d, path) != 0;
     snprintf(path, sizeof path, "%s/statistics.csv", dir);
     rc |= sd_write_statistics_csv(&d, path) != 0;
+    t[2] = now();
     snprintf(path, sizeof path, "%s/results.nc", dir);
     history_text(sweep_path, history, sizeof history);
     if (sd_write_nc(&d, path, history, msg, sizeof msg) != 0) {
@@ -701,9 +731,14 @@ static int collect(const fbSweep* sweep, const char* sweep_path, const char* dir
         rc = CLI_EXIT_ERROR;
     }
 
+    t[3] = now();
+
     /* The report, with the figures once drawn. */
     plot_sweep_wait();
+    t[4] = now();
     report_write(&d, sweep, sweep_path, dir);
+    t[5] = now();
+    sweep_log(s, sweep_path, t);
 
     /* The table, and the failed cases by name. */
     printf("freeboard sweep: %s\n\n", sweep_path);
@@ -844,7 +879,7 @@ static int run_sweep(const CliArgs* args) {
             cli_error(args, "interrupted; finished cases are kept, run the command again to go on");
         }
     } else if (rank == 0) {
-        rc = collect(sweep, args->positional[0], dir);
+        rc = collect(&s, args->positional[0]);
     }
 #ifdef FB_HAVE_MPI
     if (use_mpi) {
