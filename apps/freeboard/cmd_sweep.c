@@ -659,13 +659,18 @@ static void wait_idle(MPI_Request* req, int rank) {
 
 /* ---- Collection ------------------------------------------------------------------------ */
 
-/* The history attribute: the command and the date (the only place a date goes). */
-static void history_text(const char* sweep_path, char* buf, size_t size) {
+/* The date and time now, UTC, ISO 8601. */
+static void utc_now(char date[32]) {
     time_t t = time(NULL);
     struct tm tm;
     gmtime_r(&t, &tm);
-    char date[64];
-    strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    strftime(date, 32, "%Y-%m-%dT%H:%M:%SZ", &tm);
+}
+
+/* The history attribute: the command and the date (the only place in results a date goes). */
+static void history_text(const char* sweep_path, char* buf, size_t size) {
+    char date[32];
+    utc_now(date);
     snprintf(buf, size, "%s: freeboard sweep %s", date, sweep_path);
 }
 
@@ -673,20 +678,17 @@ static void history_text(const char* sweep_path, char* buf, size_t size) {
  * the ranks, the cases run here, the wall time since the sweep started, and the collection's
  * steps [s] (t: the times after each step of `collect`, from its start). */
 static void sweep_log(const Sweep* s, const char* sweep_path, const double t[6]) {
-    char path[2048], date[64];
+    char path[2048], date[32];
     snprintf(path, sizeof path, "%s/log.txt", s->dir);
     FILE* f = fopen(path, "a");
     if (!f) {
         return;
     }
-    time_t now_t = time(NULL);
-    struct tm tm;
-    gmtime_r(&now_t, &tm);
-    strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    utc_now(date);
     fprintf(f,
             "%s freeboard sweep %s: %d rank%s, %ld of %ld cases run (%ld failed), %.3f s; "
-            "collection %.3f s: index %.3f, tables %.3f, results.nc %.3f, figures waited for "
-            "%.3f, report %.3f\n",
+            "collection %.3f s: index %.3f, scripts and tables %.3f, results.nc %.3f, "
+            "figures waited for %.3f, report %.3f\n",
             date, sweep_path, s->size, s->size == 1 ? "" : "s", s->done_here, s->total, s->failed,
             now() - s->start, t[5] - t[0], t[1] - t[0], t[2] - t[1], t[3] - t[2], t[4] - t[3],
             t[5] - t[4]);
