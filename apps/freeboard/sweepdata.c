@@ -829,8 +829,9 @@ void sd_print_table(const SweepData* d, FILE* out) {
         finished += d->status[c] == SD_FINISHED;
         failed += d->status[c] == SD_FAILED;
     }
-    fprintf(out, "%ld cases: %ld finished, %ld failed, %ld missing; %ld groups of seeds\n\n",
-            d->cases, finished, failed, d->cases - finished - failed, d->groups);
+    fprintf(out, "%ld case%s: %ld finished, %ld failed, %ld missing; %ld group%s of seeds\n\n",
+            d->cases, d->cases == 1 ? "" : "s", finished, failed, d->cases - finished - failed,
+            d->groups, d->groups == 1 ? "" : "s");
     fprintf(out, "  %-40s %-9s %3s %12s %25s %12s %7s\n", "group", "quantity", "n", "p90 (ML)",
             "90 % band", "without", "ratio");
     for (long g = 0; g < d->groups; ++g) {
@@ -847,5 +848,13 @@ void sd_print_table(const SweepData* d, FILE* out) {
         const SdGroupStats* o = sd_gstats(d, g, 0, 1);
         fprintf(out, "  %-40s exceedance events per hour: %.4g +- %.2g (without deck loads %.4g)\n",
                 "", w->v[13], w->v[14], o->v[13]);
+    }
+    int few = 0;
+    for (long g = 0; g < d->groups; ++g) {
+        few |= !(sd_gstats(d, g, 0, 0)->v[0] >= 2.0);
+    }
+    if (few) {
+        fprintf(out, "\n  nan: a group needs two or more finished seeds for a Gumbel fit and its "
+                     "fractile\n");
     }
 }
