@@ -508,13 +508,13 @@ static long next_case(Sweep* s) {
     return s->next < s->todo_count ? s->todo[s->next++] : -1;
 }
 
-/* Rank 0: what a finished case changes in the counts. */
+/* Rank 0: what a finished case changes in the counts (shown at the next progress line, so
+ * that rank 0's own next case is counted as running). */
 static void record(Sweep* s, int result) {
     s->done++;
     s->done_here++;
     s->running--;
     s->failed += result == 1;
-    progress(s, 0);
 }
 
 #ifdef FB_HAVE_MPI
@@ -524,6 +524,7 @@ static void answer(Sweep* s, const int req[3], int source) {
         record(s, req[1]);
     }
     if (req[2] == WANT_NOTHING) {
+        progress(s, 0);
         return;
     }
     int work;
