@@ -42,11 +42,12 @@ check "cases.csv: the last axis fastest" [ "$(sed -n 3p run1/cases.csv | cut -d,
 check "progress on stderr" grep -q '8/8 done, 0 running, 0 failed' err1
 check "statistics table on stdout" grep -q 'waves.direction=30' out1
 check "statistics table: the counts" grep -q '^8 cases: 8 finished, 0 failed, 0 missing; 2 groups of seeds$' out1
-check "statistics table: no nan note with 4 seeds a group" sh -c "! grep -q '^  nan:' out1"
+check "statistics table: no nan note when every fit is made" sh -c "! grep -q 'nan' out1"
 printf 'set: {simulation.duration: 30}\naxes:\n  waves.direction: [0, 30]\n' > oneseed.yml
 "$fb" sweep oneseed.yml --out oneseed > oneseed.out 2>&1
 check "one seed a group: exits 0" [ $? -eq 0 ]
-check "one seed a group: says why the fits are nan" grep -q '^  nan: a group needs two or more finished seeds' oneseed.out
+check "one seed a group: says why the fits are nan" grep -q '^  nan: no Gumbel fit, for fewer than two finished seeds' oneseed.out
+check "no largest downward force of -0" sh -c "! grep -q ',-0,' oneseed/cases.csv"
 check "summary.json as simulate writes it" grep -q '"baseline"' run1/cases/c0003/summary.json
 
 # A case of the sweep is the case simulate runs with the same keys.

@@ -114,7 +114,8 @@ double sd_case_maximum(const SweepData* d, long c, int q, int baseline) {
     const SdQuantity* Q = &quantities[q];
     double mn = d->var[sd_channel_var(Q->channel, 0, baseline)][c];
     double mx = d->var[sd_channel_var(Q->channel, 1, baseline)][c];
-    return Q->mode > 0 ? mx : Q->mode < 0 ? -mn : fmax(fabs(mn), fabs(mx));
+    /* 0 - mn: a force that stayed 0 is a largest downward force of 0, not -0. */
+    return Q->mode > 0 ? mx : Q->mode < 0 ? 0.0 - mn : fmax(fabs(mn), fabs(mx));
 }
 
 int sd_var_applies(const SweepData* d, int v) {
@@ -248,7 +249,7 @@ void sd_bridge_derive(SweepData* d, long c) {
         for (int p = 0; p < d->pontoons; ++p) {
             size_t i = (size_t)c * d->pontoons + p;
             int o = b ? SD_PV_BASE : 0;
-            double h = d->pvar[o + SD_PV_H_MAX][i], fz = -d->pvar[o + SD_PV_FZ_MIN][i];
+            double h = d->pvar[o + SD_PV_H_MAX][i], fz = 0.0 - d->pvar[o + SD_PV_FZ_MIN][i];
             double e3 = fmax(fabs(d->pvar[o + SD_PV_ETA + 2 * SD_STATS][i]),
                              fabs(d->pvar[o + SD_PV_ETA + 2 * SD_STATS + 1][i]));
             double e4 = fmax(fabs(d->pvar[o + SD_PV_ETA + 3 * SD_STATS][i]),
@@ -849,12 +850,14 @@ void sd_print_table(const SweepData* d, FILE* out) {
         fprintf(out, "  %-40s exceedance events per hour: %.4g +- %.2g (without deck loads %.4g)\n",
                 "", w->v[13], w->v[14], o->v[13]);
     }
-    int few = 0;
+    int unfitted = 0;
     for (long g = 0; g < d->groups; ++g) {
-        few |= !(sd_gstats(d, g, 0, 0)->v[0] >= 2.0);
+        for (int q = 0; q < SD_QUANTITIES; ++q) {
+            unfitted |= isnan(sd_gstats(d, g, q, 0)->v[9]) || isnan(sd_gstats(d, g, q, 1)->v[9]);
+        }
     }
-    if (few) {
-        fprintf(out, "\n  nan: a group needs two or more finished seeds for a Gumbel fit and its "
-                     "fractile\n");
+    if (unfitted) {
+        fprintf(out, "\n  nan: no Gumbel fit, for fewer than two finished seeds or maxima all "
+                     "equal (no exceedance in any seed)\n");
     }
 }
