@@ -324,9 +324,18 @@ int plot_bars(const char* dir, const char* name, const char* title, const char* 
         }
         return -1;
     }
+    /* The labels without the "waves." of the case keys (the figure's room is the tics'). */
     fprintf(data, "label,with,without\n");
     for (int i = 0; i < n; ++i) {
-        fprintf(data, "\"%s\",%.10g,%.10g\n", labels[i], with[i], without[i]);
+        fputc('"', data);
+        for (const char* c = labels[i]; *c; ++c) {
+            if (strncmp(c, "waves.", 6) == 0 && (c == labels[i] || c[-1] == ' ')) {
+                c += 5;
+            } else {
+                fputc(*c, data);
+            }
+        }
+        fprintf(data, "\",%.10g,%.10g\n", with[i], without[i]);
     }
     fclose(data);
     fprintf(f, "# freeboard: %s\n# Generated; edit to restyle and run `gnuplot %s.gp`.\n", title,
@@ -337,10 +346,10 @@ int plot_bars(const char* dir, const char* name, const char* title, const char* 
             "  set style data histograms\n  set style histogram clustered gap 1\n"
             "  set style fill solid 0.8 border -1\n  set boxwidth 0.9\n"
             "  set grid ytics\n  set key top left noenhanced\n  set yrange [0:*]\n"
-            "  set xtics rotate by -30 noenhanced\n"
+            "  set xtics %s noenhanced\n"
             "  plot '%s.csv' every ::1 using 2:xtic(1) title 'with water-on-deck loads', \\\n"
             "       '' every ::1 using 3 title 'without (baseline)'\n",
-            title, ylabel, name);
+            title, ylabel, n > 8 ? "rotate by 90 right font ',8'" : "rotate by -30", name);
     script_end(f);
     fclose(f);
     return plot_run(dir, name);
@@ -634,6 +643,9 @@ static void plot_sweep_bridge(const SweepData* d, const char* pdir) {
     free(buf);
 }
 
+/* Most groups in a bar chart of the fractiles (more make the labels unreadable). */
+#define BARS_MAX 40
+
 void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
     char pdir[2048], title[512];
     (void)sweep; /* the figures come from what the cases wrote */
@@ -698,7 +710,7 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
         plot_sweep_bridge(d, pdir);
         plot_sweep_bridge_window(d, dir, pdir);
     }
-    long n = d->groups < 40 ? d->groups : 40;
+    long n = d->groups < BARS_MAX ? d->groups : BARS_MAX;
     const char** labels = malloc((size_t)(n + 1) * sizeof *labels);
     double* with = malloc((size_t)(n + 1) * sizeof *with);
     double* without = malloc((size_t)(n + 1) * sizeof *without);
@@ -711,7 +723,14 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
         }
         char name[64], ylabel[128];
         snprintf(name, sizeof name, "p90_%s", Q->name);
-        snprintf(title, sizeof title, "90 %% fractile of the %s per group", Q->long_name);
+        if (n < d->groups) {
+            snprintf(title, sizeof title,
+                     "90 %% fractile of the %s per group (the first %ld of %ld; all in "
+                     "statistics.csv)",
+                     Q->long_name, n, d->groups);
+        } else {
+            snprintf(title, sizeof title, "90 %% fractile of the %s per group", Q->long_name);
+        }
         snprintf(ylabel, sizeof ylabel, "[%s]", Q->units);
         plot_bars(pdir, name, title, ylabel, (int)n, labels, with, without);
     }
