@@ -212,6 +212,12 @@ if command -v gnuplot > /dev/null 2>&1; then
     done
     check "a failing figure: no batch log left" sh -c "! ls plotfail/plots | grep -q '^plots'"
     check "a failing figure: the report written" [ -s plotfail/report.html ]
+    # More groups than a Gumbel plot shows: its title says so; the bars show all nine.
+    printf 'set: {simulation.duration: 10}\naxes:\n  waves.seed: [1, 2]\n  waves.direction: [0, 10, 20, 30, 40, 50, 60, 70, 80]\n' > nine.yml
+    "$fb" sweep nine.yml --out nine > /dev/null 2>&1
+    check "nine groups: the Gumbel plot's title says 8 of 9" grep -q 'the first 8 of 9 groups' nine/plots/gumbel_H_max.gp
+    check "nine groups: the bars show all" [ "$(wc -l < nine/plots/p90_H_max.csv)" -eq 10 ]
+    check "nine groups: the bars' labels without 'waves.'" grep -q '^"direction=80",' nine/plots/p90_H_max.csv
     "$fb" simulate --duration 60 --out simw > /dev/null 2>&1
     check "simulate: the time-window plot" [ -s simw/window.svg ] && [ -s simw/window.png ] && [ -s simw/window.gp ]
 else

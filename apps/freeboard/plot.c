@@ -421,6 +421,9 @@ int plot_bridge_bars(const char* dir, const char* name, const char* title, const
 
 /* A Gumbel probability plot of one quantity: each group's maxima against the reduced variate of
  * their plotting positions, with and without deck loads, and the fitted lines. */
+/* Most groups in a Gumbel probability plot (each with its points, line and key entries). */
+#define GUMBEL_GROUPS_MAX 8
+
 static int plot_gumbel(const SweepData* d, const char* dir, int q) {
     char name[64];
     const SdQuantity* Q = sd_quantity(d, q);
@@ -435,7 +438,7 @@ static int plot_gumbel(const SweepData* d, const char* dir, int q) {
     }
     double* x = malloc((size_t)(d->cases + 1) * sizeof *x);
     double* y = malloc((size_t)(d->cases + 1) * sizeof *y);
-    long groups = d->groups < 8 ? d->groups : 8;
+    long groups = d->groups < GUMBEL_GROUPS_MAX ? d->groups : GUMBEL_GROUPS_MAX;
 
     /* The data: group, variant, maximum, reduced variate; sorted per block. */
     fprintf(data, "group,variant,maximum,reduced\n");
@@ -473,13 +476,17 @@ static int plot_gumbel(const SweepData* d, const char* dir, int q) {
             "# Generated; edit to restyle and run `gnuplot %s.gp`. y = -ln(-ln(i/(n+1))).\n",
             Q->long_name, name);
     script_begin(f, name, 800, 560);
+    char more[96] = "";
+    if (groups < d->groups) {
+        snprintf(more, sizeof more, " (the first %ld of %ld groups)", groups, d->groups);
+    }
     fprintf(f,
-            "  set title \"Gumbel probability plot: %s\" noenhanced\n"
+            "  set title \"Gumbel probability plot: %s%s\" noenhanced\n"
             "  set xlabel \"maximum [%s]\" noenhanced\n"
             "  set ylabel 'reduced variate -ln(-ln F)'\n  set y2tics ('0.5' -log(-log(0.5)), "
             "'0.9' -log(-log(0.9)), '0.99' -log(-log(0.99)))\n"
             "  set grid\n  set key bottom right noenhanced font ',9'\n  plot \\\n",
-            Q->long_name, Q->units);
+            Q->long_name, more, Q->units);
     int first = 1;
     for (long g = 0; g < groups; ++g) {
         for (int v = 0; v < 2; ++v) {
