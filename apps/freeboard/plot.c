@@ -314,6 +314,19 @@ int plot_deck_depth(const char* dir, const char* name, const char* csv, const ch
     return plot_run(dir, name);
 }
 
+/* A group's label for a figure's key or tics: without the "waves." of the case keys. */
+static void short_label(const char* label, char* out, size_t size) {
+    size_t n = 0;
+    for (const char* c = label; *c && n + 1 < size; ++c) {
+        if (strncmp(c, "waves.", 6) == 0 && (c == label || c[-1] == ' ')) {
+            c += 5;
+        } else {
+            out[n++] = *c;
+        }
+    }
+    out[n] = '\0';
+}
+
 int plot_bars(const char* dir, const char* name, const char* title, const char* ylabel, int n,
               const char* const* labels, const double* with, const double* without) {
     FILE* data = open_in(dir, name, "csv");
@@ -324,18 +337,11 @@ int plot_bars(const char* dir, const char* name, const char* title, const char* 
         }
         return -1;
     }
-    /* The labels without the "waves." of the case keys (the figure's room is the tics'). */
     fprintf(data, "label,with,without\n");
     for (int i = 0; i < n; ++i) {
-        fputc('"', data);
-        for (const char* c = labels[i]; *c; ++c) {
-            if (strncmp(c, "waves.", 6) == 0 && (c == labels[i] || c[-1] == ' ')) {
-                c += 5;
-            } else {
-                fputc(*c, data);
-            }
-        }
-        fprintf(data, "\",%.10g,%.10g\n", with[i], without[i]);
+        char label[512];
+        short_label(labels[i], label, sizeof label);
+        fprintf(data, "\"%s\",%.10g,%.10g\n", label, with[i], without[i]);
     }
     fclose(data);
     fprintf(f, "# freeboard: %s\n# Generated; edit to restyle and run `gnuplot %s.gp`.\n", title,
@@ -439,6 +445,7 @@ static int plot_gumbel(const SweepData* d, const char* dir, int q) {
     double* x = malloc((size_t)(d->cases + 1) * sizeof *x);
     double* y = malloc((size_t)(d->cases + 1) * sizeof *y);
     long groups = d->groups < GUMBEL_GROUPS_MAX ? d->groups : GUMBEL_GROUPS_MAX;
+    double lo[GUMBEL_GROUPS_MAX][2], hi[GUMBEL_GROUPS_MAX][2]; /* each one's smallest, largest */
 
     /* The data: group, variant, maximum, reduced variate; sorted per block. */
     fprintf(data, "group,variant,maximum,reduced\n");
@@ -461,6 +468,8 @@ static int plot_gumbel(const SweepData* d, const char* dir, int q) {
                 }
             }
             fb_gumbel_plotting_positions(n, y);
+            lo[g][v] = n > 0 ? x[0] : NAN;
+            hi[g][v] = n > 0 ? x[n - 1] : NAN;
             for (int i = 0; i < n; ++i) {
                 fprintf(data, "%ld,%d,%.10g,%.10g\n", g, v, x[i], y[i]);
             }
@@ -475,7 +484,7 @@ static int plot_gumbel(const SweepData* d, const char* dir, int q) {
             "# freeboard: Gumbel probability plot of the %s per case\n"
             "# Generated; edit to restyle and run `gnuplot %s.gp`. y = -ln(-ln(i/(n+1))).\n",
             Q->long_name, name);
-    script_begin(f, name, 800, 560);
+    script_begin(f, name, groups > 1 ? 1000 : 800, 560);
     char more[96] = "";
     if (groups < d->groups) {
         snprintf(more, sizeof more, " (the first %ld of %ld groups)", groups, d->groups);
@@ -483,23 +492,32 @@ static int plot_gumbel(const SweepData* d, const char* dir, int q) {
     fprintf(f,
             "  set title \"Gumbel probability plot: %s%s\" noenhanced\n"
             "  set xlabel \"maximum [%s]\" noenhanced\n"
-            "  set ylabel 'reduced variate -ln(-ln F)'\n  set y2tics ('0.5' -log(-log(0.5)), "
-            "'0.9' -log(-log(0.9)), '0.99' -log(-log(0.99)))\n"
-            "  set grid\n  set key bottom right noenhanced font ',9'\n  plot \\\n",
-            Q->long_name, more, Q->units);
+            "  set ylabel 'reduced variate -ln(-ln F)'\n"
+            "  set y2tics ('0.1' -log(-log(0.1)), '0.5' -log(-log(0.5)), '0.9' -log(-log(0.9)), "
+            "'0.99' -log(-log(0.99)))\n"
+            "  set link y2\n  set y2label 'F'\n"
+            "  set grid\n  set key %s noenhanced font ',9'\n  plot \\\n",
+            Q->long_name, more, Q->units,
+            groups > 1 ? "outside right top Left reverse" : "bottom right");
     int first = 1;
     for (long g = 0; g < groups; ++g) {
         for (int v = 0; v < 2; ++v) {
             const SdGroupStats* gs = sd_gstats(d, g, q, v);
+            char label[512];
+            short_label(d->group_label[g], label, sizeof label);
             fprintf(f,
                     "%s    '%s.csv' every ::1 using ($1==%ld && $2==%d ? $3 : NaN):4 with points "
                     "pt %d lc %ld title \"%s%s\"",
-                    first ? "" : ", \\\n", name, g, v, v ? 6 : 7, g + 1, d->group_label[g],
+                    first ? "" : ", \\\n", name, g, v, v ? 6 : 7, g + 1, label,
                     v ? " (without)" : "");
             first = 0;
-            if (isfinite(gs->v[5]) && isfinite(gs->v[7]) && gs->v[7] > 0) {
-                fprintf(f, ", \\\n    (x - %.10g) / %.10g with lines lc %ld dt %d notitle",
-                        gs->v[5], gs->v[7], g + 1, v ? 2 : 1);
+            /* The fit's line over its points' range and a twentieth of it either side. */
+            double pad = 0.05 * (hi[g][v] - lo[g][v]);
+            if (isfinite(gs->v[5]) && isfinite(gs->v[7]) && gs->v[7] > 0 && pad > 0) {
+                fprintf(f,
+                        ", \\\n    [%.10g:%.10g] (x - %.10g) / %.10g with lines lc %ld dt %d "
+                        "notitle",
+                        lo[g][v] - pad, hi[g][v] + pad, gs->v[5], gs->v[7], g + 1, v ? 2 : 1);
             }
         }
     }
