@@ -22,8 +22,13 @@ struct fbBridgeRun {
 };
 
 static const char* const pontoon_channels[FB_BRIDGE_PONTOON_CHANNELS] = {
-    "zeta", "eta1",  "eta2",      "eta3",    "eta4",    "eta5",
-    "eta6", "H_max", "wet_cells", "Fz_deck", "Mx_deck", "My_deck"};
+    [FB_BRIDGE_P_ZETA] = "zeta",       [FB_BRIDGE_P_ETA1] = "eta1",
+    [FB_BRIDGE_P_ETA1 + 1] = "eta2",   [FB_BRIDGE_P_ETA1 + 2] = "eta3",
+    [FB_BRIDGE_P_ETA1 + 3] = "eta4",   [FB_BRIDGE_P_ETA1 + 4] = "eta5",
+    [FB_BRIDGE_P_ETA1 + 5] = "eta6",   [FB_BRIDGE_P_CHI_MAX] = "chi_max",
+    [FB_BRIDGE_P_H_MAX] = "H_max",     [FB_BRIDGE_P_WET_CELLS] = "wet_cells",
+    [FB_BRIDGE_P_FZ_DECK] = "Fz_deck", [FB_BRIDGE_P_MX_DECK] = "Mx_deck",
+    [FB_BRIDGE_P_MY_DECK] = "My_deck"};
 static const char* const station_channels[FB_BRIDGE_STATION_CHANNELS] = {"N", "T", "My", "Mz"};
 
 const char* fb_bridge_pontoon_channel_name(int c) {
@@ -268,15 +273,16 @@ static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const f
         fbSimSample smp;
         fb_bridge_sim_sample(model, st, p, &smp);
         double* v = row + FB_BRIDGE_PONTOON_CHANNELS * p;
-        v[0] = smp.zeta;
+        v[FB_BRIDGE_P_ZETA] = smp.zeta;
         for (int d = 0; d < 6; ++d) {
-            v[1 + d] = smp.eta[d];
+            v[FB_BRIDGE_P_ETA1 + d] = smp.eta[d];
         }
-        v[7] = smp.deck.H_max;
-        v[8] = smp.deck.wet_cells;
-        v[9] = smp.deck.Fz;
-        v[10] = smp.deck.Mx;
-        v[11] = smp.deck.My;
+        v[FB_BRIDGE_P_CHI_MAX] = smp.deck.chi_max;
+        v[FB_BRIDGE_P_H_MAX] = smp.deck.H_max;
+        v[FB_BRIDGE_P_WET_CELLS] = smp.deck.wet_cells;
+        v[FB_BRIDGE_P_FZ_DECK] = smp.deck.Fz;
+        v[FB_BRIDGE_P_MX_DECK] = smp.deck.Mx;
+        v[FB_BRIDGE_P_MY_DECK] = smp.deck.My;
         fb_events_update(&s->exceedance[p], t, smp.deck.exceedance);
         if (smp.deck.H_max > s->H_max[p]) {
             s->H_max[p] = smp.deck.H_max;

@@ -51,6 +51,17 @@ for j, (name, sa, s) in enumerate(gold):
 sys.exit(1 if bad else 0)
 PYEOF
 check "the same time series as before (column sums)" $py sums.py "$data/timeseries_sums.txt" OUT/timeseries.csv
+# Each pontoon's upwell and exceedance at every row: H_max = max(chi_max - s0, 0) (eq. 5; the
+# tiny bridge's freeboard is the default 3.5 m), to rounding.
+cat > upwell.py << 'PYEOF'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+ps = sorted({k[:3] for k in rows[0] if k.endswith("_chi_max")})
+bad = [(p, r["t"]) for p in ps for r in rows
+       if abs(max(float(r[p + "_chi_max"]) - 3.5, 0.0) - float(r[p + "_H_max"])) > 1e-12]
+sys.exit(1 if bad or len(ps) != 3 else 0)
+PYEOF
+check "pNN_chi_max: H = max(chi_max - s0, 0) at every row" $py upwell.py OUT/timeseries.csv
 check "the summary gives each pontoon's station" grep -q '"pontoon": 2, "s": 250,' OUT/summary.json
 check "the summary has the solver's counters" grep -q '"solver": {"unconverged_steps": 0}' OUT/summary.json
 

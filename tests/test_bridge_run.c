@@ -111,7 +111,11 @@ static void test_station_at_pontoon(void** state) {
     assert_float_equal(fb_bridge_run_station(r2, 1)->xi, 1.0, 0.0);
     char name[32];
     assert_string_equal(fb_bridge_run_channel_name(r2, P + 2 * 4 + 2, name, sizeof name), "s03_My");
-    assert_string_equal(fb_bridge_run_channel_name(r2, 2 * 12 + 3, name, sizeof name), "p03_eta3");
+    assert_string_equal(
+        fb_bridge_run_channel_name(r2, 2 * FB_BRIDGE_PONTOON_CHANNELS + 3, name, sizeof name),
+        "p03_eta3");
+    assert_string_equal(fb_bridge_run_channel_name(r2, FB_BRIDGE_P_CHI_MAX, name, sizeof name),
+                        "p01_chi_max");
     fb_bridge_run_destroy(r2);
     fb_bridge_run_destroy(run);
     free(a.v);

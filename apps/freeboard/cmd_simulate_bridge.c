@@ -150,17 +150,9 @@ static void plot_window(const fbBridgeRun* run, const fbBridgeRunStats* with, co
         }
         t = 0.5 * fb_bridge_run_case(run)->sim.duration;
     }
-    /* Columns: t is 1, pontoon p's channel c is 2 + 12 p + c, station i's 2 + 12 n + 4 i + c. */
-    int base = 2 + FB_BRIDGE_PONTOON_CHANNELS * best;
     int at_pontoons = fb_bridge_run_case(run)->bridge.force_station_count == 0;
-    int cols[6] = {base + 0,
-                   base + 7,
-                   base + 9,
-                   base + 3,
-                   base + 4,
-                   at_pontoons
-                       ? 2 + FB_BRIDGE_PONTOON_CHANNELS * n + FB_BRIDGE_STATION_CHANNELS * best + 2
-                       : 0};
+    int cols[PLOT_BRIDGE_COLUMNS];
+    plot_bridge_window_columns(n, best, at_pontoons, cols);
     char title[256];
     snprintf(title, sizeof title,
              "%s: pontoon %d, the largest freeboard exceedance H = %.3f m at t = %.2f s",

@@ -212,8 +212,9 @@ static void row_window_add(RowWindow* w, int pontoons, double t, const double* v
     double score = -INFINITY, h = 0.0;
     for (int p = 0; p < pontoons; ++p) {
         const double* pv = v + FB_BRIDGE_PONTOON_CHANNELS * p;
-        h = pv[7] > h ? pv[7] : h;
-        score = fabs(pv[3]) > score ? fabs(pv[3]) : score;
+        h = pv[FB_BRIDGE_P_H_MAX] > h ? pv[FB_BRIDGE_P_H_MAX] : h;
+        double e3 = fabs(pv[FB_BRIDGE_P_ETA1 + 2]);
+        score = e3 > score ? e3 : score;
     }
     score = h > 0.0 ? 1e6 + h : score;
     double* slot = w->ring + (size_t)w->ring_head * w->width;

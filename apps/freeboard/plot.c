@@ -249,14 +249,28 @@ int plot_time_window(const char* dir, const char* name, const char* csv, double 
     return plot_run(dir, name);
 }
 
+void plot_bridge_window_columns(int pontoons, int pontoon, int at_pontoons,
+                                int columns[PLOT_BRIDGE_COLUMNS]) {
+    /* t is column 1, pontoon p's channel c is 2 + P p + c, station i's 2 + P n + S i + c. */
+    int base = 2 + FB_BRIDGE_PONTOON_CHANNELS * pontoon;
+    columns[0] = base + FB_BRIDGE_P_ZETA;
+    columns[1] = base + FB_BRIDGE_P_H_MAX;
+    columns[2] = base + FB_BRIDGE_P_FZ_DECK;
+    columns[3] = base + FB_BRIDGE_P_ETA1 + 2;
+    columns[4] = base + FB_BRIDGE_P_ETA1 + 3;
+    columns[5] = at_pontoons ? 2 + FB_BRIDGE_PONTOON_CHANNELS * pontoons +
+                                   FB_BRIDGE_STATION_CHANNELS * pontoon + FB_BRIDGE_S_MY
+                             : 0;
+    columns[6] = base + FB_BRIDGE_P_CHI_MAX;
+}
+
 int plot_bridge_window(const char* dir, const char* name, const char* csv, double t, double half,
-                       const char* title, int pontoon, const int columns[6]) {
+                       const char* title, int pontoon, const int columns[PLOT_BRIDGE_COLUMNS]) {
     FILE* f = open_in(dir, name, "gp");
     if (!f) {
         return -1;
     }
-    /* Columns of the bridge's timeseries.csv: zeta, H, Fz, eta3, eta4 of the pontoon; My of a
-     * girder station (0: none). */
+    /* Columns of the bridge's timeseries.csv (plot_bridge_window_columns). */
     fprintf(f,
             "# freeboard: %s\n"
             "# Generated; edit to restyle and run `gnuplot %s.gp` (writes %s.svg and %s.png).\n"
@@ -269,6 +283,7 @@ int plot_bridge_window(const char* dir, const char* name, const char* csv, doubl
             "  set xrange [%.6g:%.6g]\n  set lmargin 12\n"
             "  set ylabel 'elevation [m]'\n"
             "  plot '%s' using 1:%d with lines lw 1.5 title 'incident wave zeta (p%02d)', \\\n"
+            "       '' using 1:%d with lines title 'relative elevation chi_max (upwell)', \\\n"
             "       '' using 1:%d with lines lw 2 title 'exceedance H'\n"
             "  set ylabel 'deck force [kN]'\n"
             "  plot '%s' using 1:($%d/1000) with lines lw 1.5 title 'Fz deck'\n"
@@ -276,9 +291,9 @@ int plot_bridge_window(const char* dir, const char* name, const char* csv, doubl
             "  plot '%s' using 1:%d with lines lw 1.5 title 'heave eta3'\n"
             "  set ylabel 'roll [deg]'\n%s"
             "  plot '%s' using 1:($%d*180/pi) with lines lw 1.5 title 'roll eta4'\n",
-            columns[5] ? 5 : 4, title, t - half, t + half, csv, columns[0], pontoon, columns[1],
-            csv, columns[2], csv, columns[3], columns[5] ? "" : "  set xlabel 't [s]'\n", csv,
-            columns[4]);
+            columns[5] ? 5 : 4, title, t - half, t + half, csv, columns[0], pontoon, columns[6],
+            columns[1], csv, columns[2], csv, columns[3],
+            columns[5] ? "" : "  set xlabel 't [s]'\n", csv, columns[4]);
     if (columns[5]) {
         fprintf(f,
                 "  set ylabel 'girder My [MN m]'\n  set xlabel 't [s]'\n"
@@ -611,9 +626,8 @@ static void plot_sweep_bridge_window(const SweepData* d, const char* dir, const 
         return;
     }
     fclose(out);
-    int base = 2 + 12 * pontoon;
-    int cols[6] = {base,     base + 7, base + 9,
-                   base + 3, base + 4, at_pontoons ? 2 + 12 * np + 4 * pontoon + 2 : 0};
+    int cols[PLOT_BRIDGE_COLUMNS];
+    plot_bridge_window_columns(np, pontoon, at_pontoons, cols);
     snprintf(title, sizeof title,
              "case %s, pontoon %d: the largest freeboard exceedance, H = %.3f m at t = %.2f s",
              d->name[best], pontoon + 1, hmax, t);

@@ -31,11 +31,18 @@ int plot_batch_wait(void);
 int plot_time_window(const char* dir, const char* name, const char* csv, double t, double half,
                      const char* title);
 
-/* The time window [t - half, t + half] of one pontoon of a bridge's timeseries.csv: columns
- * (1-based) of its incident wave, H, Fz deck, eta3, eta4 and of a girder station's My (0: no
- * such panel). Writes dir/NAME.gp and draws it. Returns 0 when drawn. */
+/* The columns (1-based) of a bridge's timeseries.csv that plot_bridge_window draws for pontoon
+ * `pontoon` (0-based) of `pontoons`: its incident wave, H, Fz deck, eta3, eta4, the My of the
+ * girder station at it (when at_pontoons, the stations being the pontoons'; else 0: no such
+ * panel) and its upwell chi_max. */
+#define PLOT_BRIDGE_COLUMNS 7
+void plot_bridge_window_columns(int pontoons, int pontoon, int at_pontoons,
+                                int columns[PLOT_BRIDGE_COLUMNS]);
+
+/* The time window [t - half, t + half] of one pontoon of a bridge's timeseries.csv, columns
+ * from plot_bridge_window_columns. Writes dir/NAME.gp and draws it. Returns 0 when drawn. */
 int plot_bridge_window(const char* dir, const char* name, const char* csv, double t, double half,
-                       const char* title, int pontoon, const int columns[6]);
+                       const char* title, int pontoon, const int columns[PLOT_BRIDGE_COLUMNS]);
 
 /* The depth over the deck from a CSV with columns t,x,y,h (deck_depth.csv): a map of h at the
  * cell centres. Writes dir/NAME.gp and draws it. Returns 0 when drawn. */

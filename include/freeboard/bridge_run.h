@@ -23,11 +23,26 @@
 extern "C" {
 #endif
 
-/** Channels per pontoon, in the order of a row: zeta, eta1..eta6, H_max, wet_cells, Fz_deck,
- * Mx_deck, My_deck (body frame, SI). */
-#define FB_BRIDGE_PONTOON_CHANNELS 12
+/** Channels per pontoon, in the order of a row: zeta, eta1..eta6, chi_max, H_max, wet_cells,
+ * Fz_deck, Mx_deck, My_deck (body frame, SI). */
+#define FB_BRIDGE_PONTOON_CHANNELS 13
 /** Channels per girder station: N, T, My, Mz (fb_bridge_station_forces). */
 #define FB_BRIDGE_STATION_CHANNELS 4
+
+/** The index of each pontoon channel in its pontoon's FB_BRIDGE_PONTOON_CHANNELS; eta1..eta6
+ * are FB_BRIDGE_P_ETA1 + 0..5. */
+enum {
+    FB_BRIDGE_P_ZETA = 0,      /* the incident wave at the pontoon's origin [m] */
+    FB_BRIDGE_P_ETA1 = 1,      /* the motions [m, rad] */
+    FB_BRIDGE_P_CHI_MAX = 7,   /* the largest upwell over the deck's edge (eq. 3) [m] */
+    FB_BRIDGE_P_H_MAX = 8,     /* the largest freeboard exceedance (eq. 5) [m] */
+    FB_BRIDGE_P_WET_CELLS = 9, /* cells with water on deck */
+    FB_BRIDGE_P_FZ_DECK = 10,  /* the water-on-deck loads (eq. 8) [N, N m] */
+    FB_BRIDGE_P_MX_DECK = 11,
+    FB_BRIDGE_P_MY_DECK = 12
+};
+/** The index of each station channel in its station's FB_BRIDGE_STATION_CHANNELS. */
+enum { FB_BRIDGE_S_N = 0, FB_BRIDGE_S_T = 1, FB_BRIDGE_S_MY = 2, FB_BRIDGE_S_MZ = 3 };
 
 /** The name of pontoon channel c ("eta3") and of station channel c ("My"); NULL out of range. */
 FB_API const char* fb_bridge_pontoon_channel_name(int channel);
