@@ -212,6 +212,12 @@ if command -v gnuplot > /dev/null 2>&1; then
     done
     check "a failing figure: no batch log left" sh -c "! ls plotfail/plots | grep -q '^plots'"
     check "a failing figure: the report written" [ -s plotfail/report.html ]
+    # The time window's freeboard line is the drawn case's s0, which may be an axis.
+    printf 'set: {simulation.duration: 60}\naxes:\n  pontoon.freeboard: [2.5, 3.5]\n  waves.seed: [1, 2]\n' > s0.yml
+    "$fb" sweep s0.yml --out s0 > /dev/null 2>&1
+    drawn=$(sed -n 's/.*"case \(c[0-9]*\):.*/\1/p' s0/plots/window.gp | head -n 1)
+    s0=$(awk -F, -v c="$drawn" '$1 == c { print $2 }' s0/cases.csv)
+    check "window: the drawn case's freeboard line ($drawn, s0 $s0)" grep -q "^       $s0 with lines dt 2 .*'freeboard s0'" s0/plots/window.gp
     # More groups than a Gumbel plot shows: its title says so; the bars show all nine.
     printf 'set: {simulation.duration: 10}\naxes:\n  waves.seed: [1, 2]\n  waves.direction: [0, 10, 20, 30, 40, 50, 60, 70, 80]\n' > nine.yml
     "$fb" sweep nine.yml --out nine > /dev/null 2>&1

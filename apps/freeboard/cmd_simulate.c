@@ -366,7 +366,8 @@ static int run_simulate(const CliArgs* args) {
                  "%s: the largest freeboard exceedance, H = %.3f m at t = "
                  "%.2f s",
                  resolved->name, main_stats.H_max, t);
-        if (plot_time_window(dir, "window", "timeseries.csv", t, 30.0, title) == 0) {
+        if (plot_time_window(dir, "window", "timeseries.csv", t, 30.0, title,
+                             resolved->pontoon.freeboard) == 0) {
             printf("  plot: %s/window.svg, window.png (script window.gp)\n", dir);
         }
     } else {

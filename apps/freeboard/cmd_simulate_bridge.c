@@ -162,7 +162,7 @@ static void plot_window(const fbBridgeRun* run, const fbBridgeRunStats* with, co
     double duration = fb_bridge_run_case(run)->sim.duration;
     double t0 = fmax(0.0, t - 30.0), t1 = fmin(duration, t + 30.0);
     if (plot_bridge_window(dir, "window", "timeseries.csv", 0.5 * (t0 + t1), 0.5 * (t1 - t0), title,
-                           best + 1, cols) == 0) {
+                           best + 1, cols, fb_bridge_run_case(run)->pontoon.freeboard) == 0) {
         printf("  plot: %s/window.svg, window.png (script window.gp; pontoon %d)\n", dir, best + 1);
     }
 }

@@ -215,8 +215,16 @@ static FILE* open_in(const char* dir, const char* name, const char* ext) {
     return fopen(path, "w");
 }
 
+/* The freeboard line of a time window's elevations, with the comma that joins it to the plot
+ * before it (nothing when s0 is not finite). */
+static void freeboard_line(FILE* f, double s0) {
+    if (isfinite(s0)) {
+        fprintf(f, ", \\\n       %.6g with lines dt 2 lc rgb '#606060' title 'freeboard s0'", s0);
+    }
+}
+
 int plot_time_window(const char* dir, const char* name, const char* csv, double t, double half,
-                     const char* title) {
+                     const char* title, double s0) {
     FILE* f = open_in(dir, name, "gp");
     if (!f) {
         return -1;
@@ -230,20 +238,23 @@ int plot_time_window(const char* dir, const char* name, const char* csv, double 
     script_begin(f, name, 900, 860);
     fprintf(f,
             "  set multiplot layout 4,1 title \"%s\" noenhanced\n"
-            "  set grid\n  set key left top horizontal noenhanced\n"
+            "  set grid\n  set key left top horizontal noenhanced\n  unset xlabel\n"
             "  set xrange [%.6g:%.6g]\n  set lmargin 12\n"
             "  set ylabel 'elevation [m]'\n"
             "  plot '%s' using 1:2 with lines lw 1.5 title 'incident wave zeta', \\\n"
             "       '' using 1:12 with lines title 'relative elevation chi_max (upwell)', \\\n"
-            "       '' using 1:13 with lines lw 2 title 'exceedance H'\n"
-            "  set ylabel 'deck force [kN]'\n"
+            "       '' using 1:13 with lines lw 2 title 'exceedance H'",
+            title, t - half, t + half, csv);
+    freeboard_line(f, s0);
+    fprintf(f,
+            "\n  set ylabel 'deck force [kN]'\n"
             "  plot '%s' using 1:($16/1000) with lines lw 1.5 title 'Fz deck'\n"
             "  set ylabel 'heave [m]'\n"
             "  plot '%s' using 1:5 with lines lw 1.5 title 'heave eta3'\n"
             "  set ylabel 'roll [deg]'\n  set xlabel 't [s]'\n"
             "  plot '%s' using 1:($6*180/pi) with lines lw 1.5 title 'roll eta4'\n"
             "  unset multiplot\n",
-            title, t - half, t + half, csv, csv, csv, csv);
+            csv, csv, csv);
     script_end(f);
     fclose(f);
     return plot_run(dir, name);
@@ -265,7 +276,8 @@ void plot_bridge_window_columns(int pontoons, int pontoon, int at_pontoons,
 }
 
 int plot_bridge_window(const char* dir, const char* name, const char* csv, double t, double half,
-                       const char* title, int pontoon, const int columns[PLOT_BRIDGE_COLUMNS]) {
+                       const char* title, int pontoon, const int columns[PLOT_BRIDGE_COLUMNS],
+                       double s0) {
     FILE* f = open_in(dir, name, "gp");
     if (!f) {
         return -1;
@@ -284,16 +296,19 @@ int plot_bridge_window(const char* dir, const char* name, const char* csv, doubl
             "  set ylabel 'elevation [m]'\n"
             "  plot '%s' using 1:%d with lines lw 1.5 title 'incident wave zeta (p%02d)', \\\n"
             "       '' using 1:%d with lines title 'relative elevation chi_max (upwell)', \\\n"
-            "       '' using 1:%d with lines lw 2 title 'exceedance H'\n"
-            "  set ylabel 'deck force [kN]'\n"
+            "       '' using 1:%d with lines lw 2 title 'exceedance H'",
+            columns[5] ? 5 : 4, title, t - half, t + half, csv, columns[0], pontoon, columns[6],
+            columns[1]);
+    freeboard_line(f, s0);
+    fprintf(f,
+            "\n  set ylabel 'deck force [kN]'\n"
             "  plot '%s' using 1:($%d/1000) with lines lw 1.5 title 'Fz deck'\n"
             "  set ylabel 'heave [m]'\n"
             "  plot '%s' using 1:%d with lines lw 1.5 title 'heave eta3'\n"
             "  set ylabel 'roll [deg]'\n%s"
             "  plot '%s' using 1:($%d*180/pi) with lines lw 1.5 title 'roll eta4'\n",
-            columns[5] ? 5 : 4, title, t - half, t + half, csv, columns[0], pontoon, columns[6],
-            columns[1], csv, columns[2], csv, columns[3],
-            columns[5] ? "" : "  set xlabel 't [s]'\n", csv, columns[4]);
+            csv, columns[2], csv, columns[3], columns[5] ? "" : "  set xlabel 't [s]'\n", csv,
+            columns[4]);
     if (columns[5]) {
         fprintf(f,
                 "  set ylabel 'girder My [MN m]'\n  set xlabel 't [s]'\n"
@@ -327,6 +342,15 @@ int plot_deck_depth(const char* dir, const char* name, const char* csv, const ch
     script_end(f);
     fclose(f);
     return plot_run(dir, name);
+}
+
+/* The freeboard s0 [m] of case `name` of the sweep in `dir`, from its case.resolved.yml (s0
+ * may be a sweep axis); NaN when it cannot be read. */
+static double case_freeboard(const char* dir, const char* name) {
+    char path[2300], msg[256];
+    snprintf(path, sizeof path, "%s/cases/%s/case.resolved.yml", dir, name);
+    static fbCaseDef def; /* large; one figure at a time */
+    return fb_case_load(path, &def, msg, sizeof msg) == FB_OK ? def.pontoon.freeboard : NAN;
 }
 
 /* A group's label for a figure's key or tics: without the "waves." of the case keys. */
@@ -634,7 +658,7 @@ static void plot_sweep_bridge_window(const SweepData* d, const char* dir, const 
     double duration = d->var[SD_EV_DURATION][best];
     double t0 = fmax(0.0, t - 30.0), t1 = isfinite(duration) ? fmin(duration, t + 30.0) : t + 30.0;
     plot_bridge_window(pdir, "window", "window.csv", 0.5 * (t0 + t1), 0.5 * (t1 - t0), title,
-                       pontoon + 1, cols);
+                       pontoon + 1, cols, case_freeboard(dir, d->name[best]));
 }
 
 /* A bridge sweep's figures along the bridge: per pontoon the mean events per case, the largest
@@ -735,7 +759,8 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
                      "case %s: the largest freeboard exceedance, H = %.3f m at "
                      "t = %.2f s",
                      d->name[best], hmax, t);
-            plot_time_window(pdir, "window", "window.csv", t, 30.0, title);
+            plot_time_window(pdir, "window", "window.csv", t, 30.0, title,
+                             case_freeboard(dir, d->name[best]));
         }
     }
 

@@ -26,10 +26,11 @@ void plot_batch_start(void);
 int plot_batch_wait(void);
 
 /* The time window [t - half, t + half] of a CSV with timeseries.csv's columns: incident wave,
- * relative elevation and exceedance H, deck force Fz, heave, roll. Writes dir/NAME.gp and draws
- * it. `title` heads the figure. Returns 0 when drawn. */
+ * relative elevation and exceedance H (with the freeboard s0 as a line; none when s0 is NaN),
+ * deck force Fz, heave, roll. Writes dir/NAME.gp and draws it. `title` heads the figure.
+ * Returns 0 when drawn. */
 int plot_time_window(const char* dir, const char* name, const char* csv, double t, double half,
-                     const char* title);
+                     const char* title, double s0);
 
 /* The columns (1-based) of a bridge's timeseries.csv that plot_bridge_window draws for pontoon
  * `pontoon` (0-based) of `pontoons`: its incident wave, H, Fz deck, eta3, eta4, the My of the
@@ -40,9 +41,11 @@ void plot_bridge_window_columns(int pontoons, int pontoon, int at_pontoons,
                                 int columns[PLOT_BRIDGE_COLUMNS]);
 
 /* The time window [t - half, t + half] of one pontoon of a bridge's timeseries.csv, columns
- * from plot_bridge_window_columns. Writes dir/NAME.gp and draws it. Returns 0 when drawn. */
+ * from plot_bridge_window_columns, the freeboard s0 as with plot_time_window. Writes dir/NAME.gp
+ * and draws it. Returns 0 when drawn. */
 int plot_bridge_window(const char* dir, const char* name, const char* csv, double t, double half,
-                       const char* title, int pontoon, const int columns[PLOT_BRIDGE_COLUMNS]);
+                       const char* title, int pontoon, const int columns[PLOT_BRIDGE_COLUMNS],
+                       double s0);
 
 /* The depth over the deck from a CSV with columns t,x,y,h (deck_depth.csv): a map of h at the
  * cell centres. Writes dir/NAME.gp and draws it. Returns 0 when drawn. */
