@@ -12,11 +12,7 @@
 
 #include <freeboard/freeboard.h>
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench_common.h"
 
 /* One bridge's figures [s]. */
 typedef struct Figures {

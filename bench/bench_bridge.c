@@ -12,11 +12,7 @@
 
 #include <freeboard/freeboard.h>
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench_common.h"
 
 /* Peak resident memory of the process so far [MB]. */
 static double peak_mb(void) {
@@ -47,41 +43,21 @@ static void run(int pontoons, double duration) {
             bd.bridge.radius = 0.0; /* straight when the arc would not fit */
         }
     }
-    char msg[512] = "";
-    double t0 = now();
-    fbWaves* waves = NULL;
-    fbBridgeSim* model = NULL;
-    fbBridgeSimState* st = NULL;
-    if (fb_waves_create(&wd, w.gravity, s.duration, s.ramp, &waves, msg, sizeof msg) != FB_OK ||
-        fb_bridge_sim_create(&bd, &p, &d, &m, &w, &b, &s, waves, &model, msg, sizeof msg) !=
-            FB_OK ||
-        fb_bridge_sim_state_create(model, &st) != FB_OK) {
-        fprintf(stderr, "bench_bridge: %s\n", msg);
-        exit(1);
-    }
-    double t1 = now();
-    long n = fb_bridge_sim_step_count(model);
-    for (long k = 0; k < n; ++k) {
-        if (fb_bridge_sim_step(model, st, msg, sizeof msg) != FB_OK) {
-            fprintf(stderr, "bench_bridge: %s\n", msg);
-            exit(1);
-        }
-    }
-    double t2 = now();
-    const fbBridge* br = fb_bridge_sim_bridge(model);
+    BenchBridge r;
+    bench_bridge_run("bench_bridge", &bd, &p, &d, &m, &w, &b, &s, &wd, &r);
+    const fbBridge* br = fb_bridge_sim_bridge(r.model);
+    long n = r.steps;
     printf("%2d pontoons (%s), %d dofs, half-bandwidth %d, %.0f s: set-up %.2f s, %ld steps "
            "%.2f s (%.1f us per step, %.2f us per step and pontoon), %ld factorisations, %ld "
            "unconverged; total %.2f s (target 60 s for the default bridge), peak memory %.0f "
            "MB\n",
            br->pontoon_count, pontoons > 0 ? "125 m spans" : "default bridge",
-           fb_beam_dof_count(br->beam), fb_beam_bandwidth(br->beam), duration, t1 - t0, n, t2 - t1,
-           1e6 * (t2 - t1) / n, 1e6 * (t2 - t1) / n / br->pontoon_count,
-           fb_bridge_sim_factorisations(st), fb_bridge_sim_unconverged_steps(st), t2 - t0,
-           peak_mb());
+           fb_beam_dof_count(br->beam), fb_beam_bandwidth(br->beam), duration, r.setup, n,
+           r.stepping, 1e6 * r.stepping / n, 1e6 * r.stepping / n / br->pontoon_count,
+           fb_bridge_sim_factorisations(r.st), fb_bridge_sim_unconverged_steps(r.st),
+           r.setup + r.stepping, peak_mb());
     fflush(stdout);
-    fb_bridge_sim_state_destroy(st);
-    fb_bridge_sim_destroy(model);
-    fb_waves_destroy(waves);
+    bench_bridge_free(&r);
 }
 
 int main(int argc, char** argv) {

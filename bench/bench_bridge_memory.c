@@ -12,13 +12,9 @@
 
 #include <freeboard/freeboard.h>
 
-#define SPHERE FB_SHARED_DIR "/data/wamit/sphere/sphere"
+#include "bench_common.h"
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#define SPHERE FB_SHARED_DIR "/data/wamit/sphere/sphere"
 
 /* Steps the bridge with the memory on or off; returns the time per step [s]. */
 static double run(const fbWamitData* wamit, int pontoons, double duration, int memory) {
@@ -42,41 +38,22 @@ static double run(const fbWamitData* wamit, int pontoons, double duration, int m
     bd.bridge.length = 125.0 * (pontoons + 1);
     bd.bridge.zone_end[0] = bd.bridge.length;
     bd.bridge.radius = 0.0;
-    char msg[512] = "";
-    double t0 = now();
-    fbWaves* waves = NULL;
-    fbBridgeSim* model = NULL;
-    fbBridgeSimState* st = NULL;
-    if (fb_waves_create(&wd, w.gravity, s.duration, s.ramp, &waves, msg, sizeof msg) != FB_OK ||
-        fb_bridge_sim_create(&bd, &p, &d, &m, &w, &b, &s, waves, &model, msg, sizeof msg) !=
-            FB_OK ||
-        fb_bridge_sim_state_create(model, &st) != FB_OK) {
-        fprintf(stderr, "bench_bridge_memory: %s\n", msg);
-        exit(1);
-    }
-    double t1 = now();
-    long n = fb_bridge_sim_step_count(model);
-    for (long k = 0; k < n; ++k) {
-        if (fb_bridge_sim_step(model, st, msg, sizeof msg) != FB_OK) {
-            fprintf(stderr, "bench_bridge_memory: %s\n", msg);
-            exit(1);
-        }
-    }
-    double per = (now() - t1) / n;
-    const fbMemory* mem = fb_sim_memory(fb_bridge_sim_pontoon(model, 0), NULL);
+    BenchBridge r;
+    bench_bridge_run("bench_bridge_memory", &bd, &p, &d, &m, &w, &b, &s, &wd, &r);
+    long n = r.steps;
+    double per = r.stepping / n;
+    const fbMemory* mem = fb_sim_memory(fb_bridge_sim_pontoon(r.model, 0), NULL);
     printf("%2d pontoons, memory %s: set-up %.2f s, %ld steps, %.1f us per step (%.2f us per step "
            "and pontoon), %ld unconverged",
-           pontoons, memory ? "on " : "off", t1 - t0, n, 1e6 * per, 1e6 * per / pontoons,
-           fb_bridge_sim_unconverged_steps(st));
+           pontoons, memory ? "on " : "off", r.setup, n, 1e6 * per, 1e6 * per / pontoons,
+           fb_bridge_sim_unconverged_steps(r.st));
     if (mem) {
         printf("; rings %d x 6 per pontoon, %.1f kB in all", mem->count,
                pontoons * mem->count * 6 * 8.0 / 1024.0);
     }
     printf("\n");
     fflush(stdout);
-    fb_bridge_sim_state_destroy(st);
-    fb_bridge_sim_destroy(model);
-    fb_waves_destroy(waves);
+    bench_bridge_free(&r);
     return per;
 }
 

@@ -13,13 +13,9 @@
 
 #include <freeboard/freeboard.h>
 
-#define COUNT 20
+#include "bench_common.h"
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#define COUNT 20
 
 /* The bridge model of `pontoons` pontoons (0: the default bridge) on the WAMIT data. */
 static fbBridgeSim* make(int pontoons, const fbWamitData* wd) {

@@ -11,11 +11,7 @@
 
 #include <freeboard/freeboard.h>
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench_common.h"
 
 int main(int argc, char** argv) {
     double budget = argc > 1 ? atof(argv[1]) : 1.0;

@@ -9,11 +9,7 @@
 
 #include <freeboard/harmonic.h>
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench_common.h"
 
 int main(int argc, char** argv) {
     long n = argc > 1 ? atol(argv[1]) : 10000000L;

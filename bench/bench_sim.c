@@ -11,11 +11,7 @@
 #include <freeboard/freeboard.h>
 #include <freeboard/sim.h>
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench_common.h"
 
 typedef struct Result {
     double seconds, Fz_min, H_max;

@@ -20,13 +20,9 @@
 #include <freeboard/run.h>
 #include <freeboard/swe.h>
 
-#define NCOMP 100
+#include "bench_common.h"
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#define NCOMP 100
 
 /* CPU time of this process [s]: the figure judged, as other work on the machine inflates the
  * wall time. */

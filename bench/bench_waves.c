@@ -15,13 +15,9 @@
 
 #include <freeboard/waves.h>
 
-/* Wall-clock seconds. */
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "bench_common.h"
 
+/* Wall-clock seconds. */
 /* CPU seconds of this process: the figure judged, as other work on the machine inflates the
  * wall time. */
 static double cpu(void) {
