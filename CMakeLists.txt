@@ -29,15 +29,19 @@ include(GNUInstallDirs)
 set(FB_DEPS "")
 if(NOT FB_CORE_ONLY)
   find_package(PkgConfig REQUIRED)
-  pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
-  pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
+  # The FB_ prefixes keep the imported targets' names (exported with freeboard_static) and the
+  # variables pkg-config sets apart from a consumer's own.
+  pkg_check_modules(FB_YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+  pkg_check_modules(FB_FFTW REQUIRED IMPORTED_TARGET fftw3)
   # NetCDF-4 for the time series (src/series.c) and the sweep's results.nc.
-  pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
+  pkg_check_modules(FB_NETCDF REQUIRED IMPORTED_TARGET netcdf)
   # LAPACK for the beam model's band factorisation and eigen-solve (src/beam.c).
   find_package(LAPACK REQUIRED)
   # Threads: the series writer's background thread (src/series.c).
   find_package(Threads REQUIRED)
-  set(FB_DEPS PkgConfig::YAML PkgConfig::FFTW PkgConfig::NETCDF Threads::Threads ${LAPACK_LIBRARIES})
+  # LAPACK::LAPACK, not ${LAPACK_LIBRARIES}: the exported static target then names the
+  # dependency, which freeboardConfig.cmake finds again, instead of this machine's library path.
+  set(FB_DEPS PkgConfig::FB_YAML PkgConfig::FB_FFTW PkgConfig::FB_NETCDF Threads::Threads LAPACK::LAPACK)
 endif()
 
 # Warnings and floating-point determinism for every target of ours.
@@ -159,6 +163,12 @@ install(TARGETS freeboard freeboard_static EXPORT freeboardTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT freeboardTargets NAMESPACE freeboard:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/freeboard)
 include(CMakePackageConfigHelpers)
+# What freeboardConfig.cmake must find again for freeboard_static's link interface.
+if(FB_CORE_ONLY)
+  set(FB_CONFIG_FIND_DEPS OFF)
+else()
+  set(FB_CONFIG_FIND_DEPS ON)
+endif()
 configure_package_config_file(cmake/freeboardConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/freeboardConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/freeboard)

@@ -5,7 +5,7 @@ file(GLOB FB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c
 foreach(src ${FB_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE freeboard_static PkgConfig::CMOCKA PkgConfig::YAML m)
+  target_link_libraries(${name} PRIVATE freeboard_static PkgConfig::CMOCKA PkgConfig::FB_YAML m)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE
     FB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

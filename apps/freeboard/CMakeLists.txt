@@ -6,8 +6,7 @@ target_link_libraries(freeboard_cli PRIVATE freeboard m Threads::Threads)
 install(TARGETS freeboard_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # freeboard sweep: results.nc through the netCDF C library; MPI optional (FB_MPI, on when found).
-pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
-target_link_libraries(freeboard_cli PRIVATE PkgConfig::NETCDF)
+target_link_libraries(freeboard_cli PRIVATE PkgConfig::FB_NETCDF)
 find_package(MPI QUIET COMPONENTS C)
 option(FB_MPI "freeboard sweep over MPI ranks (needs an MPI library, e.g. libopenmpi-dev)" ${MPI_C_FOUND})
 if(FB_MPI)
