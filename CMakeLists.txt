@@ -83,6 +83,7 @@ set(FB_SOURCES
   src/harmonic.c
   src/forces.c
   src/coefficients.c
+  src/drag_table.c
   src/api_flat.c
   src/beam.c
   src/bridge_sim.c

@@ -27,5 +27,21 @@ check "the error names the line" grep -q 'bad.csv:1:' err.txt
 printf 'heading,force\nzero,cfd/hull1.csv\n' > bad2.csv
 "$fb" drag --table bad2.csv --speed 1.5432 > /dev/null 2> err.txt
 check "text in a heading is refused with its line" grep -q 'bad2.csv:2:' err.txt
+# The same strictness as every reader (issue 19): hexadecimal is not a number, extra fields and
+# repeated columns are refused, each with the line.
+printf 'heading,force\n0x1,cfd/hull1.csv\n' > hex.csv
+"$fb" drag --table hex.csv --speed 1.5432 --area 1 > /dev/null 2> err.txt
+check "a hexadecimal heading is refused" grep -q "hex.csv:2: heading '0x1' is not a number" err.txt
+printf 'heading,force\n0,cfd/hull1.csv,14.9\n' > extra.csv
+"$fb" drag --table extra.csv --speed 1.5432 --area 1 > /dev/null 2> err.txt
+check "an extra field is refused" grep -q "extra.csv:2: 3 fields, the header has 2 columns" err.txt
+printf 'heading,force,heading\n0,cfd/hull1.csv,0\n' > twice.csv
+"$fb" drag --table twice.csv --speed 1.5432 --area 1 > /dev/null 2> err.txt
+check "a repeated column is refused" grep -q "twice.csv:1: column 3 'heading': given twice" err.txt
+: > empty.csv
+"$fb" drag --table empty.csv --speed 1.5432 --area 1 > /dev/null 2> err.txt
+check "an empty table is refused with a sentence" grep -q "empty.csv: no header" err.txt
+"$fb" drag --table nothere.csv --speed 1.5432 --area 1 > /dev/null 2> err.txt
+check "a missing table is named" grep -q "heading table: cannot open 'nothere.csv'" err.txt
 echo "$pass passed, $failures failed"
 [ $failures -eq 0 ]

@@ -47,164 +47,21 @@ static int get_areas(const CliArgs* args, int files, double* area) {
     return CLI_EXIT_OK;
 }
 
-/* One row of a heading table: a section's force file at a heading. */
-typedef struct DragRow {
-    double heading;  /* [deg] */
-    char path[1024]; /* the force file, relative paths taken from the table's directory */
-    double area;     /* [m^2], NAN: --area */
-    int line;        /* in the table */
-} DragRow;
-
-/* Reads a heading table: a header naming `heading` and `force` (and optionally `area`), then one
- * row per section file. Prints the error and returns NULL on failure. */
-static DragRow* read_drag_table(const CliArgs* args, const char* path, int* count) {
-    FILE* f = fopen(path, "r");
-    if (!f) {
-        cli_error(args, "cannot open the heading table '%s'", path);
-        return NULL;
-    }
-    const char* slash = strrchr(path, '/');
-    int dir_len = slash ? (int)(slash - path) : 0;
-    char line[2048];
-    int col_h = -1, col_f = -1, col_a = -1, columns = 0, lineno = 0, cap = 0, n = 0;
-    DragRow* rows = NULL;
-    while (fgets(line, sizeof line, f)) {
-        ++lineno;
-        size_t len = strcspn(line, "\r\n");
-        if (line[len] == '\0' && !feof(f)) {
-            cli_error(args, "%s:%d: a line longer than %zu characters", path, lineno,
-                      sizeof line - 2);
-            n = -1;
-            break;
-        }
-        line[len] = '\0';
-        /* A UTF-8 byte-order mark (Excel's "CSV UTF-8") is not text. */
-        if (lineno == 1 && strncmp(line, "\xef\xbb\xbf", 3) == 0) {
-            memmove(line, line + 3, strlen(line + 3) + 1);
-        }
-        if (line[0] == '\0' || line[0] == '#') {
-            continue;
-        }
-        if (col_h < 0 && col_f < 0 && strchr(line, ';') && !strchr(line, ',')) {
-            cli_error(args,
-                      "%s:%d: semicolons: the fields are separated by ';', and freeboard reads "
-                      "comma-separated values with a '.' decimal point (save the file with ',' as "
-                      "separator and '.' as decimal point)",
-                      path, lineno);
-            n = -1;
-            break;
-        }
-        /* Split on commas (no quoting): every field counted, none dropped. */
-        char* fields[8];
-        int nf = 0;
-        for (char* tok = line; tok; ++nf) {
-            if (nf < 8) {
-                fields[nf] = tok;
-            }
-            char* comma = strchr(tok, ',');
-            if (comma) {
-                *comma = '\0';
-                tok = comma + 1;
-            } else {
-                tok = NULL;
-            }
-        }
-        if (columns == 0) {
-            /* The header: heading and force, optionally area, nothing else. */
-            for (int i = 0; i < nf && i < 8; ++i) {
-                int* col = strcmp(fields[i], "heading") == 0 ? &col_h
-                           : strcmp(fields[i], "force") == 0 ? &col_f
-                           : strcmp(fields[i], "area") == 0  ? &col_a
-                                                             : NULL;
-                if (col == NULL || *col >= 0) {
-                    cli_error(args,
-                              "%s:%d: column %d '%s': %s; the columns are heading, force and "
-                              "optionally area",
-                              path, lineno, i + 1, fields[i], col ? "given twice" : "unknown");
-                    n = -1;
-                    break;
-                }
-                *col = i;
-            }
-            if (n >= 0 && (col_h < 0 || col_f < 0 || nf > 3)) {
-                cli_error(args, "%s:%d: the header must name the columns heading and force", path,
-                          lineno);
-                n = -1;
-            }
-            if (n < 0) {
-                break;
-            }
-            columns = nf;
-            continue;
-        }
-        if (nf != columns) {
-            cli_error(args, "%s:%d: %d fields, the header has %d columns", path, lineno, nf,
-                      columns);
-            n = -1;
-            break;
-        }
-        if (n == cap) {
-            cap = cap ? 2 * cap : 16;
-            DragRow* grown = realloc(rows, (size_t)cap * sizeof *rows);
-            if (!grown) {
-                cli_error(args, "%s:%d: out of memory for the table's rows", path, lineno);
-                n = -1;
-                break;
-            }
-            rows = grown;
-        }
-        DragRow* r = &rows[n];
-        char* end = NULL;
-        r->heading = strtod(fields[col_h], &end);
-        if (end == fields[col_h] || *end != '\0' || !isfinite(r->heading)) {
-            cli_error(args, "%s:%d: heading '%s' is not a number", path, lineno, fields[col_h]);
-            n = -1;
-            break;
-        }
-        r->area = NAN;
-        if (col_a >= 0 && fields[col_a][0] != '\0') {
-            r->area = strtod(fields[col_a], &end);
-            if (end == fields[col_a] || *end != '\0' || !(r->area >= 0.0)) {
-                cli_error(args, "%s:%d: area '%s' is not an area >= 0", path, lineno,
-                          fields[col_a]);
-                n = -1;
-                break;
-            }
-        }
-        if (fields[col_f][0] == '/' || dir_len == 0) {
-            snprintf(r->path, sizeof r->path, "%s", fields[col_f]);
-        } else {
-            snprintf(r->path, sizeof r->path, "%.*s/%s", dir_len, path, fields[col_f]);
-        }
-        r->line = lineno;
-        ++n;
-    }
-    fclose(f);
-    if (n == 0) {
-        cli_error(args, "%s: %s", path,
-                  columns == 0 ? "no header (heading,force[,area]) and no rows: the file is empty"
-                               : "a header but no rows");
-    }
-    if (n <= 0) {
-        free(rows);
-        return NULL;
-    }
-    *count = n;
-    return rows;
-}
-
 /* The heading table mode: per heading, each section's mean force and Cd and their total (the
  * CFD report's Tables 1 and 5-6 side by side). */
 static int run_drag_table(const CliArgs* args, const fbForceSelect* sel, double speed, double rho,
                           double skip) {
-    int n = 0;
-    DragRow* rows = read_drag_table(args, cli_value(args, "table"), &n);
-    if (!rows) {
+    char msg[1024];
+    fbDragTable* table = NULL;
+    if (fb_drag_table_read(cli_value(args, "table"), &table, msg, sizeof msg) != FB_OK) {
+        cli_error(args, "%s", msg);
         return CLI_EXIT_ERROR;
     }
+    const fbDragRow* rows = table->rows;
+    int n = table->count;
     double default_area = NAN;
     if (cli_value(args, "area") && cli_number(args, "area", &default_area)) {
-        free(rows);
+        fb_drag_table_destroy(table);
         return CLI_EXIT_USAGE;
     }
     int json = cli_flag(args, "json"), rc = CLI_EXIT_OK;
@@ -231,17 +88,16 @@ static int run_drag_table(const CliArgs* args, const fbForceSelect* sel, double 
         }
         first_heading = 0;
         for (; j < n && rows[j].heading == rows[i].heading; ++j) {
-            char msg[1024];
             fbForceSignal* sig = NULL;
             double mean = 0.0;
             double area = isnan(rows[j].area) ? default_area : rows[j].area;
-            if (fb_forces_read(rows[j].path, sel, &sig, msg, sizeof msg) != FB_OK) {
+            if (fb_forces_read(rows[j].force, sel, &sig, msg, sizeof msg) != FB_OK) {
                 cli_error(args, "%s", msg);
                 rc = CLI_EXIT_ERROR;
                 break;
             }
             if (fb_harmonic_mean(sig->t, sig->f, sig->count, skip, &mean) != FB_OK) {
-                cli_error(args, "%s: no samples at t >= %g s", rows[j].path, skip);
+                cli_error(args, "%s: no samples at t >= %g s", rows[j].force, skip);
                 fb_forces_destroy(sig);
                 rc = CLI_EXIT_ERROR;
                 break;
@@ -258,7 +114,7 @@ static int run_drag_table(const CliArgs* args, const fbForceSelect* sel, double 
             area_sum += area;
             if (json) {
                 printf("%s{\"force\": ", j > i ? ", " : "");
-                cli_json_string(stdout, rows[j].path);
+                cli_json_string(stdout, rows[j].force);
                 printf(", \"mean_force\": ");
                 cli_json_number(stdout, mean);
                 printf(", \"area\": ");
@@ -267,7 +123,7 @@ static int run_drag_table(const CliArgs* args, const fbForceSelect* sel, double 
                 cli_json_number(stdout, cd);
                 printf("}");
             } else {
-                printf("%-10g %-40s %14.4f %10.4g %8.3f\n", rows[j].heading, rows[j].path,
+                printf("%-10g %-40s %14.4f %10.4g %8.3f\n", rows[j].heading, rows[j].force,
                        mean / 1e3, area, cd);
             }
         }
@@ -292,7 +148,7 @@ static int run_drag_table(const CliArgs* args, const fbForceSelect* sel, double 
     if (json && rc == CLI_EXIT_OK) {
         printf("\n  ]\n}\n");
     }
-    free(rows);
+    fb_drag_table_destroy(table);
     return rc;
 }
 

@@ -9,6 +9,10 @@
  *
  * A case list (YAML, `freeboard harmonic --table FILE`) names the CFD cases: for each, its force
  * file(s) and its motion (docs/cli.md). Errors are "file:line:column: key: sentence".
+ *
+ * A heading table (CSV, `freeboard drag --table FILE`) names the steady-current CFD runs: a
+ * header with the columns heading and force and optionally area (each once, nothing else), then
+ * one row per section's force file. Errors are "file:line: sentence".
  */
 #ifndef FREEBOARD_COEFFICIENTS_H
 #define FREEBOARD_COEFFICIENTS_H
@@ -119,6 +123,38 @@ FB_API fbStatus fb_harmonic_cases_parse(const char* text, size_t length, const c
 
 /** Frees a case list. NULL is allowed. */
 FB_API void fb_harmonic_cases_destroy(fbHarmonicCases* cases);
+
+/** One row of a heading table: a section's force file at a heading. */
+typedef struct fbDragRow {
+    double heading; /* [deg], finite */
+    char* force;    /* the force file, relative paths taken from the table's directory */
+    double area;    /* [m^2] >= 0; NAN when the row gives none (no area column, or empty) */
+    int line;       /* of the row in the table */
+} fbDragRow;
+
+/** A heading table: its rows in the file's order. Rows owned. */
+typedef struct fbDragTable {
+    int count; /* >= 1 */
+    fbDragRow* rows;
+} fbDragTable;
+
+/** Reads a heading table (CSV: heading,force[,area]; `#` comments and blank lines skipped; a
+ * UTF-8 byte-order mark accepted). Refused, with "path:line: sentence" in msg: a header that
+ * lacks heading or force or has another or a repeated column, a row whose number of fields
+ * differs from the header's, a heading or area that is not a finite decimal number (an area
+ * must be >= 0), an empty force field, a ';'-separated file, a last line without its end of
+ * line, a table without rows. *out (freed with fb_drag_table_destroy) is NULL on failure. */
+FB_API fbStatus fb_drag_table_read(const char* path, fbDragTable** out, char* msg, size_t msg_size);
+
+/** As fb_drag_table_read, from `length` bytes of text (need not be zero-terminated) named
+ * `name` in messages (NULL: "heading table"); relative force paths are taken from `base_dir`
+ * (NULL or "" for the current directory). */
+FB_API fbStatus fb_drag_table_parse(const char* text, size_t length, const char* name,
+                                    const char* base_dir, fbDragTable** out, char* msg,
+                                    size_t msg_size);
+
+/** Frees a heading table. NULL is allowed. */
+FB_API void fb_drag_table_destroy(fbDragTable* table);
 
 #ifdef __cplusplus
 }
