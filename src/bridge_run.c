@@ -176,6 +176,10 @@ fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, fbBri
     if (st == FB_OK) {
         st = build_model(r, 0, msg, msg_size);
     }
+    if (st == FB_OK) {
+        st = fb_bridge_run_check_balance(r->model, d->pontoon.draft, d->pontoon.freeboard, NULL,
+                                         msg, msg_size);
+    }
     /* The pontoon mass used, into the resolved case when it came from the displaced volume (a
      * WAMIT .mmx's mass matrix stays its own: body.mass 0). */
     if (st == FB_OK && d->body.mass <= 0.0 && !(r->files.have_wamit && r->files.wamit.has_mass)) {

@@ -30,6 +30,17 @@ printf 'bridge:\n  pontoons: 3\n  radius: 0\nbody:\n  load: [0, 0, 0, 1e10, 0, 0
 "$fb" simulate bridge_roll.yml --out bridge_roll > out.txt 2> err.txt
 check "2: a bridge pontoon's runaway stops the bridge (exit 1)" [ $? -eq 1 ]
 check "2: the pontoon's channel named" grep -Eq 's: p0[1-3]_eta4 \(roll\) = ' err.txt
+# The bridge's check before the run: the static balance of the whole bridge (girder,
+# hydrostatics, springs together) with a pontoon mass of 1e5 kg lifts it beyond half the draft.
+printf 'bridge:\n  pontoons: 4\n  radius: 0\nbody:\n  mass: 1e5\nsimulation:\n  duration: 10\n' > bridge_light.yml
+"$fb" simulate bridge_light.yml --out bridge_light > out.txt 2> err.txt
+check "2: a light bridge is refused before the run (exit 1)" [ $? -eq 1 ]
+check "2: the bridge's message names the displaced mass" grep -q "body.mass: 1e+05 kg is 2.63 % of a pontoon's displaced mass 3.803e+06 kg" err.txt
+check "2: and the pontoon and its offset" grep -Eq 'would settle [0-9.]+ m upwards at pontoon [1-4] \(p0[1-4]\), beyond half its draft' err.txt
+check "2: the bridge: nothing written" [ ! -e bridge_light/summary.json ]
+printf 'bridge:\n  pontoons: 4\n  radius: 0\nbody:\n  mass: 3803\nsimulation:\n  duration: 10\n' > bridge_tonnes.yml
+"$fb" simulate bridge_tonnes.yml --out bridge_tonnes > out.txt 2> err.txt
+check "2: a bridge's mass in tonnes is refused before running" grep -q 'a mass in tonnes?' err.txt
 
 # Item 3: misspelt motion columns are errors with a suggestion; a missing motion or elevation
 # column is an error unless --zero names it; the summary lists the columns used.
@@ -199,8 +210,12 @@ printf 'set: {simulation.duration: 20, simulation.ramp: 0, waves.hs: 2.5}\naxes:
 "$fb" sweep zeros.yml --out zeros > out.txt 2>&1
 check "12: a fit of mostly zero maxima is marked" grep -q '^  all  *H_max .* \*$' out.txt
 check "12: and explained" grep -q 'most of the group.s maxima are zero' out.txt
+# statistics.csv carries the same caveat: the zero maxima counted, and the mark as a column.
+check "12: statistics.csv has the caveat's columns" sh -c "head -1 zeros/statistics.csv | grep -q ',events_per_hour_se,zero_maxima,mostly_zero\$'"
+check "12: statistics.csv marks the fit of mostly zero maxima" awk -F, '$2 == "H_max" && $4 == "with" { found = 1; if (!($(NF) == 1 && $(NF-1) > 2 && $(NF-1) < 5)) exit 1 } END { exit !found }' zeros/statistics.csv
 "$fb" sweep labels.yml --out labels > out.txt 2>&1
 check "12: no mark when every maximum is zero (no fit)" sh -c "! grep -q '^  \*: most' out.txt"
+check "12: statistics.csv: every maximum zero, counted, not marked" awk -F, '$2 == "pontoon.freeboard" { next } $5 == "H_max" && $7 == "with" { found = 1; if (!($(NF) == 0 && $(NF-1) == 2)) exit 1 } END { exit !found }' labels/statistics.csv
 
 echo "$pass passed, $failures failed"
 [ $failures -eq 0 ]

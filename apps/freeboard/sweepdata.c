@@ -783,6 +783,27 @@ int sd_write_cases_csv(const SweepData* d, const char* path) {
     return commit(&file);
 }
 
+/* The finished cases of group g whose maximum of quantity q (variant 0 with deck loads, 1
+ * without) is zero, their number in *n; mostly_zero: most, not all, of them are zero, so that a
+ * Gumbel fit of them describes the few that are not. */
+static long zero_maxima(const SweepData* d, long g, int q, int variant, long* n) {
+    long zero = 0;
+    *n = 0;
+    for (long c = 0; c < d->cases; ++c) {
+        if (d->group[c] == g && d->status[c] == SD_FINISHED) {
+            double m = sd_case_maximum(d, c, q, variant);
+            ++*n;
+            zero += m == 0.0;
+        }
+    }
+    return zero;
+}
+
+static int mostly_zero(const SweepData* d, long g, int q, int variant) {
+    long n = 0, zero = zero_maxima(d, g, q, variant, &n);
+    return n > 0 && 2 * zero > n && zero < n;
+}
+
 int sd_write_statistics_csv(const SweepData* d, const char* path) {
     fbAtomicFile file;
     char msg[512];
@@ -801,7 +822,8 @@ int sd_write_statistics_csv(const SweepData* d, const char* path) {
     for (int k = 0; k < SD_GSTATS; ++k) {
         fprintf(f, ",%s", gstat_names[k]);
     }
-    fputc('\n', f);
+    /* The caveat of the printed table's '*': how many maxima are zero, and whether most are. */
+    fputs(",zero_maxima,mostly_zero\n", f);
     for (long g = 0; g < d->groups; ++g) {
         for (int q = 0; q < SD_QUANTITIES; ++q) {
             for (int variant = 0; variant < 2; ++variant) {
@@ -819,26 +841,12 @@ int sd_write_statistics_csv(const SweepData* d, const char* path) {
                 for (int k = 0; k < SD_GSTATS; ++k) {
                     csv_number(f, gs->v[k]);
                 }
-                fputc('\n', f);
+                long n = 0, zero = zero_maxima(d, g, q, variant, &n);
+                fprintf(f, ",%ld,%d\n", zero, mostly_zero(d, g, q, variant));
             }
         }
     }
     return commit(&file);
-}
-
-/* 1 when most, not all, finished cases of group g have a zero maximum of quantity q (with deck
- * loads):
- * a Gumbel fit of them describes the few that are not. */
-static int mostly_zero(const SweepData* d, long g, int q) {
-    long n = 0, zero = 0;
-    for (long c = 0; c < d->cases; ++c) {
-        if (d->group[c] == g && d->status[c] == SD_FINISHED) {
-            double m = sd_case_maximum(d, c, q, 0);
-            n++;
-            zero += m == 0.0;
-        }
-    }
-    return n > 0 && 2 * zero > n && zero < n;
 }
 
 void sd_print_table(const SweepData* d, FILE* out) {
@@ -866,7 +874,7 @@ void sd_print_table(const SweepData* d, FILE* out) {
             const SdGroupStats* w = sd_gstats(d, g, q, 0);
             const SdGroupStats* o = sd_gstats(d, g, q, 1);
             char band[64];
-            int z = mostly_zero(d, g, q);
+            int z = mostly_zero(d, g, q, 0);
             zeros |= z;
             snprintf(band, sizeof band, "[%.4g, %.4g]", w->v[10], w->v[11]);
             fprintf(out, "  %-*s %-9s %3.0f %12.5g %25s %12.5g %7.3f%s\n", width,

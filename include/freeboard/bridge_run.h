@@ -188,6 +188,20 @@ FB_API fbStatus fb_bridge_run_read_summary(const char* text, size_t length, cons
 /** 1 when a summary.json text is a bridge's (it has "pontoons"), else 0; no full parse. */
 FB_API int fb_bridge_run_is_summary(const char* text, size_t length);
 
+/** FB_OK when the bridge floats near its waterline before a run: the static response of the
+ * whole bridge (fb_bridge_sim_static: girder, hydrostatics, body.springs and moorings together)
+ * to every pontoon's buoyancy minus weight plus body.load (fb_sim_static_balance, in the global
+ * frame), plus `extra` (may be NULL: 6 values per pontoon [N, N m], global frame, at the body
+ * origins: static loads the model applies besides the pontoons', e.g. a girder's weight), leaves
+ * every pontoon's heave within half its draft upwards and half its freeboard downwards (as
+ * fb_run_check_balance asks of one pontoon). Else FB_ERR_INVALID with "body.mass: ..." naming
+ * the mass, the displaced mass, the pontoon and its offset. A bridge without a static solution
+ * (free ends, no moorings) is checked pontoon by pontoon with fb_run_check_balance. draft and
+ * freeboard [m]. Called by fb_bridge_run_create (src/bridge_balance.c). */
+FB_API fbStatus fb_bridge_run_check_balance(const fbBridgeSim* model, double draft,
+                                            double freeboard, const double* extra, char* msg,
+                                            size_t msg_size);
+
 #ifdef __cplusplus
 }
 #endif
