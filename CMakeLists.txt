@@ -87,11 +87,13 @@ set(FB_SOURCES
   src/harmonic.c
   src/forces.c
   src/coefficients.c
+  src/drag_table.c
   src/api_flat.c
   src/beam.c
   src/bridge_sim.c
   src/bridge_modes.c
   src/bridge_run.c
+  src/bridge_balance.c
   src/numtext.c
   src/series.c
   src/series_read.c
