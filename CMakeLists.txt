@@ -93,6 +93,7 @@ set(FB_SOURCES
   src/series_read.c
   src/spectral.c
   src/spectral_run.c
+  src/spectral_band.c
 )
 if(FB_CORE_ONLY)
   set(FB_SOURCES src/status.c src/water.c src/frame.c src/geometry.c src/deck.c src/swe.c src/stats.c src/extremes.c

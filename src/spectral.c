@@ -10,12 +10,9 @@
 
 #include "forcing.h"
 #include "internal.h"
+#include "spectral_band.h"
 
 typedef double complex cplx;
-
-/* LAPACK: complex general band LU solve. */
-extern void zgbsv_(const int* n, const int* kl, const int* ku, const int* nrhs, cplx* ab,
-                   const int* ldab, int* ipiv, cplx* b, const int* ldb, int* info);
 
 #define NCH FB_FORCING_MAX_CHANNELS
 #define LINEARISED 8 /* the standard deviations iterated; then the fluid's two */
@@ -407,24 +404,24 @@ static void to_body(const double R[9], const double u[6], double out[6]) {
 }
 
 /* The bridge's scratch: two real bands for the real and imaginary parts of the impedance, the
- * complex general band zgbsv takes, its pivots, right-hand sides and real vectors. */
+ * complex general band it is factored in, the right-hand sides (row by row: the components of
+ * one frequency side by side) and real vectors. */
 typedef struct BridgeWork {
     const fbBridgeSim* model;
     const fbBridge* bridge;
-    int n, kd, ldab;
+    int n, kd;
     fbBeamBand *Zr, *Zi;
-    cplx* ab;
-    int* ipiv;
-    cplx* rhs; /* n x max_group */
+    fbCBand Z;
+    double *br, *bi; /* n x max_group */
     double *vr, *vi;
 } BridgeWork;
 
 static void work_free(BridgeWork* k) {
     fb_beam_band_destroy(k->Zr);
     fb_beam_band_destroy(k->Zi);
-    free(k->ab);
-    free(k->ipiv);
-    free(k->rhs);
+    fb_cband_free(&k->Z);
+    free(k->br);
+    free(k->bi);
     free(k->vr);
     free(k->vi);
 }
@@ -436,20 +433,19 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     const fbBeam* beam = k->bridge->beam;
     k->n = fb_beam_dof_count(beam);
     k->kd = fb_bridge_sim_mass(model)->kd;
-    k->ldab = 3 * k->kd + 1;
     size_t n = (size_t)k->n;
-    if (fb_beam_band_create(beam, &k->Zr) != FB_OK || fb_beam_band_create(beam, &k->Zi) != FB_OK) {
+    if (fb_beam_band_create(beam, &k->Zr) != FB_OK || fb_beam_band_create(beam, &k->Zi) != FB_OK ||
+        fb_cband_init(&k->Z, k->n, k->kd, k->kd) != FB_OK) {
         return FB_ERR_NOMEM;
     }
-    k->ab = malloc((size_t)k->ldab * n * sizeof *k->ab);
-    k->ipiv = malloc(n * sizeof *k->ipiv);
-    k->rhs = malloc(n * (size_t)c->max_group * sizeof *k->rhs);
+    k->br = malloc(n * (size_t)c->max_group * sizeof *k->br);
+    k->bi = malloc(n * (size_t)c->max_group * sizeof *k->bi);
     k->vr = malloc(n * sizeof *k->vr);
     k->vi = malloc(n * sizeof *k->vi);
-    return k->ab && k->ipiv && k->rhs && k->vr && k->vi ? FB_OK : FB_ERR_NOMEM;
+    return k->br && k->bi && k->vr && k->vi ? FB_OK : FB_ERR_NOMEM;
 }
 
-/* The impedance at w in zgbsv's storage: Z = K - w^2 M + i w C of the bridge's bands plus each
+/* The impedance at w in the complex band: Z = K - w^2 M + i w C of the bridge's bands plus each
  * pontoon's frequency-dependent and linearised blocks (symmetric: the bands hold lower
  * triangles). */
 static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
@@ -473,21 +469,24 @@ static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
         fb_bridge_rotate_block(c->b[p].R, im, G);
         fb_beam_band_add_block(beam, k->Zi, c->b[p].node, G);
     }
-    /* Lower symmetric band (ab[(i - j) + (kd + 1) j]) to the general band (row kl + ku + i - j). */
+    /* Lower symmetric band (ab[(i - j) + (kd + 1) j]) to the general band, both triangles. */
     const int n = k->n, kd = k->kd, ld = kd + 1;
-    memset(k->ab, 0, (size_t)k->ldab * (size_t)n * sizeof *k->ab);
+    fb_cband_zero(&k->Z);
     for (int j = 0; j < n; ++j) {
         int last = j + kd < n - 1 ? j + kd : n - 1;
         for (int i = j; i <= last; ++i) {
-            cplx z = k->Zr->ab[(i - j) + ld * j] + I * k->Zi->ab[(i - j) + ld * j];
-            k->ab[(size_t)(2 * kd + i - j) + (size_t)k->ldab * (size_t)j] = z;
-            k->ab[(size_t)(2 * kd + j - i) + (size_t)k->ldab * (size_t)i] = z;
+            double zr = k->Zr->ab[(i - j) + ld * j], zi = k->Zi->ab[(i - j) + ld * j];
+            int a = fb_cband_at(&k->Z, i, j), b = fb_cband_at(&k->Z, j, i);
+            k->Z.re[a] = zr;
+            k->Z.im[a] = zi;
+            k->Z.re[b] = zr;
+            k->Z.im[b] = zi;
         }
     }
 }
 
-/* The global load vector of component j (complex, into rhs). */
-static void bridge_load(const Ctx* c, BridgeWork* k, int j, cplx* rhs) {
+/* The global load vector of component j into column g of the right-hand sides (m of them). */
+static void bridge_load(const Ctx* c, BridgeWork* k, int j, int g, int m) {
     const fbBeam* beam = k->bridge->beam;
     memset(k->vr, 0, (size_t)k->n * sizeof *k->vr);
     memset(k->vi, 0, (size_t)k->n * sizeof *k->vi);
@@ -505,17 +504,18 @@ static void bridge_load(const Ctx* c, BridgeWork* k, int j, cplx* rhs) {
         fb_beam_add_load(beam, k->vi, c->b[p].node, gi);
     }
     for (int i = 0; i < k->n; ++i) {
-        rhs[i] = k->vr[i] + I * k->vi[i];
+        k->br[(size_t)i * (size_t)m + (size_t)g] = k->vr[i];
+        k->bi[(size_t)i * (size_t)m + (size_t)g] = k->vi[i];
     }
 }
 
-/* Each pontoon's body-frame motion from a complex reduced vector (real and imaginary parts in
- * vr, vi on return). */
-static void bridge_motions(Ctx* c, BridgeWork* k, int j, const cplx* u) {
+/* Each pontoon's body-frame motion of component j from column g of the m solutions (its real and
+ * imaginary parts in vr, vi on return). */
+static void bridge_motions(Ctx* c, BridgeWork* k, int j, int g, int m) {
     const fbBeam* beam = k->bridge->beam;
     for (int i = 0; i < k->n; ++i) {
-        k->vr[i] = creal(u[i]);
-        k->vi[i] = cimag(u[i]);
+        k->vr[i] = k->br[(size_t)i * (size_t)m + (size_t)g];
+        k->vi[i] = k->bi[(size_t)i * (size_t)m + (size_t)g];
     }
     for (int p = 0; p < c->np; ++p) {
         double gr[6], gi[6], br[6], bi[6];
@@ -545,18 +545,18 @@ static fbStatus bridge_pass(Ctx* c, BridgeWork* k, BridgeVisit visit, void* user
         double w = c->w[c->order[g0]];
         bridge_impedance(c, k, w);
         for (int g = 0; g < ng; ++g) {
-            bridge_load(c, k, c->order[g0 + g], k->rhs + (size_t)k->n * (size_t)g);
+            bridge_load(c, k, c->order[g0 + g], g, ng);
         }
-        int info = 0;
-        zgbsv_(&k->n, &k->kd, &k->kd, &ng, k->ab, &k->ldab, k->ipiv, k->rhs, &k->n, &info);
+        int info = fb_cband_factor(&k->Z);
         if (info != 0) {
             return fb_fail(FB_ERR_NUMERIC, msg, msg_size,
-                           "spectral: the bridge's system is singular at %g rad/s (zgbsv info %d)",
+                           "spectral: the bridge's system is singular at %g rad/s (zero pivot %d)",
                            w, info);
         }
+        fb_cband_solve(&k->Z, ng, k->br, k->bi);
         for (int g = 0; g < ng; ++g) {
             int j = c->order[g0 + g];
-            bridge_motions(c, k, j, k->rhs + (size_t)k->n * (size_t)g);
+            bridge_motions(c, k, j, g, ng);
             if (visit) {
                 visit(user, j, k);
             }
@@ -575,28 +575,160 @@ static int sigma_used(const Body* b, int s) {
     return s < 2 ? b->lin.drag[s] > 0.0 : b->lin.quad[s - 2] != 0.0;
 }
 
-/* Passes until the standard deviations the drag is linearised with are those of the response. */
+/* Anderson's acceleration of the fixed point x = G(x) (Walker and Ni, "Anderson acceleration for
+ * fixed-point iterations", SIAM J. Numer. Anal. 49, 2011) on x = ln sigma of the standard
+ * deviations that take part: with the residuals f = G(x) - x of the last passes, gamma minimises
+ * |f_k - dF gamma| over the differences dF of consecutive residuals, and the next iterate is
+ * G(x_k) - dG gamma (dG: the differences of G). The plain iteration contracts by about a factor
+ * 4 a pass on the default bridge. A pass whose residual grew starts the history afresh. */
+#define ANDERSON_DEPTH 4
+
+typedef struct Anderson {
+    int n, have;            /* unknowns; differences held (at most ANDERSON_DEPTH) */
+    double *g, *f, *fk, *q; /* the last G and residual; this residual; scratch */
+    double *dF, *dG;        /* ANDERSON_DEPTH x n, the newest last */
+    double last_norm;       /* |f| of the last pass, -1 before the first */
+} Anderson;
+
+static fbStatus anderson_init(Anderson* a, int n) {
+    memset(a, 0, sizeof *a);
+    a->n = n;
+    a->last_norm = -1.0;
+    size_t N = (size_t)(n > 0 ? n : 1), M = ANDERSON_DEPTH * N;
+    a->g = malloc(N * sizeof *a->g);
+    a->f = malloc(N * sizeof *a->f);
+    a->fk = malloc(N * sizeof *a->fk);
+    a->q = malloc(M * sizeof *a->q);
+    a->dF = malloc(M * sizeof *a->dF);
+    a->dG = malloc(M * sizeof *a->dG);
+    return a->g && a->f && a->fk && a->q && a->dF && a->dG ? FB_OK : FB_ERR_NOMEM;
+}
+
+static void anderson_free(Anderson* a) {
+    free(a->g);
+    free(a->f);
+    free(a->fk);
+    free(a->q);
+    free(a->dF);
+    free(a->dG);
+}
+
+static double dot(int n, const double* u, const double* v) {
+    double s = 0.0;
+    for (int t = 0; t < n; ++t) {
+        s += u[t] * v[t];
+    }
+    return s;
+}
+
+/* gamma minimising |fk - sum_i gamma_i dF_i|: modified Gram-Schmidt on the held differences (a
+ * difference that adds no new direction gets gamma_i = 0). */
+static void anderson_gamma(Anderson* a, double gamma[ANDERSON_DEPTH]) {
+    const int n = a->n, m = a->have;
+    double r[ANDERSON_DEPTH][ANDERSON_DEPTH], rhs[ANDERSON_DEPTH];
+    int keep[ANDERSON_DEPTH];
+    memset(r, 0, sizeof r);
+    for (int i = 0; i < m; ++i) {
+        double* v = a->q + (size_t)i * (size_t)n;
+        memcpy(v, a->dF + (size_t)i * (size_t)n, (size_t)n * sizeof *v);
+        double norm0 = dot(n, v, v);
+        for (int k = 0; k < i; ++k) {
+            const double* u = a->q + (size_t)k * (size_t)n;
+            r[k][i] = keep[k] ? dot(n, u, v) : 0.0;
+            for (int t = 0; t < n; ++t) {
+                v[t] -= r[k][i] * u[t];
+            }
+        }
+        double norm = dot(n, v, v);
+        keep[i] = norm > 1e-20 * norm0 && norm > 0.0;
+        r[i][i] = keep[i] ? sqrt(norm) : 1.0;
+        for (int t = 0; t < n; ++t) {
+            v[t] = keep[i] ? v[t] / r[i][i] : 0.0;
+        }
+        rhs[i] = dot(n, v, a->fk);
+    }
+    for (int i = m - 1; i >= 0; --i) {
+        double s = rhs[i];
+        for (int k = i + 1; k < m; ++k) {
+            s -= r[i][k] * gamma[k];
+        }
+        gamma[i] = keep[i] ? s / r[i][i] : 0.0;
+    }
+}
+
+/* One step: x the iterate the pass was made with, g = G(x); x receives the next iterate. */
+static void anderson_step(Anderson* a, double* x, const double* g) {
+    const int n = a->n;
+    for (int t = 0; t < n; ++t) {
+        a->fk[t] = g[t] - x[t];
+    }
+    double norm = sqrt(dot(n, a->fk, a->fk));
+    if (a->last_norm >= 0.0 && norm > a->last_norm) {
+        a->have = 0; /* the residual grew */
+    } else if (a->last_norm >= 0.0) {
+        /* The newest differences of the residual and of G. */
+        if (a->have == ANDERSON_DEPTH) {
+            size_t keep = (size_t)(ANDERSON_DEPTH - 1) * (size_t)n;
+            memmove(a->dF, a->dF + n, keep * sizeof *a->dF);
+            memmove(a->dG, a->dG + n, keep * sizeof *a->dG);
+            a->have--;
+        }
+        double* dF = a->dF + (size_t)a->have * (size_t)n;
+        double* dG = a->dG + (size_t)a->have * (size_t)n;
+        for (int t = 0; t < n; ++t) {
+            dF[t] = a->fk[t] - a->f[t];
+            dG[t] = g[t] - a->g[t];
+        }
+        a->have++;
+    }
+    double gamma[ANDERSON_DEPTH];
+    anderson_gamma(a, gamma);
+    for (int t = 0; t < n; ++t) {
+        a->f[t] = a->fk[t];
+        a->g[t] = g[t];
+        x[t] = g[t];
+        for (int i = 0; i < a->have; ++i) {
+            x[t] -= gamma[i] * a->dG[(size_t)i * (size_t)n + (size_t)t];
+        }
+    }
+    a->last_norm = norm;
+}
+
+/* Passes until the standard deviations the drag is linearised with are those of the response
+ * (each pass also calls the visitor, so that the girder stations hold the last pass's). */
 static fbStatus iterate(Ctx* c, BridgeWork* k, const fbSpectralDef* def, BridgeVisit visit,
                         void* user, int* iterations, double* change, char* msg, size_t msg_size) {
-    int nonlinear = 0;
+    int used = 0;
     for (int p = 0; p < c->np; ++p) {
         body_sigma_start(c, c->b + p,
                          def->sigma_start ? def->sigma_start + FB_SPECTRAL_SIGMAS * p : NULL);
         for (int s = 0; s < LINEARISED; ++s) {
-            nonlinear = nonlinear || sigma_used(c->b + p, s);
+            used += sigma_used(c->b + p, s);
         }
     }
+    Anderson acc;
+    memset(&acc, 0, sizeof acc);
+    double* x = malloc((size_t)(used > 0 ? used : 1) * 2 * sizeof *x);
+    if (!x || anderson_init(&acc, used) != FB_OK) {
+        free(x);
+        anderson_free(&acc);
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the linearisation");
+    }
+    double* g = x + used;
+    fbStatus st = FB_OK;
+    int converged = 0;
     *change = 0.0;
     for (int it = 1; it <= def->max_iterations; ++it) {
         for (int p = 0; p < c->np; ++p) {
             body_linearise(c->b + p);
         }
-        fbStatus st = k ? bridge_pass(c, k, NULL, NULL, msg, msg_size) : sim_pass(c, msg, msg_size);
+        st = k ? bridge_pass(c, k, visit, user, msg, msg_size) : sim_pass(c, msg, msg_size);
         if (st != FB_OK) {
-            return st;
+            break;
         }
-        /* The new standard deviations and their largest relative change. */
+        /* The response's standard deviations and their largest relative change. */
         double worst = 0.0;
+        int n = 0, positive = 1;
         for (int p = 0; p < c->np; ++p) {
             Body* b = c->b + p;
             for (int s = 0; s < LINEARISED; ++s) {
@@ -604,27 +736,42 @@ static fbStatus iterate(Ctx* c, BridgeWork* k, const fbSpectralDef* def, BridgeV
                 if (sigma_used(b, s)) {
                     double d = fabs(next - b->sigma[s]) / fmax(next, 1e-300);
                     worst = next > 0.0 ? fmax(worst, d) : worst;
+                    positive = positive && next > 0.0 && b->sigma[s] > 0.0;
+                    x[n] = b->sigma[s] > 0.0 ? log(b->sigma[s]) : 0.0;
+                    g[n++] = next > 0.0 ? log(next) : 0.0;
                 }
                 b->sigma[s] = next;
             }
         }
         *iterations = it;
         *change = worst;
-        if (!nonlinear || worst <= def->tolerance) {
-            /* The visitor's pass (the bridge's girder stations) at the fixed point. */
-            if (!visit) {
-                return FB_OK;
+        converged = used == 0 || worst <= def->tolerance;
+        if (converged) {
+            break;
+        }
+        if (!positive) {
+            continue; /* the plain step: a standard deviation is zero */
+        }
+        /* The accelerated next standard deviations. */
+        anderson_step(&acc, x, g);
+        n = 0;
+        for (int p = 0; p < c->np; ++p) {
+            for (int s = 0; s < LINEARISED; ++s) {
+                if (sigma_used(c->b + p, s)) {
+                    c->b[p].sigma[s] = exp(x[n++]);
+                }
             }
-            for (int p = 0; p < c->np; ++p) {
-                body_linearise(c->b + p);
-            }
-            return bridge_pass(c, k, visit, user, msg, msg_size);
         }
     }
-    return fb_fail(FB_ERR_NUMERIC, msg, msg_size,
-                   "spectral: the drag linearisation did not converge in %d iterations (last "
-                   "relative change %.3g)",
-                   def->max_iterations, *change);
+    free(x);
+    anderson_free(&acc);
+    if (st == FB_OK && !converged) {
+        return fb_fail(FB_ERR_NUMERIC, msg, msg_size,
+                       "spectral: the drag linearisation did not converge in %d iterations (last "
+                       "relative change %.3g)",
+                       def->max_iterations, *change);
+    }
+    return st;
 }
 
 /* The mean drag force on a pontoon (body frame, at the body origin) at its standard deviations. */

@@ -1,0 +1,152 @@
+/* The complex band LU with partial pivoting and its many-right-hand-side solve (spectral_band.h).
+ */
+#include "spectral_band.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+fbStatus fb_cband_init(fbCBand* a, int n, int kl, int ku) {
+    memset(a, 0, sizeof *a);
+    a->n = n;
+    a->kl = kl;
+    a->ku = ku;
+    a->ld = 2 * kl + ku + 1;
+    size_t size = (size_t)a->ld * (size_t)(n > 0 ? n : 1);
+    a->re = calloc(size, sizeof *a->re);
+    a->im = calloc(size, sizeof *a->im);
+    a->ipiv = malloc((size_t)(n > 0 ? n : 1) * sizeof *a->ipiv);
+    return a->re && a->im && a->ipiv ? FB_OK : FB_ERR_NOMEM;
+}
+
+void fb_cband_free(fbCBand* a) {
+    free(a->re);
+    free(a->im);
+    free(a->ipiv);
+    memset(a, 0, sizeof *a);
+}
+
+void fb_cband_zero(fbCBand* a) {
+    size_t size = (size_t)a->ld * (size_t)a->n;
+    memset(a->re, 0, size * sizeof *a->re);
+    memset(a->im, 0, size * sizeof *a->im);
+}
+
+/* Swaps rows p and q (p < q) over the columns from..to. */
+static void swap_rows(fbCBand* a, int p, int q, int from, int to) {
+    for (int k = from; k <= to; ++k) {
+        int x = fb_cband_at(a, p, k), y = fb_cband_at(a, q, k);
+        double t = a->re[x];
+        a->re[x] = a->re[y];
+        a->re[y] = t;
+        t = a->im[x];
+        a->im[x] = a->im[y];
+        a->im[y] = t;
+    }
+}
+
+int fb_cband_factor(fbCBand* a) {
+    const int n = a->n, kl = a->kl, ku = a->ku;
+    int ju = 0; /* the last column the fill-in has reached */
+    for (int j = 0; j < n; ++j) {
+        int km = kl < n - 1 - j ? kl : n - 1 - j;
+        double* cr = a->re + fb_cband_at(a, j, j);
+        double* ci = a->im + fb_cband_at(a, j, j);
+        /* The pivot: the largest |re| + |im| in the column (LAPACK's izamax). */
+        int jp = 0;
+        double big = fabs(cr[0]) + fabs(ci[0]);
+        for (int i = 1; i <= km; ++i) {
+            double v = fabs(cr[i]) + fabs(ci[i]);
+            if (v > big) {
+                big = v;
+                jp = i;
+            }
+        }
+        a->ipiv[j] = j + jp;
+        if (!(big > 0.0)) {
+            return j + 1;
+        }
+        int last = j + ku + jp < n - 1 ? j + ku + jp : n - 1;
+        ju = last > ju ? last : ju;
+        if (jp != 0) {
+            swap_rows(a, j, j + jp, j, ju);
+        }
+        /* The multipliers l_i = a_ij / a_jj. */
+        double d = cr[0] * cr[0] + ci[0] * ci[0];
+        double pr = cr[0] / d, pi = -ci[0] / d;
+        for (int i = 1; i <= km; ++i) {
+            double xr = cr[i], xi = ci[i];
+            cr[i] = xr * pr - xi * pi;
+            ci[i] = xr * pi + xi * pr;
+        }
+        /* The rank-one update of the columns j + 1 .. ju: a_ik -= l_i a_jk. */
+        for (int k = j + 1; k <= ju; ++k) {
+            double* kr = a->re + fb_cband_at(a, j, k);
+            double* ki = a->im + fb_cband_at(a, j, k);
+            double ur = kr[0], ui = ki[0];
+            if (ur == 0.0 && ui == 0.0) {
+                continue;
+            }
+            for (int i = 1; i <= km; ++i) {
+                kr[i] -= cr[i] * ur - ci[i] * ui;
+                ki[i] -= cr[i] * ui + ci[i] * ur;
+            }
+        }
+    }
+    return 0;
+}
+
+/* Row i of B minus (lr + i li) times row j. */
+static void axpy_row(int nrhs, double lr, double li, const double* jr, const double* ji, double* ir,
+                     double* ii) {
+    for (int r = 0; r < nrhs; ++r) {
+        ir[r] -= lr * jr[r] - li * ji[r];
+        ii[r] -= lr * ji[r] + li * jr[r];
+    }
+}
+
+void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi) {
+    const int n = a->n, kl = a->kl, kv = a->kl + a->ku;
+    const size_t m = (size_t)nrhs;
+    /* L: the row swaps and the multipliers, in their order. */
+    for (int j = 0; j < n - 1; ++j) {
+        int km = kl < n - 1 - j ? kl : n - 1 - j;
+        int p = a->ipiv[j];
+        if (p != j) {
+            for (size_t r = 0; r < m; ++r) {
+                double t = br[(size_t)j * m + r];
+                br[(size_t)j * m + r] = br[(size_t)p * m + r];
+                br[(size_t)p * m + r] = t;
+                t = bi[(size_t)j * m + r];
+                bi[(size_t)j * m + r] = bi[(size_t)p * m + r];
+                bi[(size_t)p * m + r] = t;
+            }
+        }
+        const double* lr = a->re + fb_cband_at(a, j, j);
+        const double* li = a->im + fb_cband_at(a, j, j);
+        for (int i = 1; i <= km; ++i) {
+            size_t row = (size_t)(j + i) * m;
+            axpy_row(nrhs, lr[i], li[i], br + (size_t)j * m, bi + (size_t)j * m, br + row,
+                     bi + row);
+        }
+    }
+    /* U, from the last row up: x_j = b_j / u_jj, then b_i -= u_ij x_j above it. */
+    for (int j = n - 1; j >= 0; --j) {
+        const double* ur = a->re + fb_cband_at(a, j, j);
+        const double* ui = a->im + fb_cband_at(a, j, j);
+        double d = ur[0] * ur[0] + ui[0] * ui[0];
+        double pr = ur[0] / d, pi = -ui[0] / d;
+        double* xr = br + (size_t)j * m;
+        double* xi = bi + (size_t)j * m;
+        for (size_t r = 0; r < m; ++r) {
+            double vr = xr[r], vi = xi[r];
+            xr[r] = vr * pr - vi * pi;
+            xi[r] = vr * pi + vi * pr;
+        }
+        int top = j - kv > 0 ? j - kv : 0;
+        for (int i = top; i < j; ++i) {
+            /* u_ij is stored at offset i - j from the diagonal of column j. */
+            axpy_row(nrhs, ur[i - j], ui[i - j], xr, xi, br + (size_t)i * m, bi + (size_t)i * m);
+        }
+    }
+}

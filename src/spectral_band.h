@@ -1,0 +1,41 @@
+/* A complex general band matrix, its LU factorisation with partial pivoting and solves with many
+ * right-hand sides at once (private to spectral). The real and imaginary parts are held apart so
+ * that the inner loops are plain real arithmetic over the right-hand sides (the frequency
+ * domain's components of one frequency), which the compiler vectorises. The algorithm is
+ * LAPACK's zgbtf2 / zgbtrs (Golub and Van Loan, "Matrix Computations", 4.3.5): the same pivots
+ * and fill-in. */
+#ifndef FREEBOARD_SPECTRAL_BAND_H
+#define FREEBOARD_SPECTRAL_BAND_H
+
+#include <freeboard/status.h>
+
+typedef struct fbCBand {
+    int n;      /* order */
+    int kl, ku; /* sub- and super-diagonals */
+    int ld;     /* 2 kl + ku + 1: rows of the storage (kl rows for the fill-in) */
+    double* re; /* ld x n, column-major: element (i, j) at (kl + ku + i - j) + ld j */
+    double* im; /* the same of the imaginary parts */
+    int* ipiv;  /* n: the row swapped with row j at step j */
+} fbCBand;
+
+/* Allocates a zero band of order n; FB_ERR_NOMEM. Free with fb_cband_free. */
+fbStatus fb_cband_init(fbCBand* a, int n, int kl, int ku);
+void fb_cband_free(fbCBand* a);
+
+/* Sets every stored value (the fill-in rows too) to zero. */
+void fb_cband_zero(fbCBand* a);
+
+/* Element (i, j), |i - j| within the band. */
+static inline int fb_cband_at(const fbCBand* a, int i, int j) {
+    return (a->kl + a->ku + i - j) + a->ld * j;
+}
+
+/* Factors in place: P A = L U. Returns the 1-based index of the first zero pivot (the matrix is
+ * singular), else 0. */
+int fb_cband_factor(fbCBand* a);
+
+/* Solves A X = B after fb_cband_factor for `nrhs` right-hand sides held row by row: B(i, r) at
+ * br[i * nrhs + r], bi the same of the imaginary parts; X replaces B. */
+void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi);
+
+#endif
