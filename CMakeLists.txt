@@ -88,6 +88,7 @@ set(FB_SOURCES
   src/bridge_sim.c
   src/bridge_modes.c
   src/bridge_run.c
+  src/runner.c
   src/numtext.c
   src/series.c
   src/series_read.c

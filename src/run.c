@@ -272,10 +272,10 @@ const char* fb_run_channel_name(int channel) {
 }
 
 /* Units and long names of the written channels (UDUNITS text). */
-static const char* const channel_units[FB_RUN_WRITTEN] = {
-    "m", "m", "m", "m", "rad", "rad", "rad", "m s-2", "rad s-2", "rad s-2",
-    "m", "m", "1", "m", "N",   "N m", "N m", "N",     "N m",     "N m"};
-static const char* const channel_long_names[FB_RUN_WRITTEN] = {
+static const char* const channel_units[FB_RUN_CHANNELS] = {
+    "m", "m", "m", "m", "rad", "rad", "rad", "m s-2", "rad s-2", "rad s-2", "m",
+    "m", "1", "m", "N", "N m", "N m", "N",   "N m",   "N m",     "N",       "1"};
+static const char* const channel_long_names[FB_RUN_CHANNELS] = {
     "incident wave elevation at the body origin",
     "surge of the body origin",
     "sway of the body origin",
@@ -295,12 +295,14 @@ static const char* const channel_long_names[FB_RUN_WRITTEN] = {
     "water-on-deck pitch moment",
     "restoring correction, heave force (memo eq. 12)",
     "restoring correction, roll moment (memo eq. 12)",
-    "restoring correction, pitch moment (memo eq. 12)"};
+    "restoring correction, pitch moment (memo eq. 12)",
+    "heave excitation force",
+    "Newton iterations of the step"};
 
-fbStatus fb_run_layout(const fbSim* sim, int cells, fbSeriesLayout** out) {
+fbStatus fb_run_layout(const fbSim* sim, int cells, int all, fbSeriesLayout** out) {
     fbSeriesLayout* l = NULL;
     fbStatus st = fb_series_layout_create(&l);
-    for (int c = 0; st == FB_OK && c < FB_RUN_WRITTEN; ++c) {
+    for (int c = 0; st == FB_OK && c < (all ? FB_RUN_CHANNELS : FB_RUN_WRITTEN); ++c) {
         fbSeriesChannel ch = {channel_names[c],      channel_names[c], channel_units[c],
                               channel_long_names[c], FB_SERIES_SCALAR, 0};
         st = fb_series_layout_add(l, &ch);
@@ -336,15 +338,15 @@ fbStatus fb_run_layout(const fbSim* sim, int cells, fbSeriesLayout** out) {
     return st;
 }
 
-void fb_run_row(const fbSim* sim, const fbSimSample* s, const fbSimState* state, int cells,
+void fb_run_row(const fbSim* sim, const fbSimSample* s, const fbSimState* state, int cells, int all,
                 double* values) {
     double v[FB_RUN_CHANNELS];
+    const int n = all ? FB_RUN_CHANNELS : FB_RUN_WRITTEN;
     fb_run_channel_values(s, v);
-    memcpy(values, v, FB_RUN_WRITTEN * sizeof *values);
+    memcpy(values, v, (size_t)n * sizeof *values);
     if (cells) {
         const fbCells* cl = fb_deck_cells(fb_sim_deck(sim));
-        memcpy(values + FB_RUN_WRITTEN, fb_sim_cell_zeta(state),
-               (size_t)cl->count * sizeof *values);
+        memcpy(values + n, fb_sim_cell_zeta(state), (size_t)cl->count * sizeof *values);
     }
 }
 

@@ -111,10 +111,6 @@ typedef struct SimulateOptions {
 /* Reads them from the command line (prints the error, returns CLI_EXIT_USAGE). */
 int cli_simulate_options(const CliArgs* args, SimulateOptions* options);
 
-/* 1 once SIGINT or SIGTERM arrived (or a run failed and asked the others to stop). */
-int cli_simulate_interrupted(void);
-void cli_simulate_stop(void);
-
 /* The NetCDF attributes of a run's time series (title, history, source, the case text). */
 void cli_simulate_attributes(const CliArgs* args, const fbCaseDef* def, const char* case_path,
                              char* case_text, fbSeriesWriterDef* attrs, char* title,
@@ -122,11 +118,6 @@ void cli_simulate_attributes(const CliArgs* args, const fbCaseDef* def, const ch
 
 /* The resolved case as YAML text (malloc'd), or NULL. */
 char* cli_case_text(const fbCaseDef* def);
-
-/* freeboard simulate on a bridge case (cmd_simulate_bridge.c): writes into `dir` as one set. */
-struct RunLog;
-int cli_simulate_bridge(const CliArgs* args, fbCaseDef* def, const char* case_path, const char* dir,
-                        const SimulateOptions* options, struct RunLog* log);
 
 /* freeboard spectral --scatter (cmd_spectral_scatter.c): long-term rates into `dir`. */
 int cli_spectral_scatter(const CliArgs* args, const fbCaseDef* def, const char* case_path,

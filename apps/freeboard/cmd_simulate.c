@@ -17,6 +17,7 @@
 #include "cli.h"
 #include "plot.h"
 #include "runout.h"
+#include "simulate_report.h"
 
 static const CliOption simulate_options[] = {
     {"case", "FILE", "the case file (alias of the first argument)"},
@@ -98,14 +99,6 @@ int cli_simulate_options(const CliArgs* args, SimulateOptions* o) {
     return CLI_EXIT_OK;
 }
 
-int cli_simulate_interrupted(void) {
-    return atomic_load(&interrupted);
-}
-
-void cli_simulate_stop(void) {
-    atomic_store(&interrupted, 1);
-}
-
 void cli_simulate_attributes(const CliArgs* args, const fbCaseDef* def, const char* case_path,
                              char* case_text, fbSeriesWriterDef* attrs, char* title,
                              size_t title_size, char* history, size_t history_size) {
@@ -141,66 +134,82 @@ char* cli_case_text(const fbCaseDef* def) {
     return text;
 }
 
-/* What the main run's time loop feeds: the series, the event windows, the progress bar, the
- * shallow-water depth field at the largest event. */
+/* What the time loop of the run with deck loads feeds: the series, the event windows (keyed by
+ * the layout's H_max channels, and by its clearance_min channel or else its eta3 channels), the
+ * shallow-water depth field at the largest event, the progress bar. */
 typedef struct MainLoop {
-    const fbSim* sim;
+    const fbRunner* runner;
     SeriesOut* series;
-    RowWindow* window_H;     /* around the largest H */
-    RowWindow* window_clear; /* around the lowest deck clearance */
-    double* row;
-    int cells, progress;
+    SimulateEvents* events;
+    int *wet_cols, wet_count; /* the H_max channels */
+    int *dry_cols, dry_count; /* clearance_min (keyed by -value) or eta3 (by |value|) */
+    int dry_clearance;
+    int fz_col; /* Fz_deck, for the depth field */
+    int progress;
     const char* label;
     long next_bar;
-    double write_time; /* [s] in the writers */
-    double* depth;     /* the depth field at the largest event, or NULL */
-    double depth_Fz, depth_t;
 } MainLoop;
 
-static int main_sample(void* user, const fbSimSample* s, const fbSimState* st, int recorded, long k,
-                       long steps) {
+/* The channels of a quantity in a layout (into cols, at most `max`). */
+static int quantity_columns(const fbSeriesLayout* layout, const char* quantity, int* cols) {
+    int n = 0;
+    for (int c = 0; c < fb_series_layout_count(layout); ++c) {
+        if (strcmp(fb_series_layout_channel(layout, c)->quantity, quantity) == 0) {
+            cols[n++] = c;
+        }
+    }
+    return n;
+}
+
+static int main_row(void* user, const fbRunnerRow* row) {
     MainLoop* ml = user;
     if (atomic_load(&interrupted)) {
         return 1;
     }
-    if (!recorded) {
+    if (ml->progress && row->step >= ml->next_bar) {
+        draw_progress(ml->label, (double)row->step / row->steps);
+        ml->next_bar = row->step + row->steps / 200 + 1;
+    }
+    if (!row->values) {
         return 0;
     }
-    fb_run_row(ml->sim, s, st, ml->cells, ml->row);
-    double t0 = runout_now();
-    if (series_out_write(ml->series, s->t, ml->row) != 0) {
+    const double* v = row->values;
+    if (series_out_write(ml->series, row->t, v) != 0) {
         return 1;
     }
-    ml->write_time += runout_now() - t0;
-    row_window_add(ml->window_H, s->t, ml->row, s->deck.H_max > 0.0 ? s->deck.H_max : -INFINITY);
-    row_window_add(ml->window_clear, s->t, ml->row, -s->deck.clearance_min);
-    if (ml->depth && s->deck.Fz < ml->depth_Fz) {
-        ml->depth_Fz = s->deck.Fz;
-        ml->depth_t = s->t;
-        fb_sim_flow_depth(ml->sim, st, ml->depth);
+
+    /* The keys of the event windows. */
+    double H = -INFINITY, dry = ml->dry_clearance ? -INFINITY : 0.0;
+    for (int i = 0; i < ml->wet_count; ++i) {
+        if (v[ml->wet_cols[i]] > 0.0 && v[ml->wet_cols[i]] > H) {
+            H = v[ml->wet_cols[i]];
+        }
     }
-    if (ml->progress && k >= ml->next_bar) {
-        draw_progress(ml->label, (double)k / steps);
-        ml->next_bar = k + steps / 200 + 1;
+    for (int i = 0; i < ml->dry_count; ++i) {
+        double x = v[ml->dry_cols[i]];
+        dry = fmax(dry, ml->dry_clearance ? -x : fabs(x));
+    }
+    SimulateEvents* ev = ml->events;
+    row_window_add(&ev->wet, row->t, v, H);
+    row_window_add(&ev->dry, row->t, v, dry);
+    if (ev->depth && v[ml->fz_col] < ev->depth_Fz) {
+        ev->depth_Fz = v[ml->fz_col];
+        ev->depth_t = row->t;
+        fb_runner_flow_depth(ml->runner, row, ev->depth);
     }
     return 0;
 }
 
-static int stop_sample(void* user, const fbSimSample* s, const fbSimState* st, int recorded, long k,
-                       long steps) {
+static int stop_row(void* user, const fbRunnerRow* row) {
     (void)user;
-    (void)s;
-    (void)st;
-    (void)recorded;
-    (void)k;
-    (void)steps;
+    (void)row;
     return atomic_load(&interrupted);
 }
 
 /* The baseline's run, in a thread of its own or in turn. */
 typedef struct BaselineJob {
-    const fbSim* sim;
-    fbRunStats* stats;
+    fbRunner* runner;
+    fbRunnerStats* stats;
     fbStatus status;
     int stopped;
     char msg[512];
@@ -209,30 +218,30 @@ typedef struct BaselineJob {
 static void* baseline_thread(void* user) {
     BaselineJob* j = user;
     j->status =
-        fb_run_model(j->sim, j->stats, stop_sample, NULL, &j->stopped, j->msg, sizeof j->msg);
+        fb_runner_model(j->runner, 1, j->stats, stop_row, NULL, &j->stopped, j->msg, sizeof j->msg);
     if (j->status != FB_OK) {
         atomic_store(&interrupted, 1); /* stop the other run too */
     }
     return NULL;
 }
 
-/* Runs the model (feeding `ml`) and the baseline (may be NULL), side by side with two threads.
- * Returns CLI_EXIT_OK, 130 when interrupted, or an error (printed). */
-static int run_models(const CliArgs* args, const fbSim* sim, fbRunStats* r, MainLoop* ml,
-                      const fbSim* baseline, fbRunStats* rb, int threads) {
+/* Runs the model (feeding `ml`) and, with `with_baseline`, the baseline, side by side with two
+ * threads. Returns CLI_EXIT_OK, 130 when interrupted, or an error (printed). */
+static int run_models(const CliArgs* args, fbRunner* runner, fbRunnerStats* with, MainLoop* ml,
+                      int with_baseline, fbRunnerStats* without, int threads) {
     char msg[512];
-    BaselineJob job = {baseline, rb, FB_OK, 0, ""};
+    BaselineJob job = {runner, without, FB_OK, 0, ""};
     pthread_t thread;
     int side =
-        baseline && threads >= 2 && pthread_create(&thread, NULL, baseline_thread, &job) == 0;
+        with_baseline && threads >= 2 && pthread_create(&thread, NULL, baseline_thread, &job) == 0;
     int stopped = 0;
-    fbStatus st = fb_run_model(sim, r, main_sample, ml, &stopped, msg, sizeof msg);
+    fbStatus st = fb_runner_model(runner, 0, with, main_row, ml, &stopped, msg, sizeof msg);
     if (st != FB_OK) {
         atomic_store(&interrupted, 1);
     }
     if (side) {
         pthread_join(thread, NULL);
-    } else if (baseline && st == FB_OK && !stopped) {
+    } else if (with_baseline && st == FB_OK && !stopped) {
         baseline_thread(&job);
     }
     if (ml->progress) {
@@ -243,8 +252,13 @@ static int run_models(const CliArgs* args, const fbSim* sim, fbRunStats* r, Main
         return CLI_EXIT_ERROR;
     }
     if (st != FB_OK || job.status != FB_OK) {
-        cli_error(args, "%s (%s)", st != FB_OK ? msg : job.msg,
-                  st != FB_OK ? "with deck loads" : "baseline");
+        /* A pontoon's message names the run; a bridge's names the pontoon and time. */
+        if (fb_runner_bridge_run(runner)) {
+            cli_error(args, "%s", st != FB_OK ? msg : job.msg);
+        } else {
+            cli_error(args, "%s (%s)", st != FB_OK ? msg : job.msg,
+                      st != FB_OK ? "with deck loads" : "baseline");
+        }
         return CLI_EXIT_ERROR;
     }
     if (stopped || job.stopped) {
@@ -254,70 +268,38 @@ static int run_models(const CliArgs* args, const fbSim* sim, fbRunStats* r, Main
     return CLI_EXIT_OK;
 }
 
-/* Prints the side-by-side table of the run with and without deck loads. */
-static void print_table(const fbCaseDef* def, const fbRunStats* r, const fbRunStats* base) {
-    printf("\nfreeboard simulate: case '%s', %.0f s recorded\n\n", def->name, def->sim.duration);
-    printf("  %-14s %14s %14s", "channel", "max |x|", "std");
-    if (base) {
-        printf(" %14s %14s", "baseline max", "baseline std");
+/* The loop's event keys and buffers for a layout. Returns 0, or -1 out of memory. */
+static int main_loop_init(MainLoop* ml, const fbRunner* runner, const fbSeriesLayout* layout,
+                          SeriesOut* series, SimulateEvents* ev, int progress) {
+    int width = fb_series_layout_count(layout);
+    double interval = fb_runner_case(runner)->sim.output_interval;
+    memset(ml, 0, sizeof *ml);
+    ml->runner = runner;
+    ml->series = series;
+    ml->events = ev;
+    ml->progress = progress;
+    ml->label = fb_runner_bridge_run(runner) ? "bridge" : "with deck loads";
+    ml->wet_cols = malloc((size_t)width * sizeof *ml->wet_cols);
+    ml->dry_cols = malloc((size_t)width * sizeof *ml->dry_cols);
+    if (!ml->wet_cols || !ml->dry_cols || row_window_init(&ev->wet, width, interval, 30.0) != 0 ||
+        row_window_init(&ev->dry, width, interval, 30.0) != 0) {
+        return -1;
     }
-    printf("\n");
-    static const int rows[] = {0, 3, 4, 5, 7, 11, 14, 15};
-    static const char* const units[] = {"m", "m", "rad", "rad", "m/s^2", "m", "N", "N m"};
-    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; ++i) {
-        int c = rows[i];
-        const fbChannelStats* s = &r->ch[c];
-        printf("  %-8s %-5s %14.5g %14.5g", fb_run_channel_name(c), units[i],
-               fmax(fabs(s->min), fabs(s->max)), fb_channel_std(s));
-        if (base) {
-            const fbChannelStats* b = &base->ch[c];
-            printf(" %14.5g %14.5g", fmax(fabs(b->min), fabs(b->max)), fb_channel_std(b));
-        }
-        printf("\n");
+    ml->wet_count = quantity_columns(layout, "H_max", ml->wet_cols);
+    ml->dry_count = quantity_columns(layout, "clearance_min", ml->dry_cols);
+    ml->dry_clearance = ml->dry_count > 0;
+    if (!ml->dry_clearance) {
+        ml->dry_count = quantity_columns(layout, "eta3", ml->dry_cols);
     }
-    printf("\n  freeboard exceedance: %d events, %.2f s in all", r->exceedance.count,
-           r->exceedance.duration);
-    if (r->exceedance.count) {
-        printf(", largest H %.3f m at t = %.2f s, largest Fz %.4g kN at t = %.2f s", r->H_max,
-               r->H_max_t, r->Fz_min / 1e3, r->Fz_min_t);
-    }
-    printf("\n  deck below still water: %d events, lowest clearance %.3f m at t = %.2f s\n",
-           r->submerged.count, r->clearance_min, r->clearance_min_t);
-    if (r->unconverged > 0) {
-        printf("  warning: %ld steps did not converge within simulation.max_iterations\n",
-               r->unconverged);
-    }
-}
-
-/* Prints what the models chose: the CFD rule and the radiation memory. */
-static void print_model_notes(const fbSim* sim) {
-    fbCfdChoice cfd = fb_sim_cfd_choice(sim);
-    if (cfd.used) {
-        printf("  long axis (%s): KC %.3g at Tp %.3g s -> added mass %.4g t, damping %.4g kN s/m "
-               "(%s at T %.3g s%s)\n",
-               cfd.from_file ? "coefficients file" : "viscous cfd", cfd.kc, cfd.period,
-               cfd.added_mass / 1e3, cfd.damping / 1e3,
-               cfd.from_file ? "entry" : "CFD report Table 20", cfd.table_period,
-               cfd.clamped ? ", KC clamped to the cases" : "");
-    }
-    fbMemoryReport mem;
-    if (fb_sim_memory(sim, &mem)) {
-        /* With A_inf in the table, how far Ogilvie's estimate is from it; without, how much
-         * that estimate spreads over the frequencies (the one A_inf the memory uses). */
-        double spread = 0.0;
-        for (int i = 0; i < 6; ++i) {
-            spread = fmax(spread, mem.ogilvie_spread[i]);
-        }
-        printf("  radiation memory: K(t) to %.4g s from B(w) up to %.4g rad/s; A_inf from %s",
-               mem.t_max, mem.w_max, mem.a_inf_from_table ? "the table" : "the Ogilvie relation");
-        if (mem.a_inf_from_table && mem.ogilvie_error >= 0) {
-            printf(", Ogilvie check %.2g %%\n", 100.0 * mem.ogilvie_error);
-        } else {
-            printf(" (no A_inf in the table to check it against); its spread over the frequencies "
-                   "up to %.2g %%\n",
-                   100.0 * spread);
+    const fbCells* flow = fb_runner_flow_cells(runner);
+    ml->fz_col = fb_series_layout_find(layout, "Fz_deck");
+    if (flow && ml->fz_col >= 0) {
+        ev->depth = calloc((size_t)flow->count, sizeof *ev->depth);
+        if (!ev->depth) {
+            return -1;
         }
     }
+    return 0;
 }
 
 /* Applies --duration, --dt, --output-interval and --seed to a case; `case_path` (may be NULL)
@@ -360,59 +342,121 @@ static int apply_overrides(const CliArgs* args, fbCaseDef* def, const char* case
     return CLI_EXIT_OK;
 }
 
-/* deck_depth.csv and its figure: the depth over the deck at the largest event (shallow-water
- * model). Returns 0, or -1 with the reason in msg when the file cannot be written whole. */
-static int write_deck_depth(const ResultSet* rs, const fbSim* sim, const MainLoop* ml, char* msg,
-                            size_t msg_size) {
-    const fbCells* flow = fb_sim_flow_cells(sim);
-    char path[1200];
-    FILE* f =
-        runout_create(result_set_path(rs, "deck_depth.csv", path, sizeof path), msg, msg_size);
-    if (!f) {
-        return -1;
+/* The run's result set: the resolved case, the series, the summary, the figures, log.txt,
+ * then the set in place. Returns the exit code (errors printed). */
+static int write_run(const CliArgs* args, fbRunner* runner, const char* case_path, const char* dir,
+                     const SimulateOptions* opt, RunLog* log) {
+    char msg[1024];
+    const fbCaseDef* resolved = fb_runner_case(runner);
+    ResultSet rs;
+    SeriesOut series;
+    SimulateEvents ev;
+    MainLoop ml;
+    fbSeriesLayout* layout = NULL;
+    fbRunnerStats *with = NULL, *without = NULL;
+    memset(&series, 0, sizeof series);
+    memset(&ev, 0, sizeof ev);
+    memset(&ml, 0, sizeof ml);
+    char* case_text = cli_case_text(resolved);
+    char title[256], history[1400];
+    fbSeriesWriterDef attrs;
+    cli_simulate_attributes(args, resolved, case_path, case_text, &attrs, title, sizeof title,
+                            history, sizeof history);
+    if (result_set_open(&rs, dir, msg, sizeof msg) != 0) {
+        cli_error(args, "%s", msg);
+        free(case_text);
+        return CLI_EXIT_ERROR;
     }
-    fprintf(f, "t,x,y,h\n");
-    for (int i = 0; i < flow->count; ++i) {
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", ml->depth_t, flow->x[i], flow->y[i], ml->depth[i]);
-    }
-    if (runout_close(f, path, msg, msg_size) != 0) {
-        return -1;
-    }
-    char title[160];
-    snprintf(title, sizeof title, "water on deck at t = %.2f s (largest Fz %.4g kN)", ml->depth_t,
-             ml->depth_Fz / 1e3);
-    if (plot_available()) {
-        plot_deck_depth(rs->tmp, "deck_depth", "deck_depth.csv", title);
-    }
-    return 0;
-}
 
-/* The time window around the largest exceedance (or the lowest clearance) from the rows kept
- * during the run: window.csv (timeseries.csv's first columns) and its figure. Returns 1 when
- * drawn. */
-static int write_window(const ResultSet* rs, const fbCaseDef* def, const fbRunStats* r,
-                        const RowWindow* w, const fbSeriesLayout* layout, char* msg,
-                        size_t msg_size) {
-    int columns[FB_RUN_WRITTEN];
-    const char* names[FB_RUN_WRITTEN];
-    for (int c = 0; c < FB_RUN_WRITTEN; ++c) {
-        columns[c] = c;
-        names[c] = fb_series_layout_channel(layout, c)->name;
+    /* The first files: the resolved case, the time series' headers. */
+    int rc = CLI_EXIT_ERROR;
+    if (!case_text || fb_runner_layout(runner, &layout) != FB_OK ||
+        fb_runner_stats_create(runner, &with) != FB_OK ||
+        fb_runner_stats_create(runner, &without) != FB_OK) {
+        cli_error(args, "out of memory");
+        goto done;
+    }
+    if (result_set_write_text(&rs, "case.resolved.yml", case_text, msg, sizeof msg) != 0) {
+        cli_error(args, "%s", msg);
+        goto done;
+    }
+    int so = series_out_open(&series, &rs, layout, opt->formats, opt->channels, opt->deflate,
+                             &attrs, msg, sizeof msg);
+    if (so != 0) {
+        cli_error(args, "%s%s", so == 2 ? "--channels: " : "", msg);
+        rc = so == 2 ? CLI_EXIT_USAGE : CLI_EXIT_ERROR;
+        goto done;
+    }
+    if (main_loop_init(&ml, runner, layout, &series, &ev, opt->progress) != 0) {
+        cli_error(args, "out of memory");
+        goto done;
+    }
+    run_log_phase(log, "set-up");
+
+    /* The runs, side by side when two threads may run. */
+    rc = run_models(args, runner, with, &ml, opt->baseline, without, opt->threads);
+    if (rc != CLI_EXIT_OK) {
+        goto done;
+    }
+    run_log_phase(log, "solve");
+
+    /* The series closed, the summary. */
+    rc = CLI_EXIT_ERROR;
+    if (series_out_close(&series, msg, sizeof msg) != 0) {
+        cli_error(args, "%s", msg);
+        goto done;
     }
     char path[1200];
-    if (row_window_write(w, result_set_path(rs, "window.csv", path, sizeof path), FB_RUN_WRITTEN,
-                         columns, names, msg, msg_size) != 0) {
-        return -1;
+    FILE* sf =
+        runout_create(result_set_path(&rs, "summary.json", path, sizeof path), msg, sizeof msg);
+    if (sf) {
+        fb_runner_summary_write(sf, runner, with, opt->baseline ? without : NULL);
     }
-    if (!plot_available()) {
-        return 0;
+    if (!sf || runout_close(sf, path, msg, sizeof msg) != 0) {
+        cli_error(args, "%s", msg);
+        goto done;
     }
-    char title[512];
-    double t = r->exceedance.count ? r->H_max_t : r->clearance_min_t;
-    snprintf(title, sizeof title, "%s: the largest freeboard exceedance, H = %.3f m at t = %.2f s",
-             def->name, r->H_max, t);
-    return plot_time_window(rs->tmp, "window", "window.csv", t, 30.0, title,
-                            def->pontoon.freeboard) == 0;
+    run_log_phase(log, "output");
+
+    /* The figures, in the new set. */
+    int drawn = 0, along = 0;
+    if (simulate_figures(&rs, runner, with, opt->baseline ? without : NULL, &ev, layout, &drawn,
+                         &along, msg, sizeof msg) != 0) {
+        cli_error(args, "%s", msg);
+        goto done;
+    }
+    if (atomic_load(&interrupted)) {
+        cli_error(args, "interrupted while drawing the figures; nothing was written");
+        rc = 130;
+        goto done;
+    }
+    run_log_phase(log, "figures");
+
+    /* log.txt, then the set in place. */
+    if (run_log_write(log, &rs, "freeboard simulate", msg, sizeof msg) != 0 ||
+        result_set_commit(&rs, msg, sizeof msg) != 0) {
+        cli_error(args, "%s", msg);
+        goto done;
+    }
+    rc = CLI_EXIT_OK;
+    simulate_print(runner, with, opt->baseline ? without : NULL, &ev, dir, opt->formats, drawn,
+                   along);
+
+done:
+    if (rc != CLI_EXIT_OK) {
+        series_out_close(&series, msg, sizeof msg);
+        result_set_abort(&rs);
+    }
+    row_window_free(&ev.wet);
+    row_window_free(&ev.dry);
+    free(ev.depth);
+    free(ml.wet_cols);
+    free(ml.dry_cols);
+    free(case_text);
+    fb_series_layout_destroy(layout);
+    fb_runner_stats_destroy(with);
+    fb_runner_stats_destroy(without);
+    return rc;
 }
 
 static int run_simulate(const CliArgs* args) {
@@ -441,172 +485,23 @@ static int run_simulate(const CliArgs* args) {
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
 
-    /* A bridge case: every pontoon on the girder in one model. */
-    if (def.bridge.bridge.pontoon_count > 0) {
-        return cli_simulate_bridge(args, &def, case_path, dir, &opt, &log);
-    }
-
-    /* The prepared run: files read, defaults resolved, models built. */
-    fbRun* run = NULL;
-    if (fb_run_create(&def, case_path, opt.baseline, &run, msg, sizeof msg, warnings,
-                      sizeof warnings) != FB_OK) {
+    /* The prepared run, a pontoon or a bridge: files read, defaults resolved, models built. */
+    fbRunnerDef rd = fb_runner_def_default();
+    rd.def = &def;
+    rd.case_path = case_path;
+    rd.baseline = opt.baseline;
+    rd.side_by_side = opt.threads >= 2;
+    rd.cells = cli_flag(args, "cells");
+    fbRunner* runner = NULL;
+    if (fb_runner_create(&rd, &runner, msg, sizeof msg, warnings, sizeof warnings) != FB_OK) {
         cli_error(args, "%s", msg);
         return CLI_EXIT_ERROR;
     }
     if (warnings[0] != '\0') {
         fprintf(stderr, "freeboard simulate: warning: %s", warnings);
     }
-    const fbCaseDef* resolved = fb_run_case(run);
-    const fbSim* sim = fb_run_sim(run);
-    int cells = cli_flag(args, "cells");
-
-    /* The result set and its first files: the resolved case, the time series' headers. */
-    ResultSet rs;
-    SeriesOut series;
-    fbSeriesLayout* layout = NULL;
-    RowWindow wh, wc;
-    MainLoop ml;
-    memset(&series, 0, sizeof series);
-    memset(&wh, 0, sizeof wh);
-    memset(&wc, 0, sizeof wc);
-    memset(&ml, 0, sizeof ml);
-    char* case_text = cli_case_text(resolved);
-    char title[256], history[1400];
-    fbSeriesWriterDef attrs;
-    cli_simulate_attributes(args, resolved, case_path, case_text, &attrs, title, sizeof title,
-                            history, sizeof history);
-    if (result_set_open(&rs, dir, msg, sizeof msg) != 0) {
-        cli_error(args, "%s", msg);
-        free(case_text);
-        fb_run_destroy(run);
-        return CLI_EXIT_ERROR;
-    }
-    rc = CLI_EXIT_ERROR;
-    if (!case_text || fb_run_layout(sim, cells, &layout) != FB_OK) {
-        cli_error(args, "out of memory");
-        goto done;
-    }
-    if (result_set_write_text(&rs, "case.resolved.yml", case_text, msg, sizeof msg) != 0) {
-        cli_error(args, "%s", msg);
-        goto done;
-    }
-    int so = series_out_open(&series, &rs, layout, opt.formats, opt.channels, opt.deflate, &attrs,
-                             msg, sizeof msg);
-    if (so != 0) {
-        cli_error(args, "%s%s", so == 2 ? "--channels: " : "", msg);
-        rc = so == 2 ? CLI_EXIT_USAGE : CLI_EXIT_ERROR;
-        goto done;
-    }
-    int width = fb_series_layout_count(layout);
-    ml = (MainLoop){sim,
-                    &series,
-                    &wh,
-                    &wc,
-                    malloc((size_t)width * sizeof(double)),
-                    cells,
-                    opt.progress,
-                    "with deck loads",
-                    0,
-                    0.0,
-                    NULL,
-                    0.0,
-                    0.0};
-    if (fb_sim_flow_cells(sim)) {
-        ml.depth = calloc((size_t)fb_sim_flow_cells(sim)->count, sizeof *ml.depth);
-    }
-    if (!ml.row || row_window_init(&wh, width, resolved->sim.output_interval, 30.0) != 0 ||
-        row_window_init(&wc, width, resolved->sim.output_interval, 30.0) != 0) {
-        cli_error(args, "out of memory");
-        goto done;
-    }
-    run_log_phase(&log, "set-up");
-
-    /* The runs, side by side when two threads may run. */
-    static fbRunStats main_stats, base_stats;
-    fb_run_stats_init(&main_stats);
-    fb_run_stats_init(&base_stats);
-    rc = run_models(args, sim, &main_stats, &ml, opt.baseline ? fb_run_baseline(run) : NULL,
-                    &base_stats, opt.threads);
-    if (rc != CLI_EXIT_OK) {
-        goto done;
-    }
-    run_log_phase(&log, "solve");
-
-    /* The series closed, the summary, the event window. */
-    rc = CLI_EXIT_ERROR;
-    if (series_out_close(&series, msg, sizeof msg) != 0) {
-        cli_error(args, "%s", msg);
-        goto done;
-    }
-    char path[1200];
-    FILE* sf =
-        runout_create(result_set_path(&rs, "summary.json", path, sizeof path), msg, sizeof msg);
-    if (sf) {
-        fb_run_write_summary(sf, resolved, &main_stats, opt.baseline ? &base_stats : NULL);
-    }
-    if (!sf || runout_close(sf, path, msg, sizeof msg) != 0) {
-        cli_error(args, "%s", msg);
-        goto done;
-    }
-    run_log_phase(&log, "output");
-
-    /* The figures, in the new set. */
-    int drawn = write_window(&rs, resolved, &main_stats, main_stats.exceedance.count ? &wh : &wc,
-                             layout, msg, sizeof msg);
-    if (drawn < 0) {
-        cli_error(args, "%s", msg);
-        goto done;
-    }
-    if (ml.depth && ml.depth_Fz < 0.0 && write_deck_depth(&rs, sim, &ml, msg, sizeof msg) != 0) {
-        cli_error(args, "%s", msg);
-        goto done;
-    }
-    if (atomic_load(&interrupted)) {
-        cli_error(args, "interrupted while drawing the figures; nothing was written");
-        rc = 130;
-        goto done;
-    }
-    run_log_phase(&log, "figures");
-
-    /* log.txt, then the set in place. */
-    if (run_log_write(&log, &rs, "freeboard simulate", msg, sizeof msg) != 0 ||
-        result_set_commit(&rs, msg, sizeof msg) != 0) {
-        cli_error(args, "%s", msg);
-        goto done;
-    }
-    rc = CLI_EXIT_OK;
-    print_table(resolved, &main_stats, opt.baseline ? &base_stats : NULL);
-    print_model_notes(sim);
-    if (main_stats.has_flow) {
-        printf("  deck flow: inflow %.6g kg, outflow %.6g kg, on deck at the end %.6g kg "
-               "(balance %.2g kg)\n",
-               main_stats.flow_in, main_stats.flow_out, main_stats.flow_water,
-               main_stats.flow_in - main_stats.flow_out - main_stats.flow_water);
-    }
-    if (ml.depth && ml.depth_Fz < 0.0) {
-        printf("  deck depth at the largest event (t = %.2f s): %s/deck_depth.csv\n", ml.depth_t,
-               dir);
-    }
-    printf("\n  wrote %s/{case.resolved.yml,%s,summary.json,window.csv,log.txt}\n", dir,
-           series_out_names(opt.formats));
-    if (drawn) {
-        printf("  plot: %s/window.svg, window.png (script window.gp)\n", dir);
-    } else if (!plot_available()) {
-        printf("  note: gnuplot was not found; no time-window plot (install gnuplot-nox)\n");
-    }
-
-done:
-    if (rc != CLI_EXIT_OK) {
-        series_out_close(&series, msg, sizeof msg);
-        result_set_abort(&rs);
-    }
-    row_window_free(&wh);
-    row_window_free(&wc);
-    free(ml.row);
-    free(ml.depth);
-    free(case_text);
-    fb_series_layout_destroy(layout);
-    fb_run_destroy(run);
+    rc = write_run(args, runner, case_path, dir, &opt, &log);
+    fb_runner_destroy(runner);
     return rc;
 }
 

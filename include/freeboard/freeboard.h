@@ -30,6 +30,7 @@
 #include <freeboard/bridge_sim.h>
 #include <freeboard/bridge_modes.h>
 #include <freeboard/bridge_run.h>
+#include <freeboard/runner.h>
 #include <freeboard/series.h>
 #include <freeboard/spectral.h>
 

@@ -95,16 +95,17 @@ enum {
     FB_RUN_CH_ITERATIONS = 21 /* Newton iterations of the step (summary only) */
 };
 
-/** The channels a single pontoon's time series holds (the first FB_RUN_WRITTEN, named as
- * timeseries.csv's columns, with units and long names; with `cells` non-zero also zeta_1..N,
- * quantity zeta_cell over the dimension cell with the cells' positions). Free it with
- * fb_series_layout_destroy. Returns FB_ERR_NOMEM. */
-FB_API fbStatus fb_run_layout(const fbSim* sim, int cells, fbSeriesLayout** out);
+/** The channels a single pontoon's time series holds (the first FB_RUN_WRITTEN, or with `all`
+ * non-zero all FB_RUN_CHANNELS, named as timeseries.csv's columns, with units and long names;
+ * with `cells` non-zero also zeta_1..N, quantity zeta_cell over the dimension cell with the
+ * cells' positions). Free it with fb_series_layout_destroy. Returns FB_ERR_NOMEM. Used by
+ * fb_runner_layout (runner.h). */
+FB_API fbStatus fb_run_layout(const fbSim* sim, int cells, int all, fbSeriesLayout** out);
 
 /** The values of a row of that layout for a sample (and, with `cells`, the state's cell
- * elevations): FB_RUN_WRITTEN values, then the cells'. */
+ * elevations): FB_RUN_WRITTEN values (FB_RUN_CHANNELS with `all`), then the cells'. */
 FB_API void fb_run_row(const fbSim* sim, const fbSimSample* sample, const fbSimState* state,
-                       int cells, double* values);
+                       int cells, int all, double* values);
 FB_API const char* fb_run_channel_name(int channel);
 FB_API void fb_run_channel_values(const fbSimSample* sample, double values[FB_RUN_CHANNELS]);
 

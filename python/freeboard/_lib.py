@@ -158,9 +158,28 @@ c_long_p = ctypes.POINTER(ctypes.c_long)
 c_void_pp = ctypes.POINTER(ctypes.c_void_p)
 
 
-# fbBridgeRunSampleFn: (user, t, values or NULL, state, step, steps) -> non-zero to stop.
-BRIDGE_SAMPLE_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, c_double_p,
-                                    ctypes.c_void_p, ctypes.c_long, ctypes.c_long)
+class RunnerDef(ctypes.Structure):
+    """fbRunnerDef (runner.h): what the one runner of a case is made from."""
+    _fields_ = [("def_", ctypes.c_void_p), ("case_path", ctypes.c_char_p),
+                ("baseline", ctypes.c_int), ("side_by_side", ctypes.c_int),
+                ("cells", ctypes.c_int), ("all_channels", ctypes.c_int)]
+
+
+class RunnerRow(ctypes.Structure):
+    """fbRunnerRow (runner.h): a step as the runner's time loop hands it on."""
+    _fields_ = [("t", ctypes.c_double), ("values", c_double_p), ("step", ctypes.c_long),
+                ("steps", ctypes.c_long), ("sim", ctypes.c_void_p)]
+
+
+class SeriesChannel(ctypes.Structure):
+    """fbSeriesChannel (series.h): a channel of a layout."""
+    _fields_ = [("name", ctypes.c_char_p), ("quantity", ctypes.c_char_p),
+                ("units", ctypes.c_char_p), ("long_name", ctypes.c_char_p),
+                ("dim", ctypes.c_int), ("index", ctypes.c_int)]
+
+
+# fbRunnerRowFn: (user, row) -> non-zero to stop.
+RUNNER_ROW_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.POINTER(RunnerRow))
 
 
 def dptr(array):
@@ -248,26 +267,21 @@ def _declare(L):
         "fb_wave_field_destroy": (None, [p]),
         "fb_wave_field_elevation": (None, [p, d, c_double_p]),
         "fb_wave_field_record": (i, [p, d, d, i, c_double_p, s, sz]),
-        "fb_run_create": (i, [p, s, i, c_void_pp, s, sz, s, sz]),
-        "fb_run_destroy": (None, [p]),
-        "fb_run_sim": (p, [p]),
         "fb_run_channel_name": (s, [i]),
-        "fb_sim_state_create": (i, [p, c_void_pp]),
-        "fb_sim_state_destroy": (None, [p]),
-        "fb_sim_deck": (p, [p]),
-        "fb_sim_step_count": (l, [p]),
-        "fb_flat_sim_advance": (i, [p, p, c_long_p, l, c_double_p, c_double_p, c_long_p, s,
-                                    sz]),
         "fb_flat_case_pontoon_count": (i, [p]),
-        "fb_bridge_run_create": (i, [p, s, c_void_pp, s, sz, s, sz]),
-        "fb_bridge_run_destroy": (None, [p]),
-        "fb_bridge_run_pontoon_count": (i, [p]),
-        "fb_bridge_run_station_count": (i, [p]),
-        "fb_bridge_run_channel_count": (i, [p]),
-        "fb_bridge_run_channel_name": (s, [p, i, s, sz]),
-        "fb_bridge_run_stats_create": (i, [p, c_void_pp]),
-        "fb_bridge_run_stats_destroy": (None, [p]),
-        "fb_bridge_run_model": (i, [p, i, p, BRIDGE_SAMPLE_FN, p, c_int_p, s, sz]),
+        "fb_runner_def_default": (RunnerDef, []),
+        "fb_runner_create": (i, [ctypes.POINTER(RunnerDef), c_void_pp, s, sz, s, sz]),
+        "fb_runner_destroy": (None, [p]),
+        "fb_runner_pontoon_count": (i, [p]),
+        "fb_runner_station_count": (i, [p]),
+        "fb_runner_width": (i, [p]),
+        "fb_runner_layout": (i, [p, c_void_pp]),
+        "fb_series_layout_count": (i, [p]),
+        "fb_series_layout_channel": (ctypes.POINTER(SeriesChannel), [p, i]),
+        "fb_series_layout_destroy": (None, [p]),
+        "fb_runner_stats_create": (i, [p, c_void_pp]),
+        "fb_runner_stats_destroy": (None, [p]),
+        "fb_runner_model": (i, [p, i, p, RUNNER_ROW_FN, p, c_int_p, s, sz]),
         "fb_flat_series_read": (i, [s, c_void_pp, s, sz]),
         "fb_flat_series_shape": (None, [p, c_long_p, c_int_p]),
         "fb_flat_series_name": (s, [p, i]),

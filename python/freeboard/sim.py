@@ -1,4 +1,5 @@
-"""``simulate``: the time-domain simulation of a case (``fb_run_create``, ``fb_sim_step``)."""
+"""``simulate``: the time-domain simulation of a case, a pontoon or a bridge, by the one runner
+(``fb_runner_create``, ``fb_runner_model``)."""
 
 import ctypes
 
@@ -71,92 +72,76 @@ def simulate(case_path=None, duration=None, dt=None, seed=None, cells=False, ove
         for key, value in (overrides or {}).items():
             case.set(key, value)
         name = case.name
-        if L.fb_flat_case_pontoon_count(case.handle) > 0:
-            if cells:
-                raise ValueError("cells=True is for one pontoon; a bridge case has none")
-            return _simulate_bridge(L, case, case_path, name, block)
+        if cells and L.fb_flat_case_pontoon_count(case.handle) > 0:
+            raise ValueError("cells=True is for one pontoon; a bridge case has none")
 
-        # The prepared run (no baseline), then its state.
-        run = ctypes.c_void_p()
+        # The one runner of the case, a pontoon or a bridge (no baseline).
+        rd = L.fb_runner_def_default()
+        rd.def_ = case.handle
+        rd.case_path = _fspath(case_path, optional=True)
+        rd.baseline = 0
+        rd.cells = 1 if cells else 0
+        rd.all_channels = 1
+        runner = ctypes.c_void_p()
         msg, warnings = _lib.message_buffer(), _lib.message_buffer()
-        status = L.fb_run_create(case.handle, _fspath(case_path, optional=True), 0, ctypes.byref(run), msg,
-                                 len(msg), warnings, len(warnings))
+        status = L.fb_runner_create(ctypes.byref(rd), ctypes.byref(runner), msg, len(msg),
+                                    warnings, len(warnings))
         _lib.raise_for(status, msg)
-    state = ctypes.c_void_p()
     try:
-        sim = L.fb_run_sim(run)
-        if L.fb_sim_state_create(sim, ctypes.byref(state)) != 0:
-            raise MemoryError("out of memory for the simulation state")
-        ncell = L.fb_flat_deck_cell_count(L.fb_sim_deck(sim))
-        columns = 1 + _lib.FB_RUN_CHANNELS
-
-        # Block after block until the last step.
-        blocks, zblocks = [], []
-        step, rows = ctypes.c_long(0), ctypes.c_long(0)
-        steps = L.fb_sim_step_count(sim)
-        while step.value <= steps:
-            out = np.empty((block, columns))
-            zeta = np.empty((block, ncell)) if cells else None
-            status = L.fb_flat_sim_advance(sim, state, ctypes.byref(step), block,
-                                           _lib.dptr(out), _lib.dptr(zeta), ctypes.byref(rows),
-                                           msg, len(msg))
-            _lib.raise_for(status, msg)
-            blocks.append(out[: rows.value])
-            if cells:
-                zblocks.append(zeta[: rows.value])
+        t, data, names = _run_rows(L, runner, block, msg)
+        pontoons = L.fb_runner_pontoon_count(runner)
+        stations = L.fb_runner_station_count(runner)
+        bridge = stations > 0  # a bridge has girder stations, a pontoon none
     finally:
-        L.fb_sim_state_destroy(state)
-        L.fb_run_destroy(run)
-    data = np.concatenate(blocks) if blocks else np.empty((0, columns))
+        L.fb_runner_destroy(runner)
+    if bridge:
+        channels = {n: data[:, k].copy() for k, n in enumerate(names)}
+        return BridgeResult(t, channels, pontoons, stations, name)
     channel_names = _lib.names(L.fb_run_channel_name, _lib.FB_RUN_CHANNELS)
-    channels = {n: data[:, 1 + k].copy() for k, n in enumerate(channel_names)}
-    zeta_all = np.concatenate(zblocks) if cells else None
-    return SimResult(data[:, 0].copy(), channels, zeta_all, name)
+    if names[: _lib.FB_RUN_CHANNELS] != channel_names:
+        raise OSError("the freeboard library does not match this package (channel names)")
+    channels = {n: data[:, k].copy() for k, n in enumerate(channel_names)}
+    zeta = data[:, _lib.FB_RUN_CHANNELS:].copy() if cells else None
+    return SimResult(t, channels, zeta, name)
 
 
-def _simulate_bridge(L, case, case_path, name, block):
-    """The bridge run with deck loads (``fb_bridge_run_model``), its rows gathered in blocks."""
-    run = ctypes.c_void_p()
-    msg, warnings = _lib.message_buffer(), _lib.message_buffer()
-    status = L.fb_bridge_run_create(case.handle, _fspath(case_path, optional=True), ctypes.byref(run), msg,
-                                    len(msg), warnings, len(warnings))
-    _lib.raise_for(status, msg)
-    stats = ctypes.c_void_p()
+def _run_rows(L, runner, block, msg):
+    """The run with deck loads (``fb_runner_model``), its rows gathered in blocks of ``block``:
+    (t, values (rows, width), the layout's channel names)."""
+    stats, layout = ctypes.c_void_p(), ctypes.c_void_p()
     try:
-        if L.fb_bridge_run_stats_create(run, ctypes.byref(stats)) != 0:
-            raise MemoryError("out of memory for the bridge statistics")
-        nch = L.fb_bridge_run_channel_count(run)
-        width = 1 + nch
-        blocks = [np.empty((block, width))]
+        if L.fb_runner_stats_create(runner, ctypes.byref(stats)) != 0:
+            raise MemoryError("out of memory for the run's statistics")
+        if L.fb_runner_layout(runner, ctypes.byref(layout)) != 0:
+            raise MemoryError("out of memory for the run's layout")
+        width = L.fb_runner_width(runner)
+        names = [L.fb_series_layout_channel(layout, k).contents.name.decode()
+                 for k in range(width)]
+        blocks = [np.empty((block, 1 + width))]
         fill = [0]
-        row_bytes = nch * ctypes.sizeof(ctypes.c_double)
+        row_bytes = width * ctypes.sizeof(ctypes.c_double)
 
-        def on_sample(user, t, values, state, step, steps):
-            if not values:
+        def on_row(user, row):
+            r = row.contents
+            if not r.values:
                 return 0
             if fill[0] == block:
-                blocks.append(np.empty((block, width)))
+                blocks.append(np.empty((block, 1 + width)))
                 fill[0] = 0
             out = blocks[-1]
-            out[fill[0], 0] = t
-            ctypes.memmove(out[fill[0], 1:].ctypes.data, values, row_bytes)
+            out[fill[0], 0] = r.t
+            ctypes.memmove(out[fill[0], 1:].ctypes.data, r.values, row_bytes)
             fill[0] += 1
             return 0
 
-        callback = _lib.BRIDGE_SAMPLE_FN(on_sample)
+        callback = _lib.RUNNER_ROW_FN(on_row)
         stopped = ctypes.c_int(0)
-        status = L.fb_bridge_run_model(run, 0, stats, callback, None, ctypes.byref(stopped), msg,
-                                       len(msg))
+        status = L.fb_runner_model(runner, 0, stats, callback, None, ctypes.byref(stopped), msg,
+                                   len(msg))
         _lib.raise_for(status, msg)
-        buf = ctypes.create_string_buffer(64)
-        names = [L.fb_bridge_run_channel_name(run, k, buf, len(buf)).decode()
-                 for k in range(nch)]
-        pontoons = L.fb_bridge_run_pontoon_count(run)
-        stations = L.fb_bridge_run_station_count(run)
     finally:
-        L.fb_bridge_run_stats_destroy(stats)
-        L.fb_bridge_run_destroy(run)
+        L.fb_series_layout_destroy(layout)
+        L.fb_runner_stats_destroy(stats)
     blocks[-1] = blocks[-1][: fill[0]]
     data = np.concatenate(blocks)
-    channels = {n: data[:, 1 + k].copy() for k, n in enumerate(names)}
-    return BridgeResult(data[:, 0].copy(), channels, pontoons, stations, name)
+    return data[:, 0].copy(), data[:, 1:], names
