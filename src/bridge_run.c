@@ -493,24 +493,6 @@ fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s
     return status;
 }
 
-void fb_bridge_run_write_timeseries_header(FILE* f, const fbBridgeRun* run) {
-    char name[64];
-    fprintf(f, "t");
-    for (int c = 0; c < fb_bridge_run_channel_count(run); ++c) {
-        fprintf(f, ",%s", fb_bridge_run_channel_name(run, c, name, sizeof name));
-    }
-    fputc('\n', f);
-}
-
-void fb_bridge_run_write_timeseries_row(FILE* f, const fbBridgeRun* run, double t,
-                                        const double* v) {
-    fprintf(f, "%.15g", t);
-    for (int c = 0; c < fb_bridge_run_channel_count(run); ++c) {
-        fprintf(f, ",%.15g", v[c]);
-    }
-    fputc('\n', f);
-}
-
 /* ---- summary.json ----------------------------------------------------------------------- */
 
 static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,

@@ -546,42 +546,6 @@ fbStatus fb_run_model(const fbSim* sim, fbRunStats* r, fbRunSampleFn on_sample, 
     return status;
 }
 
-void fb_run_write_timeseries_header(FILE* f, const fbSim* sim, int cells) {
-    fprintf(f, "t");
-    for (int c = 0; c < FB_RUN_WRITTEN; ++c) {
-        fprintf(f, ",%s", channel_names[c]);
-    }
-    if (cells) {
-        const fbCells* cl = fb_deck_cells(fb_sim_deck(sim));
-        for (int i = 0; i < cl->count; ++i) {
-            fprintf(f, ",zeta_%d", i + 1);
-        }
-    }
-    fputc('\n', f);
-}
-
-void fb_run_write_timeseries_row(FILE* f, const fbSim* sim, const fbSimSample* s,
-                                 const fbSimState* state, int cells) {
-    double v[FB_RUN_CHANNELS];
-    fb_run_channel_values(s, v);
-    fprintf(f, "%.15g", s->t);
-    for (int c = 0; c < FB_RUN_WRITTEN; ++c) {
-        if (c == 12) {
-            fprintf(f, ",%d", s->deck.wet_cells);
-        } else {
-            fprintf(f, ",%.15g", v[c]);
-        }
-    }
-    if (cells) {
-        const fbCells* cl = fb_deck_cells(fb_sim_deck(sim));
-        const double* z = fb_sim_cell_zeta(state);
-        for (int i = 0; i < cl->count; ++i) {
-            fprintf(f, ",%.15g", z[i]);
-        }
-    }
-    fputc('\n', f);
-}
-
 /* ---- summary.json --------------------------------------------------------------------- */
 
 static void json_channels(FILE* f, const fbRunStats* r, const char* indent) {

@@ -102,80 +102,149 @@ static void progress(Sweep* s, int force) {
 /* Most samples kept for it. */
 #define WINDOW_MAX 4096
 
-/* The samples around the largest event of a run, gathered while it runs (so that the figure
- * never needs the case run again): a ring of the last WINDOW_HALF seconds and, from the largest
- * event so far, the samples up to WINDOW_HALF after it. */
-typedef struct EventWindow {
-    fbSimSample* ring; /* capacity samples (allocated WINDOW_MAX) */
-    int capacity;      /* 2 WINDOW_HALF at the case's output interval, at most WINDOW_MAX */
-    int ring_head, ring_count;
-    fbSimSample* kept; /* capacity samples: the window of the largest event so far */
-    int kept_count;
-    double best;   /* its score: 1e6 + H_max when the deck was wet, else -clearance_min */
-    double best_t; /* its time [s] */
-} EventWindow;
+/* The rows around the largest event of a run, gathered while it runs (so that the figure never
+ * needs the case run again): a ring of the last WINDOW_HALF seconds and, from the largest event
+ * so far, the rows up to WINDOW_HALF after it. A row is t and the run's channels. The score of
+ * a row: 1e6 + the largest H_max of its pontoons when a deck is wet, else (dry decks) the
+ * negative lowest clearance_min when the layout has that channel (a pontoon), or the largest
+ * |eta3| (a bridge). */
+typedef struct RowWindow {
+    int width, capacity; /* values per row (1 + channels), rows of each buffer */
+    double *ring, *kept;
+    int ring_head, ring_count, kept_count;
+    double best, best_t;
+    int *wet_cols, wet_count; /* the H_max channels */
+    int *dry_cols, dry_count; /* clearance_min (scored by -value) or eta3 (by |value|) */
+    int dry_clearance;
+} RowWindow;
 
-typedef struct CaseLoop {
-    Sweep* s;
-    FILE* csv;
-    const fbSim* sim;
-    EventWindow* window; /* NULL for the baseline */
-} CaseLoop;
-
-/* The samples a window holds: 2 WINDOW_HALF at the output interval, at most WINDOW_MAX (a ring
- * no longer than that stays in the cache: a sample is written to it every output step). */
+/* The rows a window holds: 2 WINDOW_HALF at the output interval, at most WINDOW_MAX (a ring no
+ * longer than that stays in the cache: a row is written to it every output step). */
 static int window_capacity(double interval) {
     double rows = interval > 0.0 ? ceil(2.0 * WINDOW_HALF / interval) + 2.0 : WINDOW_MAX;
     return rows < WINDOW_MAX ? (int)rows : WINDOW_MAX;
 }
 
-/* Adds a recorded sample to the window. */
-static void window_add(EventWindow* w, const fbSimSample* smp) {
-    double score = smp->deck.H_max > 0.0 ? 1e6 + smp->deck.H_max : -smp->deck.clearance_min;
-    /* The ring of the recent past. */
-    w->ring[w->ring_head] = *smp;
+/* The channels of a quantity in a layout (into cols). */
+static int quantity_columns(const fbSeriesLayout* layout, const char* quantity, int* cols) {
+    int n = 0;
+    for (int c = 0; c < fb_series_layout_count(layout); ++c) {
+        if (strcmp(fb_series_layout_channel(layout, c)->quantity, quantity) == 0) {
+            cols[n++] = c;
+        }
+    }
+    return n;
+}
+
+/* Allocates a window for a layout's rows. Returns 0, or -1 out of memory. */
+static int row_window_init(RowWindow* w, const fbSeriesLayout* layout, double interval) {
+    int channels = fb_series_layout_count(layout);
+    memset(w, 0, sizeof *w);
+    w->width = 1 + channels;
+    w->capacity = window_capacity(interval);
+    w->ring = malloc((size_t)w->capacity * w->width * sizeof(double));
+    w->kept = malloc((size_t)w->capacity * w->width * sizeof(double));
+    w->wet_cols = malloc((size_t)channels * sizeof *w->wet_cols);
+    w->dry_cols = malloc((size_t)channels * sizeof *w->dry_cols);
+    if (!w->ring || !w->kept || !w->wet_cols || !w->dry_cols) {
+        return -1;
+    }
+    w->wet_count = quantity_columns(layout, "H_max", w->wet_cols);
+    w->dry_count = quantity_columns(layout, "clearance_min", w->dry_cols);
+    w->dry_clearance = w->dry_count > 0;
+    if (!w->dry_clearance) {
+        w->dry_count = quantity_columns(layout, "eta3", w->dry_cols);
+    }
+    return 0;
+}
+
+static void row_window_free(RowWindow* w) {
+    free(w->ring);
+    free(w->kept);
+    free(w->wet_cols);
+    free(w->dry_cols);
+}
+
+static void row_window_add(RowWindow* w, double t, const double* v) {
+    double score = -INFINITY, h = 0.0;
+    for (int i = 0; i < w->wet_count; ++i) {
+        h = v[w->wet_cols[i]] > h ? v[w->wet_cols[i]] : h;
+    }
+    for (int i = 0; i < w->dry_count; ++i) {
+        double x = w->dry_clearance ? -v[w->dry_cols[i]] : fabs(v[w->dry_cols[i]]);
+        score = x > score ? x : score;
+    }
+    score = h > 0.0 ? 1e6 + h : score;
+    double* slot = w->ring + (size_t)w->ring_head * w->width;
+    slot[0] = t;
+    memcpy(slot + 1, v, (size_t)(w->width - 1) * sizeof *v);
     w->ring_head = (w->ring_head + 1) % w->capacity;
     w->ring_count = w->ring_count < w->capacity ? w->ring_count + 1 : w->capacity;
     if (w->kept_count == 0 || score > w->best) {
         /* A new largest event: its window starts from the ring's last WINDOW_HALF seconds. */
         w->best = score;
-        w->best_t = smp->t;
+        w->best_t = t;
         w->kept_count = 0;
         for (int k = w->ring_count - 1; k >= 0; --k) {
-            const fbSimSample* r = &w->ring[(w->ring_head - 1 - k + 2 * w->capacity) % w->capacity];
-            if (r->t >= smp->t - WINDOW_HALF && w->kept_count < w->capacity) {
-                w->kept[w->kept_count++] = *r;
+            const double* r =
+                w->ring +
+                (size_t)((w->ring_head - 1 - k + 2 * w->capacity) % w->capacity) * w->width;
+            if (r[0] >= t - WINDOW_HALF && w->kept_count < w->capacity) {
+                memcpy(w->kept + (size_t)w->kept_count++ * w->width, r,
+                       (size_t)w->width * sizeof *r);
             }
         }
-    } else if (smp->t <= w->best_t + WINDOW_HALF && w->kept_count < w->capacity) {
-        w->kept[w->kept_count++] = *smp;
+    } else if (t <= w->best_t + WINDOW_HALF && w->kept_count < w->capacity) {
+        memcpy(w->kept + (size_t)w->kept_count++ * w->width, slot, (size_t)w->width * sizeof *slot);
     }
+}
+
+/* timeseries.csv and window.csv of a case: the layout's names, rows of 15 significant digits. */
+static void write_header(FILE* f, const fbSeriesLayout* layout) {
+    fprintf(f, "t");
+    for (int c = 0; c < fb_series_layout_count(layout); ++c) {
+        fprintf(f, ",%s", fb_series_layout_channel(layout, c)->name);
+    }
+    fputc('\n', f);
+}
+
+static void write_row(FILE* f, double t, const double* v, int count) {
+    fprintf(f, "%.15g", t);
+    for (int c = 0; c < count; ++c) {
+        fprintf(f, ",%.15g", v[c]);
+    }
+    fputc('\n', f);
 }
 
 #ifdef FB_HAVE_MPI
 static void serve(Sweep* s);
 #endif
 
-static int case_sample(void* user, const fbSimSample* sample, const fbSimState* state, int recorded,
-                       long step, long steps) {
+/* What a case's time loop calls with each step: the interruption check, the time series (with
+ * --keep-timeseries), the event window, rank 0's answers to the workers. */
+typedef struct CaseLoop {
+    Sweep* s;
+    FILE* csv;
+    RowWindow* window; /* NULL for the baseline */
+    int width;         /* values of a row */
+} CaseLoop;
+
+static int case_row(void* user, const fbRunnerRow* row) {
     CaseLoop* cl = user;
-    (void)steps;
     if (interrupted) {
         return 1;
     }
-    if (recorded && cl->csv) {
-        fb_run_write_timeseries_row(cl->csv, cl->sim, sample, state, 0);
+    if (row->values && cl->csv) {
+        write_row(cl->csv, row->t, row->values, cl->width);
     }
-    if (recorded && cl->window) {
-        window_add(cl->window, sample);
+    if (row->values && cl->window) {
+        row_window_add(cl->window, row->t, row->values);
     }
 #ifdef FB_HAVE_MPI
     /* Rank 0 answers the workers every 64 steps. */
-    if (cl->s->rank == 0 && cl->s->size > 1 && step % 64 == 0) {
+    if (cl->s->rank == 0 && cl->s->size > 1 && row->step % 64 == 0) {
         serve(cl->s);
     }
-#else
-    (void)step;
 #endif
     return 0;
 }
@@ -209,147 +278,74 @@ static int write_digest(Sweep* s, const fbCaseDef* def, const char* cdir, char* 
     return fb_atomic_commit(&f, msg, msg_size) == FB_OK ? 0 : -1;
 }
 
-/* What the bridge's time loop calls with each step: the interruption check, the time series
- * (with --keep-timeseries), rank 0's answers to the workers. */
-typedef struct BridgeLoop {
-    Sweep* s;
-    FILE* csv;
-    const fbBridgeRun* run;
-    struct RowWindow* window; /* NULL for the baseline */
-} BridgeLoop;
+/* The files of a case's directory, each under a temporary name until complete; baseline.json
+ * (the baseline's own summary) for single pontoons only (a bridge's summary.json holds its
+ * baseline, as sweepdata.c reads it). */
+enum { F_CASE, F_SERIES, F_WINDOW, F_BASE, F_SUMMARY, F_COUNT };
+static const char* const case_files[F_COUNT] = {"case.resolved.yml", "timeseries.csv", "window.csv",
+                                                "baseline.json", "summary.json"};
 
-/* The rows around a bridge run's largest event (as EventWindow for one pontoon): a ring of the
- * last WINDOW_HALF seconds of rows and, from the largest event so far, the rows up to
- * WINDOW_HALF after it. A row is t and the run's channels. */
-typedef struct RowWindow {
-    int width, capacity; /* values per row (1 + channels), rows of each buffer */
-    double *ring, *kept;
-    int ring_head, ring_count, kept_count;
-    double best, best_t; /* 1e6 + the largest H of any pontoon when wet, else its largest heave */
-} RowWindow;
-
-static void row_window_add(RowWindow* w, int pontoons, double t, const double* v) {
-    double score = -INFINITY, h = 0.0;
-    for (int p = 0; p < pontoons; ++p) {
-        const double* pv = v + FB_BRIDGE_PONTOON_CHANNELS * p;
-        h = pv[FB_BRIDGE_P_H_MAX] > h ? pv[FB_BRIDGE_P_H_MAX] : h;
-        double e3 = fabs(pv[FB_BRIDGE_P_ETA1 + 2]);
-        score = e3 > score ? e3 : score;
-    }
-    score = h > 0.0 ? 1e6 + h : score;
-    double* slot = w->ring + (size_t)w->ring_head * w->width;
-    slot[0] = t;
-    memcpy(slot + 1, v, (size_t)(w->width - 1) * sizeof *v);
-    w->ring_head = (w->ring_head + 1) % w->capacity;
-    w->ring_count = w->ring_count < w->capacity ? w->ring_count + 1 : w->capacity;
-    if (w->kept_count == 0 || score > w->best) {
-        /* A new largest event: its window starts from the ring's last WINDOW_HALF seconds. */
-        w->best = score;
-        w->best_t = t;
-        w->kept_count = 0;
-        for (int k = w->ring_count - 1; k >= 0; --k) {
-            const double* r =
-                w->ring +
-                (size_t)((w->ring_head - 1 - k + 2 * w->capacity) % w->capacity) * w->width;
-            if (r[0] >= t - WINDOW_HALF && w->kept_count < w->capacity) {
-                memcpy(w->kept + (size_t)w->kept_count++ * w->width, r,
-                       (size_t)w->width * sizeof *r);
-            }
-        }
-    } else if (t <= w->best_t + WINDOW_HALF && w->kept_count < w->capacity) {
-        memcpy(w->kept + (size_t)w->kept_count++ * w->width, slot, (size_t)w->width * sizeof *slot);
-    }
-}
-
-static int bridge_sample(void* user, double t, const double* values, const fbBridgeSimState* state,
-                         long step, long steps) {
-    BridgeLoop* bl = user;
-    (void)state;
-    (void)steps;
-    if (interrupted) {
-        return 1;
-    }
-    if (values && bl->csv) {
-        fb_bridge_run_write_timeseries_row(bl->csv, bl->run, t, values);
-    }
-    if (values && bl->window) {
-        row_window_add(bl->window, fb_bridge_run_pontoon_count(bl->run), t, values);
-    }
-#ifdef FB_HAVE_MPI
-    if (bl->s->rank == 0 && bl->s->size > 1 && step % 64 == 0) {
-        serve(bl->s);
-    }
-#else
-    (void)step;
-#endif
-    return 0;
-}
-
-/* Runs a bridge case into cdir: case.resolved.yml, timeseries.csv (kept on request),
- * window.csv (the rows around its largest event), then summary.json (with its baseline) last,
- * each atomically. Returns 0 finished, 1 failed (msg
- * set), 130 interrupted. */
-static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, char* msg,
-                           size_t msg_size) {
+/* Runs a case (a pontoon or a bridge, by the one runner) into cdir: case.resolved.yml,
+ * timeseries.csv (kept on request), window.csv (the rows around its largest event),
+ * baseline.json, then summary.json last, each atomically; so that summary.json's presence
+ * means the case is complete. Returns 0 finished, 1 failed (msg set), 130 interrupted. */
+static int run_runner(Sweep* s, const fbCaseDef* def, const char* cdir, double times[3], char* msg,
+                      size_t msg_size) {
     char path[2048];
-    fbBridgeRun* run = NULL;
-    fbBridgeRunStats *with = NULL, *without = NULL;
-    if (fb_bridge_run_create(def, fb_sweep_case_path(s->sweep), &run, msg, msg_size, NULL, 0) !=
-        FB_OK) {
+    fbRunnerDef rd = fb_runner_def_default();
+    rd.def = def;
+    rd.case_path = fb_sweep_case_path(s->sweep);
+    fbRunner* r = NULL;
+    if (fb_runner_create(&rd, &r, msg, msg_size, NULL, 0) != FB_OK) {
         return 1;
     }
-    enum { B_CASE, B_SERIES, B_WINDOW, B_SUMMARY, B_COUNT };
-    static const char* const names[B_COUNT] = {"case.resolved.yml", "timeseries.csv", "window.csv",
-                                               "summary.json"};
-    fbAtomicFile files[B_COUNT];
+    fbAtomicFile files[F_COUNT];
     memset(files, 0, sizeof files);
-    int rc = fb_bridge_run_stats_create(run, &with) != FB_OK ||
-             fb_bridge_run_stats_create(run, &without) != FB_OK;
+    fbRunnerStats *with = NULL, *without = NULL;
+    fbSeriesLayout* layout = NULL;
+    RowWindow window;
+    memset(&window, 0, sizeof window);
+    int rc = fb_runner_stats_create(r, &with) != FB_OK ||
+             fb_runner_stats_create(r, &without) != FB_OK || fb_runner_layout(r, &layout) != FB_OK;
     if (rc) {
         snprintf(msg, msg_size, "out of memory");
     }
-    for (int i = 0; i < B_COUNT && rc == 0; ++i) {
-        if (i == B_SERIES && !s->keep_timeseries) {
+    for (int i = 0; i < F_COUNT && rc == 0; ++i) {
+        if ((i == F_SERIES && !s->keep_timeseries) || (i == F_BASE && s->bridge)) {
             continue;
         }
-        snprintf(path, sizeof path, "%s/%s", cdir, names[i]);
+        snprintf(path, sizeof path, "%s/%s", cdir, case_files[i]);
         rc = fb_atomic_open(&files[i], path, msg, msg_size) != FB_OK;
     }
     if (rc == 0) {
-        fb_case_write(files[B_CASE].stream, fb_bridge_run_case(run), 0);
-        if (files[B_SERIES].stream) {
-            fb_bridge_run_write_timeseries_header(files[B_SERIES].stream, run);
+        fb_case_write(files[F_CASE].stream, fb_runner_case(r), 0);
+        if (files[F_SERIES].stream) {
+            write_header(files[F_SERIES].stream, layout);
         }
     }
-
-    /* The window's buffers: 2 WINDOW_HALF of rows at the output interval (or WINDOW_MAX). */
-    RowWindow window;
-    memset(&window, 0, sizeof window);
-    window.width = 1 + fb_bridge_run_channel_count(run);
-    window.capacity = window_capacity(fb_bridge_run_case(run)->sim.output_interval);
-    window.ring = malloc((size_t)window.capacity * window.width * sizeof(double));
-    window.kept = malloc((size_t)window.capacity * window.width * sizeof(double));
+    int ok_window =
+        rc == 0 && row_window_init(&window, layout, fb_runner_case(r)->sim.output_interval) == 0;
 
     /* The run with deck loads, then the baseline. */
-    BridgeLoop bl = {s, files[B_SERIES].stream, run, window.ring && window.kept ? &window : NULL};
+    CaseLoop cl = {s, files[F_SERIES].stream, ok_window ? &window : NULL, fb_runner_width(r)};
     int stopped = 0;
+    times[0] = now();
     if (rc == 0) {
-        fbStatus st =
-            fb_bridge_run_model(run, 0, with, bridge_sample, &bl, &stopped, msg, msg_size);
+        fbStatus st = fb_runner_model(r, 0, with, case_row, &cl, &stopped, msg, msg_size);
         rc = st != FB_OK ? 1 : stopped ? 130 : 0;
     }
-    if (rc == 0 && files[B_WINDOW].stream) {
-        fb_bridge_run_write_timeseries_header(files[B_WINDOW].stream, run);
-        for (int k = 0; bl.window && k < window.kept_count; ++k) {
-            const double* r = window.kept + (size_t)k * window.width;
-            fb_bridge_run_write_timeseries_row(files[B_WINDOW].stream, run, r[0], r + 1);
+    if (rc == 0 && files[F_WINDOW].stream) {
+        /* The window around the largest event, for the sweep's figure. */
+        write_header(files[F_WINDOW].stream, layout);
+        for (int k = 0; cl.window && k < window.kept_count; ++k) {
+            const double* row = window.kept + (size_t)k * window.width;
+            write_row(files[F_WINDOW].stream, row[0], row + 1, cl.width);
         }
     }
     if (rc == 0) {
-        bl.csv = NULL;
-        bl.window = NULL;
-        fbStatus st =
-            fb_bridge_run_model(run, 1, without, bridge_sample, &bl, &stopped, msg, msg_size);
+        cl.csv = NULL;
+        cl.window = NULL;
+        fbStatus st = fb_runner_model(r, 1, without, case_row, &cl, &stopped, msg, msg_size);
         if (st != FB_OK) {
             size_t n = strlen(msg);
             snprintf(msg + n, msg_size - n, " (baseline)");
@@ -357,25 +353,30 @@ static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, cha
         rc = st != FB_OK ? 1 : stopped ? 130 : 0;
     }
 
-    /* The summary, then every file into place, summary.json last. */
+    /* The summaries, then every file into place, summary.json last. */
+    times[1] = now();
     if (rc == 0) {
-        fb_bridge_run_write_summary(files[B_SUMMARY].stream, run, with, without);
-        for (int i = 0; i < B_COUNT && rc == 0; ++i) {
+        if (files[F_BASE].stream) {
+            fb_runner_summary_write(files[F_BASE].stream, r, without, NULL);
+        }
+        fb_runner_summary_write(files[F_SUMMARY].stream, r, with, without);
+        for (int i = 0; i < F_COUNT && rc == 0; ++i) {
             if (files[i].stream && fb_atomic_commit(&files[i], msg, msg_size) != FB_OK) {
                 rc = 1;
             }
         }
     }
-    for (int i = 0; i < B_COUNT; ++i) {
+    for (int i = 0; i < F_COUNT; ++i) {
         if (files[i].stream) {
             fb_atomic_abort(&files[i]);
         }
     }
-    free(window.ring);
-    free(window.kept);
-    fb_bridge_run_stats_destroy(with);
-    fb_bridge_run_stats_destroy(without);
-    fb_bridge_run_destroy(run);
+    row_window_free(&window);
+    fb_series_layout_destroy(layout);
+    fb_runner_stats_destroy(with);
+    fb_runner_stats_destroy(without);
+    fb_runner_destroy(r);
+    times[2] = now();
     return rc;
 }
 
@@ -386,7 +387,6 @@ static int run_bridge_case(Sweep* s, const fbCaseDef* def, const char* cdir, cha
 static int run_case(Sweep* s, long index) {
     char name[64], cdir[1536], path[2048], msg[1024];
     fbCaseDef def;
-    fbRun* run = NULL;
     fb_sweep_case_name(s->sweep, index, name, sizeof name);
     snprintf(cdir, sizeof cdir, "%s/cases/%s", s->dir, name);
     if (sd_make_dirs(cdir) != 0) {
@@ -402,8 +402,8 @@ static int run_case(Sweep* s, long index) {
         remove(path);
     }
 
-    /* The case, the digest of its inputs (before anything else of the run is written), and
-     * its models; a bridge case by the bridge run. */
+    /* The case, the digest of its inputs (before anything else of the run is written), then
+     * its run by the one runner, a pontoon or a bridge. */
     double t_start = now();
     fbStatus st = fb_sweep_case(s->sweep, index, &def, msg, sizeof msg);
     if (st == FB_OK && (def.bridge.bridge.pontoon_count > 0) != s->bridge) {
@@ -416,117 +416,18 @@ static int run_case(Sweep* s, long index) {
     if (st == FB_OK && write_digest(s, &def, cdir, msg, sizeof msg) != 0) {
         st = FB_ERR_IO;
     }
-    if (st == FB_OK && s->bridge) {
-        int r = run_bridge_case(s, &def, cdir, msg, sizeof msg);
-        if (r == 1) {
-            write_error(cdir, msg);
-        }
-        snprintf(path, sizeof path, "%s/log.txt", cdir);
-        FILE* log = r == 0 ? fopen(path, "w") : NULL;
-        if (log) {
-            fprintf(log, "rank %d: bridge case %.6f s\n", s->rank, now() - t_start);
-            fclose(log);
-        }
-        return r;
-    }
-    if (st == FB_OK) {
-        st = fb_run_create(&def, fb_sweep_case_path(s->sweep), 1, &run, msg, sizeof msg, NULL, 0);
-    }
-    if (st != FB_OK) {
-        write_error(cdir, msg);
-        return 1;
-    }
-    const fbCaseDef* resolved = fb_run_case(run);
-
-    /* The files, each under a temporary name until complete. */
-    enum { F_CASE, F_SERIES, F_WINDOW, F_BASE, F_SUMMARY, F_COUNT };
-    static const char* const names[F_COUNT] = {"case.resolved.yml", "timeseries.csv", "window.csv",
-                                               "baseline.json", "summary.json"};
-    fbAtomicFile files[F_COUNT];
-    memset(files, 0, sizeof files);
-    int rc = 0;
-    for (int i = 0; i < F_COUNT && rc == 0; ++i) {
-        if (i == F_SERIES && !s->keep_timeseries) {
-            continue;
-        }
-        snprintf(path, sizeof path, "%s/%s", cdir, names[i]);
-        if (fb_atomic_open(&files[i], path, msg, sizeof msg) != FB_OK) {
-            rc = 1;
-        }
-    }
-    if (rc == 0) {
-        fb_case_write(files[F_CASE].stream, resolved, 0);
-    }
-
-    /* The run with deck loads and the baseline, by the shared time loop. */
-    static fbRunStats main_stats, base_stats;
-    fb_run_stats_init(&main_stats);
-    fb_run_stats_init(&base_stats);
-    static EventWindow window;
-    if (!window.ring) {
-        window.ring = malloc(WINDOW_MAX * sizeof *window.ring);
-        window.kept = malloc(WINDOW_MAX * sizeof *window.kept);
-    }
-    window.capacity = window_capacity(resolved->sim.output_interval);
-    window.ring_head = window.ring_count = window.kept_count = 0;
-    CaseLoop cl = {s, files[F_SERIES].stream, fb_run_sim(run),
-                   window.ring && window.kept ? &window : NULL};
-    int stopped = 0;
-    if (rc == 0 && cl.csv) {
-        fb_run_write_timeseries_header(cl.csv, cl.sim, 0);
-    }
-    double t_run = now();
-    if (rc == 0) {
-        st = fb_run_model(cl.sim, &main_stats, case_sample, &cl, &stopped, msg, sizeof msg);
-        rc = st != FB_OK ? 1 : stopped ? 130 : 0;
-    }
-    if (rc == 0 && files[F_WINDOW].stream) {
-        /* The window around the largest event, for the sweep's figure. */
-        const fbSim* sim = cl.sim;
-        fb_run_write_timeseries_header(files[F_WINDOW].stream, sim, 0);
-        for (int k = 0; cl.window && k < cl.window->kept_count; ++k) {
-            fb_run_write_timeseries_row(files[F_WINDOW].stream, sim, &cl.window->kept[k], NULL, 0);
-        }
-    }
-    if (rc == 0) {
-        cl.csv = NULL;
-        cl.window = NULL;
-        cl.sim = fb_run_baseline(run);
-        st = fb_run_model(cl.sim, &base_stats, case_sample, &cl, &stopped, msg, sizeof msg);
-        if (st != FB_OK) {
-            size_t n = strlen(msg);
-            snprintf(msg + n, sizeof msg - n, " (baseline)");
-        }
-        rc = st != FB_OK ? 1 : stopped ? 130 : 0;
-    }
-
-    /* The summaries, then every file into place, summary.json last; wall times to log.txt
-     * (never into the tables, so that two runs give identical files). */
-    double t_written = now();
-    if (rc == 0) {
-        fb_run_write_summary(files[F_BASE].stream, resolved, &base_stats, NULL);
-        fb_run_write_summary(files[F_SUMMARY].stream, resolved, &main_stats, &base_stats);
-        for (int i = 0; i < F_COUNT && rc == 0; ++i) {
-            if (files[i].stream && fb_atomic_commit(&files[i], msg, sizeof msg) != FB_OK) {
-                rc = 1;
-            }
-        }
-    }
-    for (int i = 0; i < F_COUNT; ++i) {
-        if (files[i].stream) {
-            fb_atomic_abort(&files[i]);
-        }
-    }
+    double times[3] = {t_start, t_start, t_start};
+    int rc = st == FB_OK ? run_runner(s, &def, cdir, times, msg, sizeof msg) : 1;
     if (rc == 1) {
         write_error(cdir, msg);
     }
-    fb_run_destroy(run);
+
+    /* Wall times to log.txt (never into the tables, so that two runs give identical files). */
     snprintf(path, sizeof path, "%s/log.txt", cdir);
     FILE* log = rc == 0 ? fopen(path, "w") : NULL;
     if (log) {
-        double t_end = now();
         fprintf(log, "rank %d: prepare %.6f s, run %.6f s, write %.6f s\n", s->rank,
-                t_run - t_start, t_written - t_run, t_end - t_written);
+                times[0] - t_start, times[1] - times[0], times[2] - times[1]);
         fclose(log);
     }
     return rc;

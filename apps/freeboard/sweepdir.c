@@ -424,13 +424,11 @@ static int summary_complete(const char* path, int bridge) {
     fclose(f);
     char msg[256];
     if (ok) {
-        if (bridge) {
-            static fbBridgeRunSummary s; /* large */
-            ok = fb_bridge_run_read_summary(text, len, path, &s, msg, sizeof msg) == FB_OK;
-        } else {
-            static fbRunSummary s;
-            ok = fb_run_read_summary(text, len, path, &s, msg, sizeof msg) == FB_OK;
-        }
+        /* The one reader, and the kind the sweep's cases are. */
+        fbRunnerSummary* s = NULL;
+        ok = fb_runner_summary_read(text, len, path, &s, msg, sizeof msg) == FB_OK &&
+             (s->pontoon == NULL) == (bridge != 0);
+        fb_runner_summary_destroy(s);
     }
     free(text);
     return ok;

@@ -139,12 +139,6 @@ FB_API fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunS
                                     fbBridgeRunSampleFn on_sample, void* user, int* stopped,
                                     char* msg, size_t msg_size);
 
-/** timeseries.csv of a bridge: the header line (t and every channel name) and one row (t and
- * the values, 15 significant digits). */
-FB_API void fb_bridge_run_write_timeseries_header(FILE* stream, const fbBridgeRun* run);
-FB_API void fb_bridge_run_write_timeseries_row(FILE* stream, const fbBridgeRun* run, double t,
-                                               const double* values);
-
 /** Writes summary.json: {"case", "duration", "pontoons": [per pontoon: "pontoon", "s",
  * "exceedance", "channels"], "girder": {"stations": [...]}, "solver", "baseline"} (baseline may
  * be NULL). Numbers with 17 significant digits, null for none. */

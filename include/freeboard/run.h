@@ -180,15 +180,6 @@ FB_API fbStatus fb_run_check_motion(const fbSimSample* sample, double draft, dou
 FB_API fbStatus fb_run_check_balance(const fbSim* sim, double draft, double freeboard, char* msg,
                                      size_t msg_size);
 
-/** Writes timeseries.csv's header line: t, the first FB_RUN_WRITTEN channels and, with `cells`
- * non-zero, zeta_1..zeta_N (N the model's deck cells). */
-FB_API void fb_run_write_timeseries_header(FILE* stream, const fbSim* sim, int cells);
-
-/** Writes one row of timeseries.csv for a sample (and the state's cell elevations with
- * `cells`), 15 significant digits. */
-FB_API void fb_run_write_timeseries_row(FILE* stream, const fbSim* sim, const fbSimSample* sample,
-                                        const fbSimState* state, int cells);
-
 /** What summary.json holds, read back (fb_run_read_summary). */
 typedef struct fbRunSummary {
     char name[FB_CASE_NAME_MAX];                       /* "case" */
