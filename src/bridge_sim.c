@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "forcing.h"
+#include "galpha.h"
 #include "bridge_private.h"
 #include "internal.h"
 
@@ -44,7 +45,8 @@ struct fbBridgeSim {
     /* Each body node's map from its root's dofs (fb_beam_node_map), for the load loop. */
     int* node_dof;    /* np x 6 */
     double* node_map; /* np x 36 */
-    double am, af, beta, gamma, g;
+    fbGalpha ga;      /* generalised-alpha constants (galpha.h, as the single pontoon's) */
+    double g;
     long steps, first_output;
     int stride;
     /* The radiation memory per pontoon (docs/theory.md, "The coupled bridge"): its ring's rows
@@ -535,20 +537,15 @@ fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef
     }
 
     /* Generalised-alpha constants (Chung and Hulbert 1993), as the single-pontoon solver. */
-    double r = sim->rho_inf;
-    m->am = (2.0 * r - 1.0) / (r + 1.0);
-    m->af = r / (r + 1.0);
-    m->gamma = 0.5 - m->am + m->af;
-    m->beta = 0.25 * (1.0 - m->am + m->af) * (1.0 - m->am + m->af);
+    m->ga = fb_galpha_make(sim->rho_inf, sim->dt);
     m->first_output = (long)floor(sim->ramp / sim->dt + 0.5);
     m->steps = m->first_output + (long)floor(sim->duration / sim->dt + 0.5);
     m->stride = (int)floor(sim->output_interval / sim->dt + 0.5);
 
     /* The iteration matrix of the linear part, factored once; the mass's factor when it has
      * one (for the initial acceleration). */
-    const double dt = sim->dt;
-    const double dm = 1.0 - m->am, dv = (1.0 - m->af) * m->gamma * dt,
-                 dx = (1.0 - m->af) * m->beta * dt * dt;
+    double dm, dv, dx;
+    fb_galpha_slopes(&m->ga, &dm, &dv, &dx);
     fb_beam_band_combine(m->J0, dm, m->M, dv, m->C, dx, m->K);
     fb_beam_band_combine(m->J0f, 1.0, m->J0, 0.0, NULL, 0.0, NULL);
     if (fb_beam_band_factor(m->J0f) != FB_OK) {
@@ -1046,23 +1043,8 @@ static void iteration_solve(const fbBridgeSim* m, fbBridgeSimState* s, int kind,
 /* The trial state of an iteration from a_{n+1} = a1: x_f, v_f, a_m (through x_{n+1}, v_{n+1}),
  * over vectors of n values that do not overlap (restrict parameters, so the loop runs in
  * vectors). */
-static void trial_vectors(int n, const double c[5], const double* restrict x,
-                          const double* restrict v, const double* restrict a,
-                          const double* restrict a1, double* restrict xf, double* restrict vf,
-                          double* restrict amid) {
-    const double dt = c[0], am = c[1], af = c[2], beta = c[3], gamma = c[4];
-    for (int i = 0; i < n; ++i) {
-        const double x1 = x[i] + dt * v[i] + dt * dt * ((0.5 - beta) * a[i] + beta * a1[i]);
-        const double v1 = v[i] + dt * ((1.0 - gamma) * a[i] + gamma * a1[i]);
-        xf[i] = (1.0 - af) * x1 + af * x[i];
-        vf[i] = (1.0 - af) * v1 + af * v[i];
-        amid[i] = (1.0 - am) * a1[i] + am * a[i];
-    }
-}
-
 static void trial_state(const fbBridgeSim* m, fbBridgeSimState* s) {
-    const double c[5] = {m->run.dt, m->am, m->af, m->beta, m->gamma};
-    trial_vectors(m->n, c, s->x, s->v, s->a, s->a1, s->xf, s->vf, s->amid);
+    fb_galpha_trial(&m->ga, m->n, s->x, s->v, s->a, s->a1, s->xf, s->vf, s->amid);
 }
 
 /* a1 += da and the largest |da_i| (as fmax: a NaN in da is passed over), the maximum taken in
@@ -1098,7 +1080,7 @@ static void residual(int n, const double* restrict F, const double* restrict dli
 }
 
 fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg, size_t msg_size) {
-    const double dt = m->run.dt, am = m->am, af = m->af, beta = m->beta, gamma = m->gamma;
+    const double dt = m->run.dt, af = m->ga.af;
     const int n = m->n;
     const int nz = m->zoff[m->np];
 
@@ -1113,12 +1095,8 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
         fb_forcing_at(fb_sim_forcing(m->body[p]), s->cursor[p], s->step + 1, s->ch_now + NCH * p,
                       s->zeta_now + m->zoff[p]);
     }
-    for (int i = 0; i < NCH * m->np; ++i) {
-        s->ch_alpha[i] = (1.0 - af) * s->ch_now[i] + af * s->ch_prev[i];
-    }
-    for (int i = 0; i < nz; ++i) {
-        s->zeta_alpha[i] = (1.0 - af) * s->zeta_now[i] + af * s->zeta_prev[i];
-    }
+    fb_galpha_at_alpha(af, NCH * m->np, s->ch_now, s->ch_prev, s->ch_alpha);
+    fb_galpha_at_alpha(af, nz, s->zeta_now, s->zeta_prev, s->zeta_alpha);
 
     /* Radiation memory: each body's part of the force at t_{n+1} from the velocities before it
      * (the ring's new row, for v_{n+1}, is skipped), taken at the alpha point with t_n's. */
@@ -1138,10 +1116,10 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
     }
 
     /* Newton iterations on the new acceleration, predicted from the last two. */
-    for (int i = 0; i < n; ++i) {
-        s->a1[i] = s->step > 0 ? 2.0 * s->a[i] - s->a_prev[i] : s->a[i];
-    }
-    const double dm = 1.0 - am, dx = (1.0 - af) * beta * dt * dt;
+    fb_galpha_predict(n, s->step, s->a, s->a_prev, s->a1);
+    double dm, dv, dx;
+    fb_galpha_slopes(&m->ga, &dm, &dv, &dx);
+    (void)dv; /* the damping's slope is in J0 */
     const int implicit = m->run.deck == FB_DECK_IMPLICIT;
     int J = JW_LINEAR;
     int it = 0, converged = 0;
@@ -1186,10 +1164,7 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
     }
 
     /* Accept the step. */
-    for (int i = 0; i < n; ++i) {
-        s->x1[i] = s->x[i] + dt * s->v[i] + dt * dt * ((0.5 - beta) * s->a[i] + beta * s->a1[i]);
-        s->v1[i] = s->v[i] + dt * ((1.0 - gamma) * s->a[i] + gamma * s->a1[i]);
-    }
+    fb_galpha_accept(&m->ga, n, s->x, s->v, s->a, s->a1, s->x1, s->v1);
     const size_t bytes = (size_t)n * sizeof(double);
     memcpy(s->a_prev, s->a, bytes);
 

@@ -11,6 +11,7 @@
 #include <freeboard/swe.h>
 
 #include "forcing.h"
+#include "galpha.h"
 #include "internal.h"
 
 /* ---- Definitions ------------------------------------------------------------------------ */
@@ -82,7 +83,7 @@ struct fbSim {
     int free_count;
     int free_dof[6];
     /* Generalised-alpha constants. */
-    double am, af, beta, gamma;
+    fbGalpha ga; /* generalised-alpha constants (galpha.h) */
     long steps;
     int stride;
     long first_output;  /* step index of t = 0 */
@@ -740,11 +741,7 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
     }
 
     /* Generalised-alpha constants (Chung and Hulbert 1993). */
-    double r = def->rho_inf;
-    s->am = (2.0 * r - 1.0) / (r + 1.0);
-    s->af = r / (r + 1.0);
-    s->gamma = 0.5 - s->am + s->af;
-    s->beta = 0.25 * (1.0 - s->am + s->af) * (1.0 - s->am + s->af);
+    s->ga = fb_galpha_make(def->rho_inf, def->dt);
 
     /* Steps: from -ramp to duration. */
     s->first_output = (long)floor(def->ramp / def->dt + 0.5);
@@ -1033,7 +1030,7 @@ static void rhs_loads(const fbSim* s, SimState* st, const double* zeta, const do
     /* Radiation memory at the alpha point: (1 - af) F(t_{n+1}) + af F(t_n), where F(t_{n+1}) =
      * -(earlier velocities' part + K(0) dt/2 v_{n+1}); v_{n+1} from the alpha-point velocity. */
     if (s->memory && st->history) {
-        double af = s->af;
+        double af = s->ga.af;
         double v1[6];
         for (int i = 0; i < 6; ++i) {
             v1[i] = af < 1.0 ? (v[i] - af * st->v[i]) / (1.0 - af) : v[i];
@@ -1063,8 +1060,8 @@ static void rhs_loads(const fbSim* s, SimState* st, const double* zeta, const do
         const int nc = fb_deck_cells(s->deck)->count;
         double x1[6], a1[6];
         for (int i = 0; i < 6; ++i) {
-            x1[i] = s->af < 1.0 ? (x[i] - s->af * st->x[i]) / (1.0 - s->af) : x[i];
-            a1[i] = s->am < 1.0 ? (a[i] - s->am * st->a[i]) / (1.0 - s->am) : a[i];
+            x1[i] = s->ga.af < 1.0 ? (x[i] - s->ga.af * st->x[i]) / (1.0 - s->ga.af) : x[i];
+            a1[i] = s->ga.am < 1.0 ? (a[i] - s->ga.am * st->a[i]) / (1.0 - s->ga.am) : a[i];
         }
         /* The flow is advanced once per step, with the first iteration's motion; later
          * iterations correct its loads linearly (the water's inertia and the tangent), which is
@@ -1099,7 +1096,7 @@ static void rhs_loads(const fbSim* s, SimState* st, const double* zeta, const do
         L1->Mx += corr[1];
         L1->My += corr[2];
         const fbDeckLoads* L0 = &st->deck;
-        const double w1 = 1.0 - s->af, w0 = s->af;
+        const double w1 = 1.0 - s->ga.af, w0 = s->ga.af;
         deck->Fz = w1 * L1->Fz + w0 * L0->Fz;
         deck->Mx = w1 * L1->Mx + w0 * L0->Mx;
         deck->My = w1 * L1->My + w0 * L0->My;
@@ -1281,7 +1278,7 @@ long fb_sim_cut_cell_steps(const fbSimState* state) {
 
 fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_size) {
     SimState* st = state;
-    const double dt = s->def.dt, am = s->am, af = s->af, beta = s->beta, gamma = s->gamma;
+    const double dt = s->def.dt, af = s->ga.af;
     const int ncell = fb_deck_cells(s->deck)->count;
     const int nch = fb_forcing_channel_count(s->forcing);
 
@@ -1294,12 +1291,8 @@ fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_si
     st->channels_now = swap;
     fb_forcing_at(s->forcing, st->cursor, st->step + 1, st->channels_now, st->zeta_now);
     double ch_alpha[FB_FORCING_MAX_CHANNELS];
-    for (int i = 0; i < nch; ++i) {
-        ch_alpha[i] = (1.0 - af) * st->channels_now[i] + af * st->channels_prev[i];
-    }
-    for (int i = 0; i <= ncell; ++i) {
-        st->zeta_alpha[i] = (1.0 - af) * st->zeta_now[i] + af * st->zeta_prev[i];
-    }
+    fb_galpha_at_alpha(af, nch, st->channels_now, st->channels_prev, ch_alpha);
+    fb_galpha_at_alpha(af, ncell + 1, st->zeta_now, st->zeta_prev, st->zeta_alpha);
 
     st->swe_have_trial = 0;
 
@@ -1318,23 +1311,18 @@ fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_si
 
     /* Newton iterations on the new acceleration; prediction: extrapolated from the last two. */
     double a1[6], x1[6], v1[6], xf[6], vf[6], amid[6];
-    for (int i = 0; i < 6; ++i) {
-        a1[i] = st->step > 0 ? 2.0 * st->a[i] - st->a_prev[i] : st->a[i];
-    }
-    const double dm = 1.0 - am, dv = (1.0 - af) * gamma * dt, dx = (1.0 - af) * beta * dt * dt;
+    fb_galpha_predict(6, st->step, st->a, st->a_prev, a1);
+    double dm, dv, dx;
+    fb_galpha_slopes(&s->ga, &dm, &dv, &dx);
     int it = 0, converged = 0;
     fbDeckLoads L;
     for (it = 1; it <= s->def.max_iterations; ++it) {
         for (int i = 0; i < 6; ++i) {
             if (!s->def.dofs[i]) {
-                a1[i] = 0.0;
+                a1[i] = 0.0; /* held dofs */
             }
-            x1[i] = st->x[i] + dt * st->v[i] + dt * dt * ((0.5 - beta) * st->a[i] + beta * a1[i]);
-            v1[i] = st->v[i] + dt * ((1.0 - gamma) * st->a[i] + gamma * a1[i]);
-            xf[i] = (1.0 - af) * x1[i] + af * st->x[i];
-            vf[i] = (1.0 - af) * v1[i] + af * st->v[i];
-            amid[i] = (1.0 - am) * a1[i] + am * st->a[i];
         }
+        fb_galpha_trial(&s->ga, 6, st->x, st->v, st->a, a1, xf, vf, amid);
 
         /* Residual R = M a_m + B v_f + C x_f - F(x_f, v_f, a_m) and its Jacobian. */
         double F[6], R[6], J[36];
@@ -1392,9 +1380,8 @@ fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_si
         if (!s->def.dofs[i]) {
             a1[i] = 0.0;
         }
-        x1[i] = st->x[i] + dt * st->v[i] + dt * dt * ((0.5 - beta) * st->a[i] + beta * a1[i]);
-        v1[i] = st->v[i] + dt * ((1.0 - gamma) * st->a[i] + gamma * a1[i]);
     }
+    fb_galpha_accept(&s->ga, 6, st->x, st->v, st->a, a1, x1, v1);
     if (st->history) {
         for (int j = 0; j < 6; ++j) {
             st->history[(size_t)j * (size_t)s->memory->count + (size_t)st->newest] = v1[j];
