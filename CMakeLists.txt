@@ -94,6 +94,7 @@ set(FB_SOURCES
   src/bridge_modes.c
   src/bridge_run.c
   src/bridge_balance.c
+  src/runner.c
   src/numtext.c
   src/series.c
   src/series_read.c
