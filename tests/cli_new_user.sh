@@ -151,6 +151,15 @@ printf 'pontoon:\n  draft: -5\n' > badcase.yml
 check "9: a case error has the prefix" grep -q '^freeboard cells: error: badcase.yml:' err.txt
 "$fb" harmonic --force nothere.csv --kc 4 --period 15 --length 14.9 --displaced-mass 3e6 > out.txt 2> err.txt
 check "9: a reader's error has the prefix" grep -q '^freeboard harmonic: error: ' err.txt
+# The sweep's outputs and figures are written by shared code: their errors name the command
+# too (they said "freeboard: error:").
+printf 'set:\n  simulation.duration: 5\naxes:\n  waves.seed: [1, 2]\n' > prefix.yml
+"$fb" sweep prefix.yml --out prefix > /dev/null 2>&1
+rm prefix/statistics.csv && mkdir -p prefix/statistics.csv/x
+"$fb" sweep prefix.yml --out prefix > out.txt 2> err.txt
+check "9: a sweep's output error exits 1" [ $? -eq 1 ]
+check "9: a sweep's output error has the prefix" grep -q "^freeboard sweep: error: cannot write 'prefix/statistics.csv': Is a directory" err.txt
+check "9: no error without the command" sh -c "! grep -q '^freeboard: error' err.txt"
 
 # Item 10: --dt that the output interval is not a multiple of: what to set, and where from.
 "$fb" simulate --dt 0.03 --duration 5 --out dt1 > out.txt 2> err.txt

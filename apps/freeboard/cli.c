@@ -105,6 +105,18 @@ void cli_print_help(const CliCommand* cmd, FILE* stream) {
     }
 }
 
+/* The command cli_parse last parsed, for cli_error_here. */
+static const CliCommand* current_command = NULL;
+
+void cli_error_here(const char* fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "freeboard %s: error: ", current_command ? current_command->name : "");
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
 void cli_error(const CliArgs* args, const char* fmt, ...) {
     va_list ap;
     va_start(ap, fmt);
@@ -143,6 +155,7 @@ static int usage_positionals(const CliCommand* cmd) {
 int cli_parse(const CliCommand* cmd, int argc, char** argv, CliArgs* args) {
     memset(args, 0, sizeof *args);
     args->command = cmd;
+    current_command = cmd;
     int options_done = 0;
     for (int i = 0; i < argc; ++i) {
         const char* a = argv[i];

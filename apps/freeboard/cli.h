@@ -73,6 +73,13 @@ int cli_flag(const CliArgs* args, const char* name);
 /* Prints "freeboard COMMAND: error: ..." to stderr. */
 void cli_error(const CliArgs* args, const char* fmt, ...);
 
+/* As cli_error for code that has no CliArgs (the figures, the sweep's tables): the command is
+ * the one cli_parse last parsed. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
+void cli_error_here(const char* fmt, ...);
+
 /* Loads the case named by the first positional argument or --case (an error if both), or the
  * embedded default. Prints the error and returns non-zero on failure. `path` receives the
  * file name or NULL. */

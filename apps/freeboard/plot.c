@@ -1,6 +1,7 @@
 /* gnuplot figures from generated scripts, and the sweep's self-contained report (plot.h). */
 #define _GNU_SOURCE /* sched_setaffinity, CPU_COUNT */
 #include "plot.h"
+#include "cli.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -97,9 +98,9 @@ static int finish_figure(const char* dir, const char* name, int drawn) {
          * full when gnuplot wrote (other files since removed). */
         struct statvfs fs;
         int full = statvfs(dir, &fs) == 0 && fs.f_bavail == 0;
-        fprintf(stderr, "freeboard: error: cannot write '%s' and '%s' whole%s\n", path[0], path[1],
-                full ? ": No space left on device"
-                     : ": gnuplot's output is cut (a write failed: was the disk full?)");
+        cli_error_here("cannot write '%s' and '%s' whole%s", path[0], path[1],
+                       full ? ": No space left on device"
+                            : ": gnuplot's output is cut (a write failed: was the disk full?)");
         write_failures++;
     }
     for (int k = 0; k < 2; ++k) {
@@ -430,7 +431,7 @@ static int close_written(FILE* f, const char* dir, const char* name, const char*
     if (bad) {
         char path[4200];
         snprintf(path, sizeof path, "%s/%s.%s", dir, name, ext);
-        fprintf(stderr, "freeboard: error: cannot write '%s': %s\n", path, strerror(errno));
+        cli_error_here("cannot write '%s': %s", path, strerror(errno));
         remove(path);
         write_failures++;
     }

@@ -1,6 +1,7 @@
 /* The results of a sweep in memory, the group statistics and the CSV tables (sweepdata.h). */
 #define _POSIX_C_SOURCE 200809L
 #include "sweepdata.h"
+#include "cli.h"
 
 #include <errno.h>
 #include <math.h>
@@ -732,7 +733,7 @@ static const char* const status_names[] = {"finished", "failed", "missing"};
 static int commit(fbAtomicFile* file) {
     char msg[512];
     if (fb_atomic_commit(file, msg, sizeof msg) != FB_OK) {
-        fprintf(stderr, "freeboard: error: %s\n", msg);
+        cli_error_here("%s", msg);
         return -1;
     }
     return 0;
@@ -742,7 +743,7 @@ int sd_write_cases_csv(const SweepData* d, const char* path) {
     fbAtomicFile file;
     char msg[512];
     if (fb_atomic_open(&file, path, msg, sizeof msg) != FB_OK) {
-        fprintf(stderr, "freeboard: error: %s\n", msg);
+        cli_error_here("%s", msg);
         return -1;
     }
     FILE* f = file.stream;
@@ -808,7 +809,7 @@ int sd_write_statistics_csv(const SweepData* d, const char* path) {
     fbAtomicFile file;
     char msg[512];
     if (fb_atomic_open(&file, path, msg, sizeof msg) != FB_OK) {
-        fprintf(stderr, "freeboard: error: %s\n", msg);
+        cli_error_here("%s", msg);
         return -1;
     }
     FILE* f = file.stream;
