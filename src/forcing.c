@@ -2,7 +2,9 @@
  * divides T_rep, each channel's whole repeat period is synthesised once by an inverse FFT (FFTW,
  * planned with FFTW_ESTIMATE) and read back by index; otherwise the components are summed
  * directly, stepping each component's phasor e^{i w t} along the time grid (re-anchored exactly
- * every FB_FORCING_ANCHOR steps). */
+ * every FB_FORCING_ANCHOR steps). A long period is paged from a temporary file and synthesised
+ * into it by the four-step transform, whose buffers have a fixed size: a run's memory does not
+ * grow with its duration (docs/theory.md, "Memory bounded in the duration"). */
 #define _DEFAULT_SOURCE /* madvise, posix_memalign, pwritev */
 #include "forcing.h"
 
@@ -23,17 +25,37 @@
 /* Steps between exact recomputations of the phasors. */
 #define FB_FORCING_ANCHOR 1024
 
-/* The synthesised repeat period, shared by the models whose channels have the same complex
- * amplitudes on the same grid (a run's model and its baseline without deck loads). A row
- * whose amplitudes are all zero (the WAMIT excitation rows with the built-in excitation, the
+/* What a table is a function of: the inputs of the complex amplitudes and the grid. Two models
+ * whose keys are equal have the same table, the same numbers (a run's model and its baseline
+ * without deck loads), so the second takes the first's. */
+typedef struct TableKey {
+    const fbWaves* waves;
+    const fbWamitData* wamit; /* the WAMIT data of the excitation (excitation 2), else NULL */
+    int excitation;           /* 0: none, 1: built in, 2: WAMIT */
+    int nu_per_component;     /* the cells' and probes' nu per component */
+    int cells, probes;
+    double t0, dt;         /* the grid [s] */
+    double heading;        /* [deg] */
+    double position[2];    /* [m] */
+    double draft;          /* [m] */
+    double density;        /* [kg/m^3] */
+    double gravity;        /* [m/s^2] */
+    double* geometry;      /* the cells' x, y, bottom area, then the probes' x, y [m, m^2] */
+    unsigned char* region; /* the cells', then the probes' regions */
+} TableKey;
+
+/* The synthesised repeat period, shared by the models whose keys are equal. A row whose
+ * amplitudes are all zero (the WAMIT excitation rows with the built-in excitation, the
  * built-in ones, Froude-Krylov and acceleration, with WAMIT's; every load row without
  * excitation) is not stored: it reads as zero. */
 typedef struct ForcingTable {
     int refs;
-    int stored;     /* rows kept */
-    int* row;       /* stored: the row of each kept column */
-    double* values; /* stored x M, time major (table_alloc); NULL when paged */
-    int fd;         /* paged: an unlinked temporary file of blocks, else -1 */
+    int stored;      /* rows kept */
+    int* row;        /* stored: the row of each kept column */
+    double* values;  /* stored x M, time major (table_alloc); NULL when paged */
+    int fd;          /* paged: an unlinked temporary file of blocks, else -1 */
+    long nu_outside; /* the models' (cell, component) pairs with nu from outside the tables */
+    TableKey key;
 } ForcingTable;
 
 /* A table larger than this is paged from a temporary file (an unlinked file in $TMPDIR, else
@@ -42,6 +64,10 @@ typedef struct ForcingTable {
  * at (b stored + k) FB_FORCING_BLOCK doubles), and a cursor reads one block at a time. */
 #define FB_FORCING_PAGE_BYTES ((size_t)16 << 20)
 #define FB_FORCING_BLOCK 1024
+
+/* Bytes of each of the buffers of a paged table's synthesis (the four-step transform's two, the
+ * spectra's pass): a fixed size, whatever the period. */
+#define FB_FORCING_FFT_BYTES ((size_t)1 << 20)
 
 /* A table's values. A large one (tens of MB for hours of record) is aligned to and marked for
  * transparent huge pages on Linux: its first touch, while it is synthesised, costs a page
@@ -70,6 +96,8 @@ static void table_release(ForcingTable* t) {
         }
         free(t->values);
         free(t->row);
+        free(t->key.geometry);
+        free(t->key.region);
         free(t);
     }
 }
@@ -81,9 +109,9 @@ struct fbForcing {
     int cells;
     int probes;           /* extra elevation points after the origin */
     double t0, dt;        /* the grid */
-    double* w;            /* J frequencies */
-    double* cr;           /* rows x J: real parts of c_qj */
-    double* ci;           /* rows x J: imaginary parts */
+    double* w;            /* direct sums: J frequencies (NULL on the FFT path) */
+    double* cr;           /* direct sums: rows x J real parts of c_qj (NULL on the FFT path) */
+    double* ci;           /* direct sums: rows x J imaginary parts */
     double inertia[2];    /* (rho V + A_kk) for the horizontal inertia force, k = x, y */
     double lever;         /* mid-draft depth D / 2 [m] */
     int excitation;       /* 0: none, 1: built in, 2: WAMIT */
@@ -98,9 +126,9 @@ struct fbForcingCursor {
     double* page;   /* FB_FORCING_BLOCK x stored, time major */
     double* rowbuf; /* one row of a block as read */
     long n;         /* step of the phasors, -1 before the first call */
-    double* zr;     /* J phasors e^{i w_j t_n} */
+    double* zr;     /* direct sums: J phasors e^{i w_j t_n} (NULL on the FFT path) */
     double* zi;
-    double* rr; /* J rotations e^{i w_j dt} */
+    double* rr; /* direct sums: J rotations e^{i w_j dt} */
     double* ri;
 };
 
@@ -178,156 +206,738 @@ static int page_write(const ForcingTable* tb, long M, size_t q0, size_t count, c
     return 0;
 }
 
-/* The FFT path: every row's repeat period by one inverse transform. Leaves f->period at 0
- * (direct sums) when the grid does not fit: off-grid components or dt not dividing T_rep. */
-static fbStatus synthesise(fbForcing* f, const fbWaves* waves, char* msg, size_t msg_size) {
-    long M = fb_waves_fft_size(waves, f->dt);
+/* ---- The complex amplitudes ------------------------------------------------------------ */
+
+/* What one component's amplitudes in every row are made of (fb_forcing_create's inputs). */
+typedef struct Amplitudes {
+    const fbCells* cells;
+    int probes;
+    const double *px, *py;
+    const unsigned char* pregion;
+    const fbWamitData* wamit; /* with the WAMIT excitation */
+    fbWaveComponents wc;
+    int nu_per_component; /* the memo's nu per component at the cells and probes */
+    double heading;       /* [deg] */
+    double theta;         /* body x axis in the global frame [rad] */
+    double position[2];   /* [m] */
+    double depth;         /* [m], 0: deep */
+    double rg;            /* rho g [N/m^3] */
+    double draft;         /* [m] */
+    long nu_outside;      /* counted while the amplitudes are made */
+} Amplitudes;
+
+/* The memo's diffraction amplification of component j at a point of `region` (the numbers of
+ * fb_waves_nu_per_component), counting a pair from outside the tables. */
+static double nu_of(Amplitudes* am, unsigned char region, int j) {
+    int out = 0;
+    double heading = fb_heading_fold(am->wc.beta[j] / (FB_PI / 180.0) - am->heading);
+    double nu = fb_nu_table((fbRegion)region, (2.0 * FB_PI) / am->wc.w[j], heading, &out);
+    am->nu_outside += out;
+    return nu;
+}
+
+/* Component j's complex amplitude c_qj in every row q (re, im: f->rows values each). */
+static void component_column(const fbForcing* f, Amplitudes* am, int j, double* re, double* im) {
+    const fbCells* cells = am->cells;
+    const fbWaveComponents* wc = &am->wc;
+    memset(re, 0, (size_t)f->rows * sizeof *re);
+    memset(im, 0, (size_t)f->rows * sizeof *im);
+    double a = wc->a[j], k = wc->k[j], w = wc->w[j];
+    double bb = wc->beta[j] - am->theta; /* direction in the body frame */
+    double kx = k * cos(bb), ky = k * sin(bb);
+    double phase0 =
+        wc->e[j] - k * (am->position[0] * cos(wc->beta[j]) + am->position[1] * sin(wc->beta[j]));
+    /* Elevation at the cells and the origin. */
+    double fz_r = 0, fz_i = 0, mx_r = 0, mx_i = 0, my_r = 0, my_i = 0;
+    for (int i = 0; i < cells->count; ++i) {
+        double ph = phase0 - kx * cells->x[i] - ky * cells->y[i];
+        double zr = a * cos(ph), zi = a * sin(ph);
+        double amp = am->nu_per_component ? nu_of(am, cells->region[i], j) : 1.0;
+        re[FB_FORCING_MAX_CHANNELS + i] = amp * zr;
+        im[FB_FORCING_MAX_CHANNELS + i] = amp * zi;
+        double ab = cells->bottom_area[i];
+        fz_r += ab * zr;
+        fz_i += ab * zi;
+        mx_r += cells->y[i] * ab * zr;
+        mx_i += cells->y[i] * ab * zi;
+        my_r -= cells->x[i] * ab * zr;
+        my_i -= cells->x[i] * ab * zi;
+    }
+    re[FB_FORCING_MAX_CHANNELS + cells->count] = a * cos(phase0);
+    im[FB_FORCING_MAX_CHANNELS + cells->count] = a * sin(phase0);
+    for (int i = 0; i < am->probes; ++i) {
+        double ph = phase0 - kx * am->px[i] - ky * am->py[i];
+        double amp = am->nu_per_component ? nu_of(am, am->pregion[i], j) : 1.0;
+        re[FB_FORCING_MAX_CHANNELS + cells->count + 1 + i] = amp * a * cos(ph);
+        im[FB_FORCING_MAX_CHANNELS + cells->count + 1 + i] = amp * a * sin(ph);
+    }
+    if (f->excitation == 0) {
+        return;
+    }
+    /* WAMIT: X(w, beta in the body frame) per unit amplitude, the wave's phase at the origin. */
+    if (f->excitation == 2) {
+        double xr[6], xi[6];
+        fb_excitation_at(&am->wamit->excitation, w, bb, xr, xi);
+        for (int d = 0; d < 6; ++d) {
+            double ar = a * cos(phase0), ai = a * sin(phase0);
+            re[FB_CH_EXC + d] = xr[d] * ar - xi[d] * ai;
+            im[FB_CH_EXC + d] = xr[d] * ai + xi[d] * ar;
+        }
+    }
+    /* Velocity at the origin at mid-draft, in phase with the elevation (the drag's, with either
+     * excitation). */
+    double u = w * velocity_factor(k, -f->lever, am->depth);
+    double ur = a * cos(phase0) * u, ui = a * sin(phase0) * u;
+    re[FB_CH_VEL_X] = ur * cos(bb);
+    im[FB_CH_VEL_X] = ui * cos(bb);
+    re[FB_CH_VEL_Y] = ur * sin(bb);
+    im[FB_CH_VEL_Y] = ui * sin(bb);
+    if (f->excitation == 2) {
+        return; /* WAMIT's excitation replaces the built-in loads: their rows stay zero */
+    }
+    /* Froude-Krylov: the dynamic pressure rho g zeta Z(-D) on each bottom. */
+    double pz = am->rg * pressure_factor(k, -am->draft, am->depth);
+    re[FB_CH_FK_FZ] = pz * fz_r;
+    im[FB_CH_FK_FZ] = pz * fz_i;
+    re[FB_CH_FK_MX] = pz * mx_r;
+    im[FB_CH_FK_MX] = pz * mx_i;
+    re[FB_CH_FK_MY] = pz * my_r;
+    im[FB_CH_FK_MY] = pz * my_i;
+    /* The fluid acceleration at mid-draft, i w u, for the horizontal inertia force. */
+    re[FB_CH_ACC_X] = -w * ui * cos(bb);
+    im[FB_CH_ACC_X] = w * ur * cos(bb);
+    re[FB_CH_ACC_Y] = -w * ui * sin(bb);
+    im[FB_CH_ACC_Y] = w * ur * sin(bb);
+}
+
+/* The direct sums: every component's amplitudes kept (rows x J), with the frequencies. */
+static fbStatus amplitudes_keep(fbForcing* f, Amplitudes* am) {
+    const size_t J = (size_t)(f->components > 0 ? f->components : 1);
+    f->w = calloc(J, sizeof *f->w);
+    f->cr = calloc(J * (size_t)f->rows, sizeof *f->cr);
+    f->ci = calloc(J * (size_t)f->rows, sizeof *f->ci);
+    double* col = malloc(2 * (size_t)f->rows * sizeof *col);
+    if (!f->w || !f->cr || !f->ci || !col) {
+        free(col);
+        return FB_ERR_NOMEM;
+    }
+    for (int j = 0; j < f->components; ++j) {
+        f->w[j] = am->wc.w[j];
+        component_column(f, am, j, col, col + f->rows);
+        for (int q = 0; q < f->rows; ++q) {
+            f->cr[(size_t)q * J + (size_t)j] = col[q];
+            f->ci[(size_t)q * J + (size_t)j] = col[f->rows + q];
+        }
+    }
+    free(col);
+    return FB_OK;
+}
+
+/* ---- The table's key ------------------------------------------------------------------- */
+
+static fbStatus key_make(const fbForcing* f, const Amplitudes* am, const fbSimDef* def,
+                         const fbWaterDef* water, TableKey* key) {
+    memset(key, 0, sizeof *key);
+    key->waves = f->waves;
+    key->wamit = f->excitation == 2 ? am->wamit : NULL;
+    key->excitation = f->excitation;
+    key->nu_per_component = am->nu_per_component;
+    key->cells = f->cells;
+    key->probes = f->probes;
+    key->t0 = f->t0;
+    key->dt = f->dt;
+    key->heading = def->heading;
+    key->position[0] = def->position[0];
+    key->position[1] = def->position[1];
+    key->draft = am->draft;
+    key->density = water->density;
+    key->gravity = water->gravity;
+    size_t n = 3 * (size_t)f->cells + 2 * (size_t)f->probes;
+    key->geometry = malloc((n > 0 ? n : 1) * sizeof *key->geometry);
+    key->region = malloc((size_t)(f->cells + f->probes > 0 ? f->cells + f->probes : 1));
+    if (!key->geometry || !key->region) {
+        free(key->geometry);
+        free(key->region);
+        return FB_ERR_NOMEM;
+    }
+    const fbCells* c = am->cells;
+    size_t cn = (size_t)f->cells, pn = (size_t)f->probes;
+    memcpy(key->geometry, c->x, cn * sizeof(double));
+    memcpy(key->geometry + cn, c->y, cn * sizeof(double));
+    memcpy(key->geometry + 2 * cn, c->bottom_area, cn * sizeof(double));
+    if (pn > 0) {
+        memcpy(key->geometry + 3 * cn, am->px, pn * sizeof(double));
+        memcpy(key->geometry + 3 * cn + pn, am->py, pn * sizeof(double));
+    }
+    memcpy(key->region, c->region, cn);
+    if (pn > 0 && am->pregion) {
+        memcpy(key->region + cn, am->pregion, pn);
+    } else if (pn > 0) {
+        memset(key->region + cn, 0, pn);
+    }
+    return FB_OK;
+}
+
+static int key_equal(const TableKey* a, const TableKey* b) {
+    size_t n = 3 * (size_t)a->cells + 2 * (size_t)a->probes;
+    return a->waves == b->waves && a->wamit == b->wamit && a->excitation == b->excitation &&
+           a->nu_per_component == b->nu_per_component && a->cells == b->cells &&
+           a->probes == b->probes && a->t0 == b->t0 && a->dt == b->dt && a->heading == b->heading &&
+           a->position[0] == b->position[0] && a->position[1] == b->position[1] &&
+           a->draft == b->draft && a->density == b->density && a->gravity == b->gravity &&
+           memcmp(a->geometry, b->geometry, n * sizeof *a->geometry) == 0 &&
+           memcmp(a->region, b->region, (size_t)(a->cells + a->probes)) == 0;
+}
+
+/* The amplitudes' inputs again from a table's key (cells: scratch for the key's cells). */
+static void amplitudes_of_key(const TableKey* key, fbCells* cells, Amplitudes* am) {
+    size_t cn = (size_t)key->cells, pn = (size_t)key->probes;
+    memset(cells, 0, sizeof *cells);
+    cells->count = key->cells;
+    cells->x = key->geometry;
+    cells->y = key->geometry + cn;
+    cells->bottom_area = key->geometry + 2 * cn;
+    cells->region = key->region;
+    memset(am, 0, sizeof *am);
+    am->cells = cells;
+    am->probes = key->probes;
+    am->px = key->geometry + 3 * cn;
+    am->py = key->geometry + 3 * cn + pn;
+    am->pregion = key->region + cn;
+    am->wamit = key->wamit;
+    am->wc = fb_waves_components(key->waves);
+    am->nu_per_component = key->nu_per_component;
+    am->heading = key->heading;
+    am->theta = (key->heading - 90.0) * FB_PI / 180.0;
+    am->position[0] = key->position[0];
+    am->position[1] = key->position[1];
+    am->depth = fb_waves_depth(key->waves);
+    am->rg = key->density * key->gravity;
+    am->draft = key->draft;
+}
+
+/* ---- The FFT path -------------------------------------------------------------------------- */
+
+/* Whether the components lie on the grid w = m 2 pi / T_rep of M samples a period (dt dividing
+ * T_rep): then their bins span m_lo .. m_hi, inside (0, M / 2). */
+static int on_grid(const fbForcing* f, const fbWaves* waves, long* M, long* m_lo, long* m_hi) {
+    *M = fb_waves_fft_size(waves, f->dt);
     double T = fb_waves_repeat_period(waves);
-    const int J = f->components;
-    if (M < 4 || !(T > 0.0)) {
-        return FB_OK;
+    if (*M < 4 || !(T > 0.0)) {
+        return 0;
     }
-    long* bin = malloc((size_t)J * sizeof *bin);
-    if (!bin) {
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size,
-                       "out of memory for the wave channels of the body");
+    fbWaveComponents wc = fb_waves_components(waves);
+    *m_lo = *M;
+    *m_hi = 0;
+    for (int j = 0; j < wc.count; ++j) {
+        double m = wc.w[j] * T / (2.0 * FB_PI);
+        long bin = lround(m);
+        if (fabs(m - bin) > 1e-6 || bin <= 0 || bin >= *M / 2) {
+            return 0; /* not on the grid: direct sums */
+        }
+        *m_lo = bin < *m_lo ? bin : *m_lo;
+        *m_hi = bin > *m_hi ? bin : *m_hi;
     }
-    for (int j = 0; j < J; ++j) {
-        double m = f->w[j] * T / (2.0 * FB_PI);
-        bin[j] = lround(m);
-        if (fabs(m - bin[j]) > 1e-6 || bin[j] <= 0 || bin[j] >= M / 2) {
-            free(bin);
-            return FB_OK; /* not on the grid: direct sums */
+    return wc.count > 0;
+}
+
+/* The band spectra of the rows: bin m - m_lo of row q is the sum over the components in bin m
+ * of c_qj e^{i w_j t0} / 2 (summed in the components' order), nf = m_hi - m_lo + 1 bins a
+ * row. Kept in memory (rows x nf complex) when small, else in an unlinked temporary file, row q
+ * at (q nf) complex values, so that their memory does not grow with the period. */
+typedef struct Spectra {
+    long nf;
+    double* mem; /* rows x nf complex, or NULL */
+    int fd;      /* the file, or -1 */
+} Spectra;
+
+/* Spectra larger than this are kept in a file. */
+#define FB_FORCING_SPECTRA_BYTES ((size_t)4 << 20)
+
+/* Bins b0 .. b0 + n - 1 (from m_lo) of row q into out (n complex). 0, or -1 with errno. */
+static int spectra_get(const Spectra* sp, int q, long b0, long n, double* out) {
+    size_t at = ((size_t)q * (size_t)sp->nf + (size_t)b0) * 2;
+    if (sp->mem) {
+        memcpy(out, sp->mem + at, 2 * (size_t)n * sizeof *out);
+        return 0;
+    }
+    size_t want = 2 * (size_t)n * sizeof *out, got = 0;
+    while (got < want) {
+        ssize_t r =
+            pread(sp->fd, (char*)out + got, want - got, (off_t)(at * sizeof *out) + (off_t)got);
+        if (r < 0 && errno == EINTR) {
+            continue;
+        }
+        if (r <= 0) {
+            if (r == 0) {
+                errno = EIO;
+            }
+            return -1;
+        }
+        got += (size_t)r;
+    }
+    return 0;
+}
+
+static void spectra_free(Spectra* sp) {
+    free(sp->mem);
+    if (sp->fd >= 0) {
+        close(sp->fd);
+    }
+}
+
+/* The spectra of every row, and nonzero[q] = 1 when a c_qj of row q is not zero; counts the nu
+ * pairs from outside. In a file, the bins are made in passes of FB_FORCING_FFT_BYTES, each
+ * component's amplitudes once, in its pass. */
+static fbStatus spectra_make(fbForcing* f, Amplitudes* am, long m_lo, long nf, double T,
+                             Spectra* sp, unsigned char* nonzero) {
+    const size_t rows = (size_t)f->rows;
+    sp->nf = nf;
+    sp->mem = NULL;
+    sp->fd = -1;
+    long pass = nf;
+    if (rows * (size_t)nf * 2 * sizeof(double) > FB_FORCING_SPECTRA_BYTES) {
+        pass = (long)(FB_FORCING_FFT_BYTES / (rows * 2 * sizeof(double)));
+        pass = pass < 1 ? 1 : pass;
+        if ((sp->fd = page_file()) < 0) {
+            return FB_ERR_IO;
         }
     }
-    double* rot = malloc(2 * (size_t)J * sizeof *rot);
-    f->shared = calloc(1, sizeof *f->shared);
-    if (f->shared) {
-        f->shared->refs = 1;
-        f->shared->fd = -1;
-        f->shared->row = malloc((size_t)f->rows * sizeof *f->shared->row);
+    double* buf = calloc(rows * (size_t)pass * 2, sizeof *buf);
+    double* col = malloc(2 * rows * sizeof *col);
+    if (!buf || !col) {
+        free(buf);
+        free(col);
+        return FB_ERR_NOMEM;
     }
-    for (int q = 0; f->shared && f->shared->row && q < f->rows; ++q) {
-        int zero = 1;
-        for (size_t j = 0; j < (size_t)J && zero; ++j) {
-            zero =
-                f->cr[(size_t)q * (size_t)J + j] == 0.0 && f->ci[(size_t)q * (size_t)J + j] == 0.0;
+    fbStatus st = FB_OK;
+    for (long b0 = 0; b0 < nf && st == FB_OK; b0 += pass) {
+        long n = nf - b0 < pass ? nf - b0 : pass;
+        if (b0 > 0) {
+            memset(buf, 0, rows * (size_t)pass * 2 * sizeof *buf);
         }
-        if (!zero) {
-            f->shared->row[f->shared->stored++] = q;
+        for (int j = 0; j < f->components; ++j) {
+            double w = am->wc.w[j];
+            long b = lround(w * T / (2.0 * FB_PI)) - m_lo - b0;
+            if (b < 0 || b >= n) {
+                continue;
+            }
+            double ph = w * f->t0;
+            double c = cos(ph), s = sin(ph);
+            component_column(f, am, j, col, col + rows);
+            for (size_t q = 0; q < rows; ++q) {
+                double cr = col[q], ci = col[rows + q];
+                if (cr != 0.0 || ci != 0.0) {
+                    nonzero[q] = 1;
+                }
+                double* x = buf + (q * (size_t)pass + (size_t)b) * 2;
+                x[0] += 0.5 * (cr * c - ci * s);
+                x[1] += 0.5 * (cr * s + ci * c);
+            }
+        }
+        for (size_t q = 0; sp->fd >= 0 && q < rows && st == FB_OK; ++q) {
+            off_t at = (off_t)((q * (size_t)nf + (size_t)b0) * 2 * sizeof(double));
+            if (pwrite_full(sp->fd, buf + q * (size_t)pass * 2, 2 * (size_t)n, at) != 0) {
+                st = FB_ERR_IO;
+            }
         }
     }
-    int paged = 0;
-    if (f->shared && f->shared->row) {
-        size_t n = (size_t)(f->shared->stored > 0 ? f->shared->stored : 1);
-        paged = n * (size_t)M * sizeof(double) > FB_FORCING_PAGE_BYTES;
-        if (!paged) {
-            f->shared->values = table_alloc(n * (size_t)M);
-        } else if ((f->shared->fd = page_file()) < 0) {
-            int e = errno;
-            free(rot);
-            free(bin);
-            table_release(f->shared);
-            f->shared = NULL;
-            return fb_fail(FB_ERR_IO, msg, msg_size,
-                           "cannot create the wave channels' temporary file in %s: %s",
-                           getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", strerror(e));
+    free(col);
+    if (sp->fd < 0) {
+        sp->mem = buf;
+    } else {
+        free(buf);
+    }
+    return st;
+}
+
+/* Samples s0 .. s0 + n - 1 of stored row k of a paged table from v. */
+static int page_put(const ForcingTable* tb, size_t k, size_t s0, size_t n, const double* v) {
+    const size_t B = FB_FORCING_BLOCK, rows = (size_t)tb->stored;
+    while (n > 0) {
+        size_t off = s0 % B, len = B - off < n ? B - off : n;
+        off_t at = (off_t)((((s0 / B) * rows + k) * B + off) * sizeof(double));
+        if (pwrite_full(tb->fd, v, len, at) != 0) {
+            return -1;
+        }
+        s0 += len;
+        v += len;
+        n -= len;
+    }
+    return 0;
+}
+
+/* Largest divisor L <= sqrt(M) of M, for M = K L; 0 when it is below 16 (a period with a large
+ * prime factor, for which the four-step transform would be slow: one buffer of the period is
+ * used instead). */
+static long split_period(long M) {
+    long L = (long)floor(sqrt((double)M));
+    while (L > 1 && M % L != 0) {
+        --L;
+    }
+    return L >= 16 ? L : 0;
+}
+
+/* The four-step transform's plans, buffers and twiddle factors for one period M = K L. */
+typedef struct FourStep {
+    long M, K, L;
+    long R, C;              /* rows r of stage 1, columns l of stage 2 per pass */
+    fftw_complex* a;        /* stage 1: R x L */
+    fftw_complex* b;        /* stage 2: K x C */
+    fftw_plan p1[2], p2[2]; /* full passes and the last, shorter one (NULL when none) */
+    long S;                 /* twiddle tables: e^{2 pi i u / M}, u = hi S + lo */
+    double *lo, *hi;        /* S and ceil(M / S) complex values */
+    double* line;           /* 2 C doubles: one output run, real and imaginary */
+    double *xa, *xb;        /* R complex each: a pass's bins of the two rows' spectra */
+    int fd;                 /* the intermediate K x L values: an unlinked temporary file */
+} FourStep;
+
+static void four_step_free(FourStep* fs) {
+    for (int i = 0; i < 2; ++i) {
+        if (fs->p1[i]) {
+            fftw_destroy_plan(fs->p1[i]);
+        }
+        if (fs->p2[i]) {
+            fftw_destroy_plan(fs->p2[i]);
         }
     }
-    /* Rows transformed together: 8, written a cache line a step into a table in memory; one at
-     * a time into a paged one (the buffer then holds one period, not eight). */
+    fftw_free(fs->a);
+    fftw_free(fs->b);
+    free(fs->lo);
+    free(fs->hi);
+    free(fs->line);
+    free(fs->xa);
+    free(fs->xb);
+    if (fs->fd >= 0) {
+        close(fs->fd);
+    }
+}
+
+/* Plans and buffers; returns FB_ERR_NOMEM or FB_ERR_IO (errno set) on failure. */
+static fbStatus four_step_init(FourStep* fs, long M, long L) {
+    memset(fs, 0, sizeof *fs);
+    fs->fd = -1;
+    fs->M = M;
+    fs->L = L;
+    fs->K = M / L;
+    long K = fs->K;
+    fs->R = (long)(FB_FORCING_FFT_BYTES / (sizeof(fftw_complex) * (size_t)L));
+    fs->R = fs->R < 1 ? 1 : fs->R > K ? K : fs->R;
+    fs->C = (long)(FB_FORCING_FFT_BYTES / (sizeof(fftw_complex) * (size_t)K));
+    fs->C = fs->C < 1 ? 1 : fs->C > L ? L : fs->C;
+    fs->a = fftw_malloc((size_t)(fs->R * L) * sizeof *fs->a);
+    fs->b = fftw_malloc((size_t)(K * fs->C) * sizeof *fs->b);
+    fs->S = (long)ceil(sqrt((double)M));
+    long nh = (M + fs->S - 1) / fs->S;
+    fs->lo = malloc(2 * (size_t)fs->S * sizeof *fs->lo);
+    fs->hi = malloc(2 * (size_t)nh * sizeof *fs->hi);
+    fs->line = malloc(2 * (size_t)fs->C * sizeof *fs->line);
+    fs->xa = malloc(2 * (size_t)fs->R * sizeof *fs->xa);
+    fs->xb = malloc(2 * (size_t)fs->R * sizeof *fs->xb);
+    if (!fs->a || !fs->b || !fs->lo || !fs->hi || !fs->line || !fs->xa || !fs->xb) {
+        return FB_ERR_NOMEM;
+    }
+    for (long u = 0; u < fs->S; ++u) {
+        double ph = 2.0 * FB_PI * (double)u / (double)M;
+        fs->lo[2 * u] = cos(ph);
+        fs->lo[2 * u + 1] = sin(ph);
+    }
+    for (long u = 0; u < nh; ++u) {
+        double ph = 2.0 * FB_PI * (double)(u * fs->S) / (double)M;
+        fs->hi[2 * u] = cos(ph);
+        fs->hi[2 * u + 1] = sin(ph);
+    }
+    /* Stage 1: R transforms of length L, one after the other; stage 2: C transforms of length
+     * K, interleaved (column l' of the K x C buffer at stride C). */
+    int n1 = (int)L, n2 = (int)K;
+    long r_last = K % fs->R, c_last = L % fs->C;
+    fs->p1[0] = fftw_plan_many_dft(1, &n1, (int)fs->R, fs->a, NULL, 1, n1, fs->a, NULL, 1, n1,
+                                   FFTW_BACKWARD, FFTW_ESTIMATE);
+    fs->p1[1] = r_last ? fftw_plan_many_dft(1, &n1, (int)r_last, fs->a, NULL, 1, n1, fs->a, NULL, 1,
+                                            n1, FFTW_BACKWARD, FFTW_ESTIMATE)
+                       : NULL;
+    fs->p2[0] = fftw_plan_many_dft(1, &n2, (int)fs->C, fs->b, NULL, (int)fs->C, 1, fs->b, NULL,
+                                   (int)fs->C, 1, FFTW_BACKWARD, FFTW_ESTIMATE);
+    fs->p2[1] = c_last ? fftw_plan_many_dft(1, &n2, (int)c_last, fs->b, NULL, (int)c_last, 1, fs->b,
+                                            NULL, (int)c_last, 1, FFTW_BACKWARD, FFTW_ESTIMATE)
+                       : NULL;
+    if (!fs->p1[0] || (r_last && !fs->p1[1]) || !fs->p2[0] || (c_last && !fs->p2[1])) {
+        return FB_ERR_NOMEM;
+    }
+    fs->fd = page_file();
+    return fs->fd >= 0 ? FB_OK : FB_ERR_IO;
+}
+
+/* Stage 1 for one pass of rows r0 .. r0 + n - 1: A_r[l] = sum_p H[r + K p] e^{2 pi i p l / L}
+ * times e^{2 pi i r l / M}, H = Xa + i Xb on the positive band and its Hermitian mirror
+ * conj(Xa) + i conj(Xb) at M - m (rows qa and qb of the spectra; qb < 0: Xb = 0). Written to
+ * the intermediate file, whose columns are kept in passes of C: column pass c holds its K rows
+ * one after the other. 0, or -1 with errno set. */
+static int four_step_rows(FourStep* fs, long r0, long n, const Spectra* sp, int qa, int qb,
+                          long m_lo) {
+    const long K = fs->K, L = fs->L, M = fs->M, m_hi = m_lo + sp->nf - 1;
+    double *xa = fs->xa, *xb = fs->xb;
+    memset(fs->a, 0, (size_t)(n * L) * sizeof *fs->a);
+    for (long p = 0; p < L; ++p) {
+        long lo = r0 + K * p, hi = r0 + n - 1 + K * p; /* the bins m = r + K p of the pass */
+        /* The positive band. */
+        long a0 = lo > m_lo ? lo : m_lo, a1 = hi < m_hi ? hi : m_hi;
+        if (a0 <= a1) {
+            long cnt = a1 - a0 + 1;
+            if (spectra_get(sp, qa, a0 - m_lo, cnt, xa) != 0 ||
+                (qb >= 0 && spectra_get(sp, qb, a0 - m_lo, cnt, xb) != 0)) {
+                return -1;
+            }
+            for (long t = 0; t < cnt; ++t) {
+                double br = qb >= 0 ? xb[2 * t] : 0.0, bi = qb >= 0 ? xb[2 * t + 1] : 0.0;
+                fftw_complex* A = fs->a + (a0 + t - lo) * L;
+                A[p][0] = xa[2 * t] - bi;
+                A[p][1] = xa[2 * t + 1] + br;
+            }
+        }
+        /* Its mirror: m = M - mm for the bins mm of the band. */
+        a0 = lo > M - m_hi ? lo : M - m_hi;
+        a1 = hi < M - m_lo ? hi : M - m_lo;
+        if (a0 <= a1) {
+            long cnt = a1 - a0 + 1, mm0 = M - a1; /* the bins mm0 .. M - a0, increasing */
+            if (spectra_get(sp, qa, mm0 - m_lo, cnt, xa) != 0 ||
+                (qb >= 0 && spectra_get(sp, qb, mm0 - m_lo, cnt, xb) != 0)) {
+                return -1;
+            }
+            for (long t = 0; t < cnt; ++t) { /* bin mm0 + t is m = a1 - t */
+                double br = qb >= 0 ? xb[2 * t] : 0.0, bi = qb >= 0 ? xb[2 * t + 1] : 0.0;
+                fftw_complex* A = fs->a + (a1 - t - lo) * L;
+                A[p][0] = xa[2 * t] + bi;
+                A[p][1] = br - xa[2 * t + 1];
+            }
+        }
+    }
+    fftw_execute(n == fs->R ? fs->p1[0] : fs->p1[1]);
+    for (long i = 0; i < n; ++i) {
+        long r = r0 + i;
+        fftw_complex* A = fs->a + i * L;
+        for (long l = 1; l < L; ++l) {
+            long u = (r * l) % M;
+            const double* h = fs->hi + 2 * (u / fs->S);
+            const double* g = fs->lo + 2 * (u % fs->S);
+            double tr = h[0] * g[0] - h[1] * g[1], ti = h[0] * g[1] + h[1] * g[0];
+            double ar = A[l][0], ai = A[l][1];
+            A[l][0] = ar * tr - ai * ti;
+            A[l][1] = ar * ti + ai * tr;
+        }
+    }
+    struct iovec iov[64];
+    for (long c0 = 0; c0 < L; c0 += fs->C) {
+        long cc = L - c0 < fs->C ? L - c0 : fs->C;
+        off_t at = (off_t)((size_t)(K * c0 + r0 * cc) * sizeof(fftw_complex));
+        for (long i0 = 0; i0 < n; i0 += 64) {
+            long ni = n - i0 < 64 ? n - i0 : 64;
+            size_t total = 0;
+            for (long i = 0; i < ni; ++i) {
+                iov[i].iov_base = fs->a + (i0 + i) * L + c0;
+                iov[i].iov_len = (size_t)cc * sizeof(fftw_complex);
+                total += iov[i].iov_len;
+            }
+            off_t at_i = at + (off_t)((size_t)(i0 * cc) * sizeof(fftw_complex));
+            if (pwritev(fs->fd, iov, (int)ni, at_i) != (ssize_t)total) {
+                for (long i = 0; i < ni; ++i) { /* a short write: each row on its own */
+                    if (pwrite_full(fs->fd, (const double*)(fs->a + (i0 + i) * L + c0),
+                                    2 * (size_t)cc,
+                                    at_i + (off_t)((size_t)(i * cc) * sizeof(fftw_complex))) != 0) {
+                        return -1;
+                    }
+                }
+            }
+        }
+    }
+    return 0;
+}
+
+/* Stage 2 for the columns c0 .. c0 + n - 1: z[l + L b] = sum_r A_r[l] e^{2 pi i r b / K}, its
+ * real part sample l + L b of stored row ka, its imaginary part of row kb (kb < 0: none). */
+static int four_step_columns(FourStep* fs, const ForcingTable* tb, long c0, long n, int ka,
+                             int kb) {
+    const long K = fs->K, L = fs->L;
+    size_t want = (size_t)(K * n) * sizeof(fftw_complex), got = 0;
+    off_t at = (off_t)((size_t)(K * c0) * sizeof(fftw_complex));
+    while (got < want) {
+        ssize_t r = pread(fs->fd, (char*)fs->b + got, want - got, at + (off_t)got);
+        if (r < 0 && errno == EINTR) {
+            continue;
+        }
+        if (r <= 0) {
+            if (r == 0) {
+                errno = EIO;
+            }
+            return -1;
+        }
+        got += (size_t)r;
+    }
+    fftw_execute(n == fs->C ? fs->p2[0] : fs->p2[1]);
+    double *re = fs->line, *im = fs->line + fs->C;
+    for (long b = 0; b < K; ++b) {
+        fftw_complex* z = fs->b + b * n;
+        for (long i = 0; i < n; ++i) {
+            re[i] = z[i][0];
+            im[i] = z[i][1];
+        }
+        size_t s0 = (size_t)(c0 + L * b);
+        if (page_put(tb, (size_t)ka, s0, (size_t)n, re) != 0 ||
+            (kb >= 0 && page_put(tb, (size_t)kb, s0, (size_t)n, im) != 0)) {
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* A paged table by the four-step transform of pairs of rows (a + i b: both real, so one
+ * complex transform gives two), with buffers of FB_FORCING_FFT_BYTES whatever the period.
+ * Returns 0, or -1 with errno (or ENOMEM) set. */
+static int synthesise_four_step(const ForcingTable* tb, long M, long L, const Spectra* sp,
+                                long m_lo) {
+    FourStep fs;
+    fbStatus st = four_step_init(&fs, M, L);
+    if (st != FB_OK) {
+        if (st == FB_ERR_NOMEM) {
+            errno = ENOMEM;
+        }
+        four_step_free(&fs);
+        return -1;
+    }
+    int rc = 0;
+    for (int k = 0; k < tb->stored && rc == 0; k += 2) {
+        int kb = k + 1 < tb->stored ? k + 1 : -1;
+        int qa = tb->row[k], qb = kb >= 0 ? tb->row[kb] : -1;
+        for (long r0 = 0; r0 < fs.K && rc == 0; r0 += fs.R) {
+            rc = four_step_rows(&fs, r0, fs.K - r0 < fs.R ? fs.K - r0 : fs.R, sp, qa, qb, m_lo);
+        }
+        for (long c0 = 0; c0 < fs.L && rc == 0; c0 += fs.C) {
+            rc = four_step_columns(&fs, tb, c0, fs.L - c0 < fs.C ? fs.L - c0 : fs.C, k, kb);
+        }
+    }
+    int e = errno;
+    four_step_free(&fs);
+    errno = e;
+    return rc;
+}
+
+/* A table by whole-period transforms of the stored rows' spectra: rows in groups of 8 into a
+ * table in memory, one at a time into a paged one (its buffer then one period). Returns 0, or
+ * -1 with errno set (a failed write or read). */
+static int synthesise_whole(const ForcingTable* tb, long M, const Spectra* sp, long m_lo,
+                            int* nomem) {
+    const int paged = tb->fd >= 0;
     const size_t GROUP = paged ? 1 : 8;
     size_t half = (size_t)M / 2 + 1, stride = ((size_t)M + 7) / 8 * 8;
     fftw_complex* X = fftw_malloc(half * sizeof *X);
     double* y = fftw_malloc(GROUP * stride * sizeof *y);
     fftw_plan plan = X && y ? fftw_plan_dft_c2r_1d((int)M, X, y, FFTW_ESTIMATE) : NULL;
-    if (!X || !y || !rot || !f->shared || !f->shared->row || (!paged && !f->shared->values) ||
-        !plan) {
-        if (plan) {
-            fftw_destroy_plan(plan);
-        }
+    if (!plan) {
         fftw_free(X);
         fftw_free(y);
-        free(rot);
-        free(bin);
-        if (f->shared) {
-            table_release(f->shared);
-        }
-        f->shared = NULL;
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size,
-                       "out of memory for the wave channels of the body");
+        *nomem = 1;
+        return -1;
     }
-    for (int j = 0; j < J; ++j) {
-        double ph = f->w[j] * f->t0;
-        rot[2 * j] = cos(ph);
-        rot[2 * j + 1] = sin(ph);
-    }
-
     /* Row q: y[s] = sum_j Re[c_qj e^{i w_j (t0 + s dt)}]; with X[m] = c e^{i w t0} / 2 the
      * Hermitian c2r transform gives exactly that. The table is time major (kept column k of
      * sample s at values[s stored + k]), so that a step reads its rows from one stretch of
      * memory. */
-    const size_t rows = (size_t)f->shared->stored;
-    double* table = f->shared->values;
-    for (size_t q0 = 0; q0 < rows; q0 += GROUP) {
+    const size_t rows = (size_t)tb->stored;
+    int rc = 0;
+    for (size_t q0 = 0; q0 < rows && rc == 0; q0 += GROUP) {
         size_t count = rows - q0 < GROUP ? rows - q0 : GROUP;
         for (size_t g = 0; g < count; ++g) {
-            size_t q = (size_t)f->shared->row[q0 + g];
             memset(X, 0, half * sizeof *X);
-            for (int j = 0; j < J; ++j) {
-                double cr = f->cr[q * (size_t)J + (size_t)j];
-                double ci = f->ci[q * (size_t)J + (size_t)j];
-                double c = rot[2 * j], s = rot[2 * j + 1];
-                X[bin[j]][0] += 0.5 * (cr * c - ci * s);
-                X[bin[j]][1] += 0.5 * (cr * s + ci * c);
+            if (spectra_get(sp, tb->row[q0 + g], 0, sp->nf, (double*)(X + m_lo)) != 0) {
+                rc = -1;
+                break;
             }
             fftw_execute_dft_c2r(plan, X, y + g * stride);
         }
+        if (rc != 0) {
+            break;
+        }
         if (paged) {
-            if (page_write(f->shared, M, q0, count, y, stride) != 0) {
-                int e = errno;
-                fftw_destroy_plan(plan);
-                fftw_free(X);
-                fftw_free(y);
-                free(rot);
-                free(bin);
-                table_release(f->shared);
-                f->shared = NULL;
-                return fb_fail(FB_ERR_IO, msg, msg_size,
-                               "cannot write the wave channels' temporary file in %s: %s",
-                               getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", strerror(e));
-            }
+            rc = page_write(tb, M, q0, count, y, stride);
             continue;
         }
         for (size_t s = 0; s < (size_t)M; ++s) {
-            double* row = table + s * rows + q0;
+            double* row = tb->values + s * rows + q0;
             for (size_t g = 0; g < count; ++g) {
                 row[g] = y[g * stride + s];
             }
         }
     }
+    int e = errno;
     fftw_destroy_plan(plan);
     fftw_free(X);
     fftw_free(y);
-    free(rot);
-    free(bin);
-    f->period = M;
-    return FB_OK;
+    errno = e;
+    return rc;
 }
 
-/* Whether `a` and `b` give the same channels: the same amplitudes of the same components on the
- * same grid of the same wave field (the table is a function of these alone), and the same
- * constants of the loads. */
-static int same_channels(const fbForcing* a, const fbForcing* b) {
-    size_t J = (size_t)(a->components > 0 ? a->components : 1);
-    size_t n = J * (size_t)a->rows;
-    return a->waves == b->waves && a->components == b->components && a->rows == b->rows &&
-           a->cells == b->cells && a->probes == b->probes && a->t0 == b->t0 && a->dt == b->dt &&
-           a->inertia[0] == b->inertia[0] && a->inertia[1] == b->inertia[1] &&
-           a->lever == b->lever && a->excitation == b->excitation &&
-           a->nu_outside == b->nu_outside && memcmp(a->w, b->w, J * sizeof *a->w) == 0 &&
-           memcmp(a->cr, b->cr, n * sizeof *a->cr) == 0 &&
-           memcmp(a->ci, b->ci, n * sizeof *a->ci) == 0;
+/* The FFT path: the band spectra of the rows, the rows that are not zero kept, each one's
+ * repeat period synthesised into the table (key: the table's, taken over). */
+static fbStatus synthesise(fbForcing* f, Amplitudes* am, long M, long m_lo, long m_hi,
+                           TableKey* key, char* msg, size_t msg_size) {
+    Spectra sp = {0, NULL, -1};
+    unsigned char* nonzero = calloc((size_t)f->rows, 1);
+    ForcingTable* tb = calloc(1, sizeof *tb);
+    fbStatus st = tb && nonzero ? FB_OK : FB_ERR_NOMEM;
+    const char* action = "write";
+    if (tb) {
+        tb->refs = 1;
+        tb->fd = -1;
+        tb->key = *key;
+        memset(key, 0, sizeof *key);
+        tb->row = malloc((size_t)f->rows * sizeof *tb->row);
+        st = tb->row ? st : FB_ERR_NOMEM;
+    }
+    if (st == FB_OK) {
+        st = spectra_make(f, am, m_lo, m_hi - m_lo + 1, fb_waves_repeat_period(f->waves), &sp,
+                          nonzero);
+        tb->nu_outside = am->nu_outside;
+    }
+    for (int q = 0; st == FB_OK && q < f->rows; ++q) {
+        if (nonzero[q]) {
+            tb->row[tb->stored++] = q;
+        }
+    }
+    free(nonzero);
+    int paged = 0;
+    if (st == FB_OK) {
+        size_t n = (size_t)(tb->stored > 0 ? tb->stored : 1);
+        paged = n * (size_t)M * sizeof(double) > FB_FORCING_PAGE_BYTES;
+        if (!paged) {
+            tb->values = table_alloc(n * (size_t)M);
+            st = tb->values ? FB_OK : FB_ERR_NOMEM;
+        } else if ((tb->fd = page_file()) < 0) {
+            st = FB_ERR_IO; /* its message below */
+            action = "create";
+        }
+    }
+    if (st == FB_OK) {
+        long L = paged ? split_period(M) : 0;
+        int nomem = 0;
+        int rc = L > 0 ? synthesise_four_step(tb, M, L, &sp, m_lo)
+                       : synthesise_whole(tb, M, &sp, m_lo, &nomem);
+        st = rc == 0 ? FB_OK : nomem || errno == ENOMEM ? FB_ERR_NOMEM : FB_ERR_IO;
+    }
+    int e = errno;
+    spectra_free(&sp);
+    if (st != FB_OK) {
+        table_release(tb);
+        if (st == FB_ERR_IO) {
+            return fb_fail(FB_ERR_IO, msg, msg_size,
+                           "cannot %s the wave channels' temporary file in %s: %s", action,
+                           getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp", strerror(e));
+        }
+        return st;
+    }
+    f->shared = tb;
+    f->period = M;
+    f->nu_outside = tb->nu_outside;
+    return FB_OK;
 }
 
 fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, const fbWaterDef* water,
@@ -335,8 +945,6 @@ fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, cons
                            int probes, const double* px, const double* py,
                            const unsigned char* pregion, const fbForcing* like, fbForcing** out,
                            char* msg, size_t msg_size) {
-    (void)msg;
-    (void)msg_size;
     *out = NULL;
     const fbCells* cells = fb_deck_cells(deck);
     fbForcing* f = calloc(1, sizeof *f);
@@ -362,132 +970,55 @@ fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, cons
         return fb_fail(FB_ERR_INVALID, msg, msg_size,
                        "hydro.excitation: wamit needs the excitation file (.3) of hydro.wamit");
     }
-    fbWaveComponents wc = {0, NULL, NULL, NULL, NULL, NULL};
+    Amplitudes am;
+    memset(&am, 0, sizeof am);
+    am.cells = cells;
+    am.probes = probes;
+    am.px = px;
+    am.py = py;
+    am.pregion = pregion;
+    am.wamit = body->wamit;
     if (waves) {
-        wc = fb_waves_components(waves);
+        am.wc = fb_waves_components(waves);
     }
-    f->components = wc.count;
-    size_t J = (size_t)(wc.count > 0 ? wc.count : 1);
-    f->w = calloc(J, sizeof *f->w);
-    f->cr = calloc(J * (size_t)f->rows, sizeof *f->cr);
-    f->ci = calloc(J * (size_t)f->rows, sizeof *f->ci);
-    if (!f->w || !f->cr || !f->ci) {
+    f->components = am.wc.count;
+    am.nu_per_component = fb_deck_nu_mode(deck) == FB_NU_PER_COMPONENT && am.wc.count > 0;
+    am.heading = def->heading;
+    am.theta = (def->heading - 90.0) * FB_PI / 180.0;
+    am.position[0] = def->position[0];
+    am.position[1] = def->position[1];
+    am.depth = waves ? fb_waves_depth(waves) : 0.0;
+    am.rg = water->density * water->gravity;
+    am.draft = pontoon->draft;
+
+    long M = 0, m_lo = 0, m_hi = 0;
+    fbStatus st = FB_OK;
+    if (waves && am.wc.count > 0 && on_grid(f, waves, &M, &m_lo, &m_hi)) {
+        /* The FFT path: the table of `like` when it is a function of the same inputs (the same
+         * numbers), else synthesised; the amplitudes are not kept. */
+        TableKey key;
+        st = key_make(f, &am, def, water, &key);
+        if (st == FB_OK && like && like->shared && key_equal(&key, &like->shared->key)) {
+            f->shared = like->shared;
+            f->shared->refs++;
+            f->period = like->period;
+            f->nu_outside = like->shared->nu_outside;
+            free(key.geometry);
+            free(key.region);
+        } else if (st == FB_OK) {
+            st = synthesise(f, &am, M, m_lo, m_hi, &key, msg, msg_size);
+            free(key.geometry);
+            free(key.region);
+        }
+    } else {
+        st = amplitudes_keep(f, &am);
+        f->nu_outside = am.nu_outside;
+    }
+    if (st != FB_OK) {
         fb_forcing_destroy(f);
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size,
-                       "out of memory for the wave channels of the body");
-    }
-
-    /* Per-component diffraction amplification at the cells (nu: table-per-component). */
-    double *nu = NULL, *nu_probe = NULL;
-    if (fb_deck_nu_mode(deck) == FB_NU_PER_COMPONENT && wc.count > 0) {
-        nu = malloc((size_t)cells->count * J * sizeof *nu);
-        nu_probe = malloc((size_t)(probes > 0 ? probes : 1) * J * sizeof *nu_probe);
-        if (!nu || !nu_probe) {
-            free(nu);
-            free(nu_probe);
-            fb_forcing_destroy(f);
-            return fb_fail(FB_ERR_NOMEM, msg, msg_size,
-                           "out of memory for the wave channels of the body");
-        }
-        f->nu_outside =
-            fb_waves_nu_per_component(waves, cells->count, cells->region, def->heading, nu);
-        if (probes > 0) {
-            f->nu_outside +=
-                fb_waves_nu_per_component(waves, probes, pregion, def->heading, nu_probe);
-        }
-    }
-
-    /* Complex amplitudes of every channel for every component. */
-    double theta = (def->heading - 90.0) * FB_PI / 180.0; /* body x axis in the global frame */
-    double depth = waves ? fb_waves_depth(waves) : 0.0;
-    double rg = water->density * water->gravity;
-    for (int j = 0; j < wc.count; ++j) {
-        double a = wc.a[j], k = wc.k[j], w = wc.w[j];
-        double bb = wc.beta[j] - theta; /* direction in the body frame */
-        double kx = k * cos(bb), ky = k * sin(bb);
-        double phase0 =
-            wc.e[j] - k * (def->position[0] * cos(wc.beta[j]) + def->position[1] * sin(wc.beta[j]));
-        f->w[j] = w;
-#define C(q) ((size_t)(q)*J + (size_t)j)
-        /* Elevation at the cells and the origin. */
-        double fz_r = 0, fz_i = 0, mx_r = 0, mx_i = 0, my_r = 0, my_i = 0;
-        for (int i = 0; i < cells->count; ++i) {
-            double ph = phase0 - kx * cells->x[i] - ky * cells->y[i];
-            double zr = a * cos(ph), zi = a * sin(ph);
-            double amp = nu ? nu[(size_t)i * J + (size_t)j] : 1.0;
-            f->cr[C(FB_FORCING_MAX_CHANNELS + i)] = amp * zr;
-            f->ci[C(FB_FORCING_MAX_CHANNELS + i)] = amp * zi;
-            double ab = cells->bottom_area[i];
-            fz_r += ab * zr;
-            fz_i += ab * zi;
-            mx_r += cells->y[i] * ab * zr;
-            mx_i += cells->y[i] * ab * zi;
-            my_r -= cells->x[i] * ab * zr;
-            my_i -= cells->x[i] * ab * zi;
-        }
-        f->cr[C(FB_FORCING_MAX_CHANNELS + cells->count)] = a * cos(phase0);
-        f->ci[C(FB_FORCING_MAX_CHANNELS + cells->count)] = a * sin(phase0);
-        for (int i = 0; i < probes; ++i) {
-            double ph = phase0 - kx * px[i] - ky * py[i];
-            double amp = nu_probe ? nu_probe[(size_t)i * J + (size_t)j] : 1.0;
-            f->cr[C(FB_FORCING_MAX_CHANNELS + cells->count + 1 + i)] = amp * a * cos(ph);
-            f->ci[C(FB_FORCING_MAX_CHANNELS + cells->count + 1 + i)] = amp * a * sin(ph);
-        }
-        if (f->excitation == 0) {
-            continue;
-        }
-        /* WAMIT: X(w, beta in the body frame) per unit amplitude, the wave's phase at the origin.
-         */
-        if (f->excitation == 2) {
-            double xr[6], xi[6];
-            fb_excitation_at(&body->wamit->excitation, w, bb, xr, xi);
-            for (int d = 0; d < 6; ++d) {
-                double ar = a * cos(phase0), ai = a * sin(phase0);
-                f->cr[C(FB_CH_EXC + d)] = xr[d] * ar - xi[d] * ai;
-                f->ci[C(FB_CH_EXC + d)] = xr[d] * ai + xi[d] * ar;
-            }
-        }
-        /* Velocity at the origin at mid-draft, in phase with the elevation (the drag's, with
-         * either excitation). */
-        double u = w * velocity_factor(k, -f->lever, depth);
-        double ur = a * cos(phase0) * u, ui = a * sin(phase0) * u;
-        f->cr[C(FB_CH_VEL_X)] = ur * cos(bb);
-        f->ci[C(FB_CH_VEL_X)] = ui * cos(bb);
-        f->cr[C(FB_CH_VEL_Y)] = ur * sin(bb);
-        f->ci[C(FB_CH_VEL_Y)] = ui * sin(bb);
-        if (f->excitation == 2) {
-            continue; /* WAMIT's excitation replaces the built-in loads: their rows stay zero */
-        }
-        /* Froude-Krylov: the dynamic pressure rho g zeta Z(-D) on each bottom. */
-        double pz = rg * pressure_factor(k, -pontoon->draft, depth);
-        f->cr[C(FB_CH_FK_FZ)] = pz * fz_r;
-        f->ci[C(FB_CH_FK_FZ)] = pz * fz_i;
-        f->cr[C(FB_CH_FK_MX)] = pz * mx_r;
-        f->ci[C(FB_CH_FK_MX)] = pz * mx_i;
-        f->cr[C(FB_CH_FK_MY)] = pz * my_r;
-        f->ci[C(FB_CH_FK_MY)] = pz * my_i;
-        /* The fluid acceleration at mid-draft, i w u, for the horizontal inertia force. */
-        f->cr[C(FB_CH_ACC_X)] = -w * ui * cos(bb);
-        f->ci[C(FB_CH_ACC_X)] = w * ur * cos(bb);
-        f->cr[C(FB_CH_ACC_Y)] = -w * ui * sin(bb);
-        f->ci[C(FB_CH_ACC_Y)] = w * ur * sin(bb);
-#undef C
-    }
-    free(nu);
-    free(nu_probe);
-    if (like && like->shared && same_channels(f, like)) {
-        /* The same numbers: the table is shared, not synthesised again. */
-        f->shared = like->shared;
-        f->shared->refs++;
-        f->period = like->period;
-    } else if (waves && wc.count > 0) {
-        fbStatus st = synthesise(f, waves, msg, msg_size);
-        if (st != FB_OK) {
-            fb_forcing_destroy(f);
-            return st == FB_ERR_NOMEM ? fb_fail(st, msg, msg_size,
-                                                "out of memory for the wave channels of the body")
-                                      : st;
-        }
+        return st == FB_ERR_NOMEM
+                   ? fb_fail(st, msg, msg_size, "out of memory for the wave channels of the body")
+                   : st;
     }
     *out = f;
     return FB_OK;
@@ -514,7 +1045,6 @@ int fb_forcing_channel_count(const fbForcing* f) {
 }
 
 fbStatus fb_forcing_cursor_create(const fbForcing* f, fbForcingCursor** out) {
-    size_t J = (size_t)(f->components > 0 ? f->components : 1);
     fbForcingCursor* c = calloc(1, sizeof *c);
     if (!c) {
         return FB_ERR_NOMEM;
@@ -528,17 +1058,20 @@ fbStatus fb_forcing_cursor_create(const fbForcing* f, fbForcingCursor** out) {
             return FB_ERR_NOMEM;
         }
     }
-    c->zr = calloc(J, sizeof *c->zr);
-    c->zi = calloc(J, sizeof *c->zi);
-    c->rr = calloc(J, sizeof *c->rr);
-    c->ri = calloc(J, sizeof *c->ri);
-    if (!c->zr || !c->zi || !c->rr || !c->ri) {
-        fb_forcing_cursor_destroy(c);
-        return FB_ERR_NOMEM;
-    }
-    for (int j = 0; j < f->components; ++j) {
-        c->rr[j] = cos(f->w[j] * f->dt);
-        c->ri[j] = sin(f->w[j] * f->dt);
+    if (f->period == 0) { /* the direct sums' phasors */
+        size_t J = (size_t)(f->components > 0 ? f->components : 1);
+        c->zr = calloc(J, sizeof *c->zr);
+        c->zi = calloc(J, sizeof *c->zi);
+        c->rr = calloc(J, sizeof *c->rr);
+        c->ri = calloc(J, sizeof *c->ri);
+        if (!c->zr || !c->zi || !c->rr || !c->ri) {
+            fb_forcing_cursor_destroy(c);
+            return FB_ERR_NOMEM;
+        }
+        for (int j = 0; j < f->components; ++j) {
+            c->rr[j] = cos(f->w[j] * f->dt);
+            c->ri[j] = sin(f->w[j] * f->dt);
+        }
     }
     *out = c;
     return FB_OK;
@@ -682,6 +1215,13 @@ int fb_forcing_component_count(const fbForcing* f) {
 }
 
 double fb_forcing_component(const fbForcing* f, int j, double* re, double* im) {
+    if (!f->cr) { /* synthesised: the amplitudes made again from the table's inputs */
+        fbCells cells;
+        Amplitudes am;
+        amplitudes_of_key(&f->shared->key, &cells, &am);
+        component_column(f, &am, j, re, im);
+        return am.wc.w[j];
+    }
     const size_t J = (size_t)f->components;
     for (int q = 0; q < f->rows; ++q) {
         re[q] = f->cr[(size_t)q * J + (size_t)j];

@@ -26,10 +26,13 @@ typedef struct fbForcingCursor fbForcingCursor;
 /* Builds the channels of one body on the grid t_n = -ramp + n dt. `waves` may be NULL. The
  * elevation rows are the deck cells, the origin, then `probes` extra body-frame points
  * (px, py; may be 0 and NULL) with their regions for nu per component (the shallow-water
- * model's edge points). `like` (may be NULL): channels made before; when they have the same
- * complex amplitudes on the same grid of the same wave field (a model and its baseline without
- * deck loads), their synthesised table is shared (counted references: create and destroy the
- * models sharing one in one thread) instead of computed again, the same numbers. */
+ * model's edge points). `like` (may be NULL): channels made before; when they are a function of
+ * the same inputs (the same wave field, grid, cells, probes, position, heading, water, draft and
+ * excitation: a model and its baseline without deck loads), their synthesised table is shared
+ * (counted references: create and destroy the models sharing one in one thread) instead of
+ * computed again, the same numbers. A synthesised table keeps no per-component amplitudes (its
+ * memory does not grow with the repeat period beyond the table, paged from a temporary file when
+ * it is larger than 16 MB). */
 fbStatus fb_forcing_create(const fbDeck* deck, const fbPontoonDef* pontoon, const fbWaterDef* water,
                            const fbBodyDef* body, const fbSimDef* def, const fbWaves* waves,
                            int probes, const double* px, const double* py,
@@ -134,7 +137,8 @@ int fb_forcing_component_count(const fbForcing* forcing);
 /* Component j's complex amplitude c_qj in every row q (fb_forcing_row_count values each): row q
  * is r(t) sum_j Re[c_qj e^{i w_j t}]. fb_forcing_loads is linear in the channels, so applied
  * to re and to im it gives the component's complex excitation and fluid velocity. Returns the
- * component's frequency w_j [rad/s]. */
+ * component's frequency w_j [rad/s]. A synthesised forcing keeps no amplitudes: it makes them
+ * again from its inputs (the same numbers). */
 double fb_forcing_component(const fbForcing* forcing, int j, double* re, double* im);
 
 /* The linear parts of one pontoon's model, in its body frame. */

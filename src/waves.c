@@ -681,6 +681,25 @@ static fbStatus reserve(fbWaves* m, int* capacity, int need, char* msg, size_t m
     return FB_OK;
 }
 
+/* Gives back the capacity beyond the components (up to half the arrays: reserve doubles them;
+ * a long record's hundreds of thousands of components). A failed shrink keeps the arrays. */
+static void shrink(fbWaves* m, int capacity) {
+    if (m->count >= capacity || m->count == 0) {
+        return;
+    }
+    double** arrays[5] = {&m->a, &m->w, &m->k, &m->beta, &m->e};
+    for (int i = 0; i < 5; i++) {
+        double* p = realloc(*arrays[i], (size_t)m->count * sizeof(double));
+        if (p != NULL) {
+            *arrays[i] = p;
+        }
+    }
+    long* pm = realloc(m->m, (size_t)m->count * sizeof(long));
+    if (pm != NULL) {
+        m->m = pm;
+    }
+}
+
 fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, double ramp,
                          fbWaves** out, char* msg, size_t msg_size) {
     assert(def != NULL && out != NULL);
@@ -884,6 +903,7 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
     if (m->count == 0) {
         m->w_lo = m->w_hi = 0.0;
     }
+    shrink(m, capacity);
     m->cb = malloc((size_t)(m->count > 0 ? m->count : 1) * sizeof *m->cb);
     m->sb = malloc((size_t)(m->count > 0 ? m->count : 1) * sizeof *m->sb);
     if (m->cb == NULL || m->sb == NULL) {
