@@ -222,9 +222,11 @@ check "12: and explained" grep -q 'most of the group.s maxima are zero' out.txt
 # statistics.csv carries the same caveat: the zero maxima counted, and the mark as a column.
 check "12: statistics.csv has the caveat's columns" sh -c "head -1 zeros/statistics.csv | grep -q ',events_per_hour_se,zero_maxima,mostly_zero\$'"
 check "12: statistics.csv marks the fit of mostly zero maxima" awk -F, '$2 == "H_max" && $4 == "with" { found = 1; if (!($(NF) == 1 && $(NF-1) > 2 && $(NF-1) < 5)) exit 1 } END { exit !found }' zeros/statistics.csv
+check "12: report.html marks it and says why" grep -q 'id="mostly-zero".*most of the group.s maxima are zero' zeros/report.html
 "$fb" sweep labels.yml --out labels > out.txt 2>&1
 check "12: no mark when every maximum is zero (no fit)" sh -c "! grep -q '^  \*: most' out.txt"
 check "12: statistics.csv: every maximum zero, counted, not marked" awk -F, '$2 == "pontoon.freeboard" { next } $5 == "H_max" && $7 == "with" { found = 1; if (!($(NF) == 0 && $(NF-1) == 2)) exit 1 } END { exit !found }' labels/statistics.csv
+check "12: report.html: no mark when every maximum is zero" sh -c "! grep -q 'id=\"mostly-zero\"' labels/report.html"
 
 echo "$pass passed, $failures failed"
 [ $failures -eq 0 ]

@@ -1181,14 +1181,17 @@ int report_write(const SweepData* d, const fbSweep* sweep, const char* sweep_pat
                "quantity</th><th>unit</th><th>n</th><th>mean</th><th>std</th><th>&mu;</th>"
                "<th>&beta;</th><th>p90</th><th>p90 lower</th><th>p90 upper</th>"
                "<th>p90 without</th><th>events/h</th></tr>\n");
+    int zeros = 0;
     for (long g = 0; g < d->groups; ++g) {
         for (int q = 0; q < SD_QUANTITIES; ++q) {
             const SdGroupStats* w = sd_gstats(d, g, q, 0);
             const SdGroupStats* o = sd_gstats(d, g, q, 1);
             fprintf(f, "<tr><td class=\"l\">");
             html_text(f, d->group_label[g]);
-            fprintf(f, "</td><td class=\"l\">%s</td><td>%s</td>", sd_quantity(d, q)->name,
-                    sd_quantity(d, q)->units);
+            int z = sd_mostly_zero(d, g, q, 0);
+            zeros |= z;
+            fprintf(f, "</td><td class=\"l\">%s%s</td><td>%s</td>", sd_quantity(d, q)->name,
+                    z ? " *" : "", sd_quantity(d, q)->units);
             fprintf(f, "<td>%.0f</td>", w->v[0]);
             html_number(f, w->v[1]);
             html_number(f, w->v[2]);
@@ -1203,6 +1206,12 @@ int report_write(const SweepData* d, const fbSweep* sweep, const char* sweep_pat
         }
     }
     fprintf(f, "</table>\n");
+    if (zeros) {
+        fprintf(f, "<p id=\"mostly-zero\">*: most of the group's maxima are zero (no exceedance in "
+                   "most seeds): its Gumbel fit rests on the few that are not; read it with "
+                   "caution (longer runs or more seeds). statistics.csv: zero_maxima, "
+                   "mostly_zero.</p>\n");
+    }
 
     /* Figures. */
     fprintf(f, "<h2>Figures</h2>\n");

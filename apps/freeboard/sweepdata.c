@@ -785,8 +785,7 @@ int sd_write_cases_csv(const SweepData* d, const char* path) {
 }
 
 /* The finished cases of group g whose maximum of quantity q (variant 0 with deck loads, 1
- * without) is zero, their number in *n; mostly_zero: most, not all, of them are zero, so that a
- * Gumbel fit of them describes the few that are not. */
+ * without) is zero, their number in *n. */
 static long zero_maxima(const SweepData* d, long g, int q, int variant, long* n) {
     long zero = 0;
     *n = 0;
@@ -800,7 +799,7 @@ static long zero_maxima(const SweepData* d, long g, int q, int variant, long* n)
     return zero;
 }
 
-static int mostly_zero(const SweepData* d, long g, int q, int variant) {
+int sd_mostly_zero(const SweepData* d, long g, int q, int variant) {
     long n = 0, zero = zero_maxima(d, g, q, variant, &n);
     return n > 0 && 2 * zero > n && zero < n;
 }
@@ -843,7 +842,7 @@ int sd_write_statistics_csv(const SweepData* d, const char* path) {
                     csv_number(f, gs->v[k]);
                 }
                 long n = 0, zero = zero_maxima(d, g, q, variant, &n);
-                fprintf(f, ",%ld,%d\n", zero, mostly_zero(d, g, q, variant));
+                fprintf(f, ",%ld,%d\n", zero, sd_mostly_zero(d, g, q, variant));
             }
         }
     }
@@ -875,7 +874,7 @@ void sd_print_table(const SweepData* d, FILE* out) {
             const SdGroupStats* w = sd_gstats(d, g, q, 0);
             const SdGroupStats* o = sd_gstats(d, g, q, 1);
             char band[64];
-            int z = mostly_zero(d, g, q, 0);
+            int z = sd_mostly_zero(d, g, q, 0);
             zeros |= z;
             snprintf(band, sizeof band, "[%.4g, %.4g]", w->v[10], w->v[11]);
             fprintf(out, "  %-*s %-9s %3.0f %12.5g %25s %12.5g %7.3f%s\n", width,

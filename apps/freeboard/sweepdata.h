@@ -88,6 +88,11 @@ typedef struct SweepData SweepData;
 const SdQuantity* sd_quantity(const SweepData* d, int q);
 double sd_case_maximum(const SweepData* d, long c, int q, int baseline);
 
+/* 1 when most, not all, finished cases of group g have a zero maximum of quantity q (variant 0
+ * with deck loads, 1 without): a Gumbel fit of them rests on the few that are not (the printed
+ * table's '*', statistics.csv's mostly_zero, the report's mark). */
+int sd_mostly_zero(const SweepData* d, long g, int q, int variant);
+
 /* Statistics of one group, quantity and variant (with / without deck loads). */
 #define SD_GSTATS 15
 typedef struct SdGroupStats {
