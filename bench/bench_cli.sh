@@ -4,7 +4,9 @@
 # median is printed), with the phases of the run's own log.txt (set-up, solve, output, figures).
 # The targets (issue 15): the default pontoon, 3 h with baseline, at most 1.0 s wall; the
 # default bridge, 3 h with baseline, at most 60 s and 500 MB; a 12-hour run within 10 % of the
-# 3-hour run's peak RSS and at most 4.5 times its wall time. Run it on an idle machine.
+# 3-hour run's peak RSS and at most 4.5 times its wall time (the CPU-time ratio is printed
+# beside it: on a shared machine the wall time is noisy). Run it on an idle machine. The bridge's
+# 12-hour runs (about 15 minutes each here) only with BENCH_BRIDGE_12H=1.
 # Usage: bench/bench_cli.sh [FREEBOARD_BINARY] [pontoon|bridge|all]   (default all)
 set -eu
 fb=${1:-build/apps/freeboard/freeboard}
@@ -44,6 +46,8 @@ bench() {
     done
     median "$name.runs" 1 > "$name.wall"
     median "$name.runs" 4 > "$name.rss"
+    awk '{ print $2 + $3 }' "$name.runs" > "$name.cpus"
+    median "$name.cpus" 1 > "$name.cpu"
     printf '  %-22s median: wall %.2f s, peak RSS %.1f MB; phases (median) set-up %s s, solve %s s, output %s s, figures %s s\n' \
         "$name" "$(cat "$name.wall")" "$(calc "$(cat "$name.rss") / 1024")" \
         "$(median "$name.runs" 6)" "$(median "$name.runs" 8)" "$(median "$name.runs" 10)" "$(median "$name.runs" 12)"
@@ -56,8 +60,9 @@ if [ "$which" = all ] || [ "$which" = pontoon ]; then
     bench pontoon-3h
     bench pontoon-12h --duration 43200
     printf '  default pontoon 3 h: %.2f s wall (target 1.0 s: ratio %.2f)\n' "$(cat pontoon-3h.wall)" "$(ratio "$(cat pontoon-3h.wall)" 1.0)"
-    printf '  pontoon 12 h / 3 h: wall %.2f (target <= 4.5), peak RSS %.3f (target <= 1.10)\n' \
-        "$(ratio "$(cat pontoon-12h.wall)" "$(cat pontoon-3h.wall)")" "$(ratio "$(cat pontoon-12h.rss)" "$(cat pontoon-3h.rss)")"
+    printf '  pontoon 12 h / 3 h: wall %.2f (target <= 4.5; CPU %.2f), peak RSS %.3f (target <= 1.10)\n' \
+        "$(ratio "$(cat pontoon-12h.wall)" "$(cat pontoon-3h.wall)")" "$(ratio "$(cat pontoon-12h.cpu)" "$(cat pontoon-3h.cpu)")" \
+        "$(ratio "$(cat pontoon-12h.rss)" "$(cat pontoon-3h.rss)")"
 fi
 if [ "$which" = all ] || [ "$which" = bridge ]; then
     bench bridge-3h "$src/examples/bjornafjorden-bridge.yml"
@@ -65,7 +70,8 @@ if [ "$which" = all ] || [ "$which" = bridge ]; then
         "$(cat bridge-3h.wall)" "$(ratio "$(cat bridge-3h.wall)" 60)" "$(calc "$(cat bridge-3h.rss) / 1024")"
     if [ "${BENCH_BRIDGE_12H:-0}" = 1 ]; then
         bench bridge-12h "$src/examples/bjornafjorden-bridge.yml" --duration 43200
-        printf '  bridge 12 h / 3 h: wall %.2f (target <= 4.5), peak RSS %.3f (target <= 1.10)\n' \
-            "$(ratio "$(cat bridge-12h.wall)" "$(cat bridge-3h.wall)")" "$(ratio "$(cat bridge-12h.rss)" "$(cat bridge-3h.rss)")"
+        printf '  bridge 12 h / 3 h: wall %.2f (target <= 4.5; CPU %.2f), peak RSS %.3f (target <= 1.10)\n' \
+            "$(ratio "$(cat bridge-12h.wall)" "$(cat bridge-3h.wall)")" "$(ratio "$(cat bridge-12h.cpu)" "$(cat bridge-3h.cpu)")" \
+            "$(ratio "$(cat bridge-12h.rss)" "$(cat bridge-3h.rss)")"
     fi
 fi

@@ -69,6 +69,9 @@ typedef struct ForcingTable {
  * spectra's pass): a fixed size, whatever the period. */
 #define FB_FORCING_FFT_BYTES ((size_t)1 << 20)
 
+/* Bins of the spectra read at a time by the four-step transform's first stage. */
+#define FB_FORCING_SPECTRA_RUN 2048
+
 /* A table's values. A large one (tens of MB for hours of record) is aligned to and marked for
  * transparent huge pages on Linux: its first touch, while it is synthesised, costs a page
  * fault per 2 MiB rather than per 4 kiB, which was a third of a default case's preparation. */
@@ -567,15 +570,18 @@ static int page_put(const ForcingTable* tb, size_t k, size_t s0, size_t n, const
     return 0;
 }
 
-/* Largest divisor L <= sqrt(M) of M, for M = K L; 0 when it is below 16 (a period with a large
- * prime factor, for which the four-step transform would be slow: one buffer of the period is
- * used instead). */
+/* The length L of the four-step transform's first stage, M = K L: the largest divisor of M
+ * whose R >= 8 rows fit in one buffer (L <= 8192), so that K is small and the second stage
+ * writes runs of C = FB_FORCING_FFT_BYTES / (16 K) samples (hundreds) into the table; 0 when it
+ * is below 16 (a period with a large prime factor, for which the four-step transform would be
+ * slow: one buffer of the period is used instead). */
 static long split_period(long M) {
-    long L = (long)floor(sqrt((double)M));
+    long L = (long)(FB_FORCING_FFT_BYTES / (8 * sizeof(fftw_complex)));
+    L = L < M ? L : M;
     while (L > 1 && M % L != 0) {
         --L;
     }
-    return L >= 16 ? L : 0;
+    return L >= 16 && L < M ? L : 0;
 }
 
 /* The four-step transform's plans, buffers and twiddle factors for one period M = K L. */
@@ -588,8 +594,8 @@ typedef struct FourStep {
     long S;                 /* twiddle tables: e^{2 pi i u / M}, u = hi S + lo */
     double *lo, *hi;        /* S and ceil(M / S) complex values */
     double* line;           /* 2 C doubles: one output run, real and imaginary */
-    double *xa, *xb;        /* R complex each: a pass's bins of the two rows' spectra */
-    int fd;                 /* the intermediate K x L values: an unlinked temporary file */
+    double *xa, *xb; /* FB_FORCING_SPECTRA_RUN complex each: a run of the two rows' spectra */
+    int fd;          /* the intermediate K x L values: an unlinked temporary file */
 } FourStep;
 
 static void four_step_free(FourStep* fs) {
@@ -632,8 +638,8 @@ static fbStatus four_step_init(FourStep* fs, long M, long L) {
     fs->lo = malloc(2 * (size_t)fs->S * sizeof *fs->lo);
     fs->hi = malloc(2 * (size_t)nh * sizeof *fs->hi);
     fs->line = malloc(2 * (size_t)fs->C * sizeof *fs->line);
-    fs->xa = malloc(2 * (size_t)fs->R * sizeof *fs->xa);
-    fs->xb = malloc(2 * (size_t)fs->R * sizeof *fs->xb);
+    fs->xa = malloc(2 * (size_t)FB_FORCING_SPECTRA_RUN * sizeof *fs->xa);
+    fs->xb = malloc(2 * (size_t)FB_FORCING_SPECTRA_RUN * sizeof *fs->xb);
     if (!fs->a || !fs->b || !fs->lo || !fs->hi || !fs->line || !fs->xa || !fs->xb) {
         return FB_ERR_NOMEM;
     }
@@ -670,45 +676,37 @@ static fbStatus four_step_init(FourStep* fs, long M, long L) {
 
 /* Stage 1 for one pass of rows r0 .. r0 + n - 1: A_r[l] = sum_p H[r + K p] e^{2 pi i p l / L}
  * times e^{2 pi i r l / M}, H = Xa + i Xb on the positive band and its Hermitian mirror
- * conj(Xa) + i conj(Xb) at M - m (rows qa and qb of the spectra; qb < 0: Xb = 0). Written to
- * the intermediate file, whose columns are kept in passes of C: column pass c holds its K rows
- * one after the other. 0, or -1 with errno set. */
+ * conj(Xa) + i conj(Xb) at M - m (rows qa and qb of the spectra; qb < 0: Xb = 0). The band is
+ * read in runs of FB_FORCING_SPECTRA_RUN bins, each bin m going to A_{m mod K}[m / K] and its
+ * mirror to A_{(M - m) mod K}[(M - m) / K] when they are rows of the pass. Written to the
+ * intermediate file, whose columns are kept in passes of C: column pass c holds its K rows one
+ * after the other. 0, or -1 with errno set. */
 static int four_step_rows(FourStep* fs, long r0, long n, const Spectra* sp, int qa, int qb,
                           long m_lo) {
-    const long K = fs->K, L = fs->L, M = fs->M, m_hi = m_lo + sp->nf - 1;
+    const long K = fs->K, L = fs->L, M = fs->M;
     double *xa = fs->xa, *xb = fs->xb;
     memset(fs->a, 0, (size_t)(n * L) * sizeof *fs->a);
-    for (long p = 0; p < L; ++p) {
-        long lo = r0 + K * p, hi = r0 + n - 1 + K * p; /* the bins m = r + K p of the pass */
-        /* The positive band. */
-        long a0 = lo > m_lo ? lo : m_lo, a1 = hi < m_hi ? hi : m_hi;
-        if (a0 <= a1) {
-            long cnt = a1 - a0 + 1;
-            if (spectra_get(sp, qa, a0 - m_lo, cnt, xa) != 0 ||
-                (qb >= 0 && spectra_get(sp, qb, a0 - m_lo, cnt, xb) != 0)) {
-                return -1;
-            }
-            for (long t = 0; t < cnt; ++t) {
-                double br = qb >= 0 ? xb[2 * t] : 0.0, bi = qb >= 0 ? xb[2 * t + 1] : 0.0;
-                fftw_complex* A = fs->a + (a0 + t - lo) * L;
-                A[p][0] = xa[2 * t] - bi;
-                A[p][1] = xa[2 * t + 1] + br;
-            }
+    for (long b0 = 0; b0 < sp->nf; b0 += FB_FORCING_SPECTRA_RUN) {
+        long cnt = sp->nf - b0 < FB_FORCING_SPECTRA_RUN ? sp->nf - b0 : FB_FORCING_SPECTRA_RUN;
+        if (spectra_get(sp, qa, b0, cnt, xa) != 0 ||
+            (qb >= 0 && spectra_get(sp, qb, b0, cnt, xb) != 0)) {
+            return -1;
         }
-        /* Its mirror: m = M - mm for the bins mm of the band. */
-        a0 = lo > M - m_hi ? lo : M - m_hi;
-        a1 = hi < M - m_lo ? hi : M - m_lo;
-        if (a0 <= a1) {
-            long cnt = a1 - a0 + 1, mm0 = M - a1; /* the bins mm0 .. M - a0, increasing */
-            if (spectra_get(sp, qa, mm0 - m_lo, cnt, xa) != 0 ||
-                (qb >= 0 && spectra_get(sp, qb, mm0 - m_lo, cnt, xb) != 0)) {
-                return -1;
+        for (long t = 0; t < cnt; ++t) {
+            long m = m_lo + b0 + t, mirror = M - m;
+            double ar = xa[2 * t], ai = xa[2 * t + 1];
+            double br = qb >= 0 ? xb[2 * t] : 0.0, bi = qb >= 0 ? xb[2 * t + 1] : 0.0;
+            long i = m % K - r0;
+            if (i >= 0 && i < n) { /* the positive band */
+                fftw_complex* A = fs->a + i * L + m / K;
+                (*A)[0] = ar - bi;
+                (*A)[1] = ai + br;
             }
-            for (long t = 0; t < cnt; ++t) { /* bin mm0 + t is m = a1 - t */
-                double br = qb >= 0 ? xb[2 * t] : 0.0, bi = qb >= 0 ? xb[2 * t + 1] : 0.0;
-                fftw_complex* A = fs->a + (a1 - t - lo) * L;
-                A[p][0] = xa[2 * t] + bi;
-                A[p][1] = br - xa[2 * t + 1];
+            i = mirror % K - r0;
+            if (i >= 0 && i < n) { /* its mirror */
+                fftw_complex* A = fs->a + i * L + mirror / K;
+                (*A)[0] = ar + bi;
+                (*A)[1] = br - ai;
             }
         }
     }

@@ -72,7 +72,7 @@ static void direct_rows(const fbForcing* f, const fbWaves* waves, double t, doub
 
 /* A 2-hour record (T_rep 7200 s, M = 144000 samples at 0.05 s; its 17 non-zero rows take
  * 17 x 144000 x 8 B = 19.6 MB, over the 16 MB kept in memory: paged, synthesised by the
- * four-step transform, M = 384 x 375). At 211 steps spread over the whole period, the first
+ * four-step transform, M = 18 x 8000). At 211 steps spread over the whole period, the first
  * and the last included, every row equals the direct sum of the components within 1e-9 of the
  * row's largest value (the transform's round-off is about 1e-15 relative; a wrong bin, sign or
  * twiddle gives errors of order one). */
