@@ -68,7 +68,6 @@ typedef struct SeaState {
 struct fbWaves {
     int count;
     double *a, *w, *k, *beta, *e; /* components */
-    double *cb, *sb;              /* cos and sin of beta, once */
     long* m;                      /* grid index w = m dw, or -1 off the grid */
     double g, depth, ramp, T_rep, dw;
     fbStretching stretching;
@@ -87,6 +86,8 @@ struct fbWaveField {
     double* nu;      /* n * count, or NULL */
     double *Ar, *Ai; /* STEP: complex amplitude at each point, n * count */
     double *c, *s;   /* STEP: cos, sin of w_j t, count each */
+    double *cb, *sb; /* cos and sin of beta_j, once (here, not in the model: only a field uses
+                        them, and a long record has hundreds of thousands of components) */
     /* Records: the transform of rec_M points, its input and output scratch, kept from call to
      * call so that a long record made block by block plans and allocates once. */
     long rec_M;
@@ -904,16 +905,6 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
         m->w_lo = m->w_hi = 0.0;
     }
     shrink(m, capacity);
-    m->cb = malloc((size_t)(m->count > 0 ? m->count : 1) * sizeof *m->cb);
-    m->sb = malloc((size_t)(m->count > 0 ? m->count : 1) * sizeof *m->sb);
-    if (m->cb == NULL || m->sb == NULL) {
-        fb_waves_destroy(m);
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the wave components");
-    }
-    for (int j = 0; j < m->count; j++) {
-        m->cb[j] = cos(m->beta[j]);
-        m->sb[j] = sin(m->beta[j]);
-    }
 
     /* Realised m0, optional exact scaling, the largest frequency and grid index. */
     for (int j = 0; j < m->count; j++) {
@@ -946,8 +937,6 @@ void fb_waves_destroy(fbWaves* waves) {
     free(waves->w);
     free(waves->k);
     free(waves->beta);
-    free(waves->cb);
-    free(waves->sb);
     free(waves->e);
     free(waves->m);
     free(waves);
@@ -1111,7 +1100,13 @@ fbStatus fb_wave_field_create(const fbWaves* waves, int n, const double* x, cons
     f->n = n;
     f->x = malloc((size_t)n * sizeof *f->x);
     f->y = malloc((size_t)n * sizeof *f->y);
-    int ok = f->x != NULL && f->y != NULL;
+    f->cb = malloc((J > 0 ? J : 1) * sizeof *f->cb);
+    f->sb = malloc((J > 0 ? J : 1) * sizeof *f->sb);
+    int ok = f->x != NULL && f->y != NULL && f->cb != NULL && f->sb != NULL;
+    for (size_t j = 0; ok && j < J; j++) {
+        f->cb[j] = cos(waves->beta[j]);
+        f->sb[j] = sin(waves->beta[j]);
+    }
     if (ok && nu != NULL && J > 0) {
         f->nu = malloc((size_t)n * J * sizeof *f->nu);
         ok = f->nu != NULL;
@@ -1133,8 +1128,7 @@ fbStatus fb_wave_field_create(const fbWaves* waves, int n, const double* x, cons
         ok = f->Ar && f->Ai && f->c && f->s;
         for (int i = 0; ok && i < n; i++) {
             for (size_t j = 0; j < J; j++) {
-                double phi =
-                    waves->e[j] - waves->k[j] * (x[i] * waves->cb[j] + y[i] * waves->sb[j]);
+                double phi = waves->e[j] - waves->k[j] * (x[i] * f->cb[j] + y[i] * f->sb[j]);
                 double a = waves->a[j] * (f->nu ? f->nu[(size_t)i * J + j] : 1.0);
                 f->Ar[(size_t)i * J + j] = a * cos(phi);
                 f->Ai[(size_t)i * J + j] = a * sin(phi);
@@ -1174,6 +1168,8 @@ void fb_wave_field_destroy(fbWaveField* field) {
     free(field->Ai);
     free(field->c);
     free(field->s);
+    free(field->cb);
+    free(field->sb);
     free(field);
 }
 
@@ -1273,7 +1269,7 @@ void fb_wave_field_kinematics(fbWaveField* field, double t, const double* z, dou
             double S = Ar[j] * field->s[j] + Ai[j] * field->c[j]; /* a sin(theta) */
             double w = m->w[j], Fc, Fs;
             depth_factors(m->k[j], ze, h, &Fc, &Fs);
-            double cb = m->cb[j], sb = m->sb[j];
+            double cb = field->cb[j], sb = field->sb[j];
             double uh = w * Fc * C, ah = -w * w * Fc * S;
             u[0] += uh * cb;
             u[1] += uh * sb;
@@ -1316,7 +1312,7 @@ static double direct_sum(const fbWaveField* f, int i, double t, int off_grid_onl
             continue;
         }
         double a = m->a[j] * (f->nu ? f->nu[(size_t)i * J + j] : 1.0);
-        z += a * cos(m->w[j] * t - m->k[j] * (f->x[i] * m->cb[j] + f->y[i] * m->sb[j]) + m->e[j]);
+        z += a * cos(m->w[j] * t - m->k[j] * (f->x[i] * f->cb[j] + f->y[i] * f->sb[j]) + m->e[j]);
     }
     return z;
 }
@@ -1414,7 +1410,7 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
             for (size_t q = 0; q < n_grid; q++) {
                 size_t j = grid[q];
                 phi[q] = m->e[j] + m->w[j] * t0 -
-                         m->k[j] * (field->x[i] * m->cb[j] + field->y[i] * m->sb[j]);
+                         m->k[j] * (field->x[i] * field->cb[j] + field->y[i] * field->sb[j]);
             }
             fb_cos_sin(phi, n_grid, cphi, sphi);
             for (size_t q = 0; q < n_grid; q++) {
@@ -1636,21 +1632,12 @@ fbStatus fb_waves_create_grid(const fbWaveDef* def, double gravity, double ramp,
             }
         }
     }
-    free(m->cb);
-    free(m->sb);
-    m->cb = malloc((size_t)(m->count > 0 ? m->count : 1) * sizeof *m->cb);
-    m->sb = malloc((size_t)(m->count > 0 ? m->count : 1) * sizeof *m->sb);
-    if (st == FB_OK && (m->cb == NULL || m->sb == NULL)) {
-        st = fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the wave components' phasors");
-    }
     if (st != FB_OK) {
         fb_waves_destroy(m);
         return st;
     }
     m->m0_unscaled = 0.0;
     for (int j = 0; j < m->count; j++) {
-        m->cb[j] = cos(m->beta[j]);
-        m->sb[j] = sin(m->beta[j]);
         m->m0_unscaled += 0.5 * m->a[j] * m->a[j];
         m->w_max = fmax(m->w_max, m->w[j]);
     }
@@ -1677,11 +1664,7 @@ fbStatus fb_waves_create_unit(const fbWaveDef* def, double gravity, double ramp,
     m->w_max = 0.0;
     m->m0_unscaled = 0.0;
     st = reserve(m, &capacity, count > 0 ? count : 1, msg, msg_size);
-    free(m->cb);
-    free(m->sb);
-    m->cb = malloc((size_t)(count > 0 ? count : 1) * sizeof *m->cb);
-    m->sb = malloc((size_t)(count > 0 ? count : 1) * sizeof *m->sb);
-    if (st != FB_OK || m->cb == NULL || m->sb == NULL) {
+    if (st != FB_OK) {
         fb_waves_destroy(m);
         return fb_fail(FB_ERR_NOMEM, msg, msg_size,
                        "out of memory for the wave components' phasors");
@@ -1700,8 +1683,6 @@ fbStatus fb_waves_create_unit(const fbWaveDef* def, double gravity, double ramp,
         m->beta[j] = beta[j];
         m->e[j] = 0.0;
         m->m[j] = -1;
-        m->cb[j] = cos(beta[j]);
-        m->sb[j] = sin(beta[j]);
         m->w_max = fmax(m->w_max, w[j]);
         m->m0_unscaled += 0.5;
     }
