@@ -68,6 +68,8 @@ set(FB_SOURCES
   src/forcing.c
   src/numeric.c
   src/case.c
+  src/datadir.c
+  src/bridge_mass.c
   src/case_write.c
   src/yamltree.c
   src/textfile.c
@@ -105,6 +107,12 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set_source_files_properties(src/vmath.c PROPERTIES COMPILE_OPTIONS
     "-O3;-ffast-math;-fopenmp-simd;-DFB_VMATH_SIMD")
 endif()
+
+# Where the library finds its data (src/datadir.c): beside itself as installed, else the source
+# tree's data/ (an uninstalled build), else the install prefix's.
+file(RELATIVE_PATH FB_LIB_TO_DATA "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${CMAKE_INSTALL_DATADIR}/freeboard")
+set_source_files_properties(src/datadir.c PROPERTIES COMPILE_DEFINITIONS
+  "FB_SOURCE_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\";FB_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/freeboard\";FB_LIB_TO_DATA=\"${FB_LIB_TO_DATA}\"")
 
 list(TRANSFORM FB_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE FB_SOURCES_ABS)
 

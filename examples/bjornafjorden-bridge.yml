@@ -58,3 +58,17 @@ bridge:
 # (the end-anchored concept of this example has none).
 springs:
   stiffness: [0, 0, 0, 0, 0, 0]
+
+# The pontoon's frequency-domain data, pontoon53 (the default, installed with freeboard:
+# data/hydro/pontoon53): A(w), B(w) with the radiation memory as a state-space model, the
+# excitation at each pontoon's heading, the .hst hydrostatics with the case's weight term.
+# `wamit: none` gives the constant estimates of hydro.added_mass and hydro.damping instead.
+hydro:
+  wamit: data:hydro/pontoon53/pontoon53
+  radiation_memory: true
+
+# body.mass 0: each pontoon's displaced mass (3803 t) less its share of the girder's and
+# columns' mass (the static reactions with the girder clamped at the pontoons: 2000 t at every
+# pontoon of the uniform 125 m spans), so that no mass is counted twice (docs/theory.md).
+body:
+  mass: 0

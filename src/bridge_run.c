@@ -176,12 +176,8 @@ fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, fbBri
     if (st == FB_OK) {
         st = build_model(r, 0, msg, msg_size);
     }
-    /* The pontoon mass used, into the resolved case when it came from the displaced volume (a
-     * WAMIT .mmx's mass matrix stays its own: body.mass 0). */
-    if (st == FB_OK && d->body.mass <= 0.0 && !(r->files.have_wamit && r->files.wamit.has_mass)) {
-        double load[6], displaced;
-        fb_sim_static_balance(fb_bridge_sim_pontoon(r->model, 0), load, &d->body.mass, &displaced);
-    }
+    /* body.mass 0 stays in the resolved case: each pontoon's mass is its displaced mass less its
+     * own share of the girder's (fb_bridge_sim_create), not one number. */
     if (st == FB_OK) {
         const fbBridge* bridge = fb_bridge_sim_bridge(r->model);
         r->pontoon_count = fb_bridge_sim_pontoon_count(r->model);

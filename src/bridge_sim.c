@@ -372,6 +372,44 @@ fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pon
                                      msg, msg_size);
 }
 
+/* The bodies of the pontoons (np into out): `body` as given, except with body.mass 0 (and no
+ * WAMIT .mmx mass) each has its displaced mass less its share of the structure's
+ * (fb_bridge_girder_shares) and the share's weight as a downward load (body.load), so that its
+ * static balance, buoyancy less both weights, is zero as before. */
+static fbStatus pontoon_bodies(const fbBridgeSimDef* def, const fbPontoonDef* pontoon,
+                               const fbWaterDef* water, const fbBodyDef* body, int np,
+                               fbBodyDef* out, char* msg, size_t msg_size) {
+    for (int p = 0; p < np; ++p) {
+        out[p] = *body;
+    }
+    if (body->mass > 0.0 || (body->wamit && body->wamit->has_mass)) {
+        return FB_OK;
+    }
+    double* share = malloc((size_t)np * sizeof *share);
+    if (!share) {
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the bridge model");
+    }
+    fbStatus st = fb_bridge_girder_shares(&def->bridge, water->gravity, share, msg, msg_size);
+    double volume = body->wamit && body->wamit->volume > 0.0
+                        ? body->wamit->volume
+                        : fb_plan_area(pontoon) * pontoon->draft;
+    double displaced = water->density * volume;
+    for (int p = 0; st == FB_OK && p < np; ++p) {
+        if (!(share[p] < displaced)) {
+            st = fb_fail(FB_ERR_INVALID, msg, msg_size,
+                         "body.mass: 0 (the displaced mass less the girder's share) leaves "
+                         "pontoon %d nothing: its share of the girder's and columns' mass is "
+                         "%.4g t, its displaced mass %.4g t (give body.mass, or a larger pontoon)",
+                         p + 1, share[p] / 1e3, displaced / 1e3);
+            break;
+        }
+        out[p].mass = displaced - share[p];
+        out[p].load[2] -= share[p] * water->gravity;
+    }
+    free(share);
+    return st;
+}
+
 fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef* pontoon,
                                    const fbDeckDef* deck, const fbDeckModelDef* model,
                                    const fbWaterDef* water, const fbBodyDef* body,
@@ -426,6 +464,20 @@ fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef
         return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the bridge model");
     }
 
+    /* Each pontoon's body: with body.mass 0 its displaced mass less its share of the girder's
+     * and columns', whose weight the column brings as a constant load (bridge_mass.c). */
+    fbBodyDef* bodies = malloc((size_t)m->np * sizeof *bodies);
+    if (!bodies) {
+        fb_bridge_sim_destroy(m);
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the bridge model");
+    }
+    st = pontoon_bodies(def, pontoon, water, body, m->np, bodies, msg, msg_size);
+    if (st != FB_OK) {
+        free(bodies);
+        fb_bridge_sim_destroy(m);
+        return st;
+    }
+
     /* One single-pontoon model per pontoon, at its position and heading. */
     for (int p = 0; p < m->np; ++p) {
         const fbBridgePontoon* pt = br->pontoons + p;
@@ -447,9 +499,10 @@ fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef
          * `like`, its pontoon p gives the radiation memory and, when its channels are the
          * same, its wave-channel table. */
         const fbSim* from = like && p < like->np ? like->body[p] : p > 0 ? m->body[0] : NULL;
-        st = fb_sim_create_body(pontoon, deck, &md, water, body, &sd, waves, from, m->body + p, msg,
-                                msg_size);
+        st = fb_sim_create_body(pontoon, deck, &md, water, bodies + p, &sd, waves, from,
+                                m->body + p, msg, msg_size);
         if (st != FB_OK) {
+            free(bodies);
             fb_bridge_sim_destroy(m);
             return st;
         }
@@ -474,6 +527,8 @@ fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef
         m->ncell[p] = fb_deck_cells(fb_sim_deck(m->body[p]))->count;
         m->zoff[p + 1] = m->zoff[p] + m->ncell[p] + 1 + fb_sim_probe_count(m->body[p]);
     }
+
+    free(bodies);
 
     /* Finish the beam model, then the global bands: the structure's own, with Rayleigh damping,
      * plus each pontoon's mass, damping and stiffness rotated to the global frame. */

@@ -1662,6 +1662,28 @@ static fbStatus path_check(const fbKeySpec* spec, const void* base, char* msg, s
 }
 static const fbKeySpecial path_special = {path_read, path_format, path_check, "a file path"};
 
+/* hydro.wamit: a path, "data:REL" in the data folder (the default's pontoon53), or `none` for
+ * no WAMIT data (the constant hydro.added_mass and hydro.damping), written back as `none`. */
+static fbStatus wamit_read(fbCaseReader* reader, const fbKeySpec* spec, const fbYamlNode* key,
+                           const fbYamlNode* value, void* base, const char* path) {
+    const char* text = fb_yaml_string(value);
+    if (text != NULL && strcmp(text, "none") == 0) {
+        ((char*)base + spec->offset)[0] = '\0';
+        return FB_OK;
+    }
+    return path_read(reader, spec, key, value, base, path);
+}
+
+static int wamit_format(const fbKeySpec* spec, const void* base, char* buf, size_t size) {
+    if (((const char*)base + spec->offset)[0] == '\0') {
+        snprintf(buf, size, "none");
+        return 1;
+    }
+    return path_format(spec, base, buf, size);
+}
+static const fbKeySpecial wamit_special = {wamit_read, wamit_format, path_check,
+                                           "a file path, data:REL or none"};
+
 static int body_has_wamit(const void* base) {
     return ((const fbBodyDef*)base)->wamit_prefix[0] != '\0';
 }
@@ -1700,10 +1722,11 @@ static const fbKeyTable state_space_table = {
 static const fbKeySpec hydro_keys[] = {
     {.name = "wamit",
      .kind = FB_KEY_SPECIAL,
-     .special = &path_special,
+     .special = &wamit_special,
      .offset = offsetof(fbBodyDef, wamit_prefix),
-     .help = "prefix of WAMIT output (prefix.1, .3, .hst, .mmx, .pot), relative to the case file;\n"
-             "replaces added_mass, damping and the hydrostatics; absent for none"},
+     .help = "prefix of WAMIT output (prefix.1, .3, .hst, .mmx, .pot), relative to the case file,\n"
+             "or data:REL in freeboard's data folder (the default: pontoon53); replaces\n"
+             "added_mass, damping and the hydrostatics; none: the constant added_mass and damping"},
     {.name = "radiation_memory",
      .kind = FB_KEY_CHOICE,
      .offset = offsetof(fbBodyDef, radiation_memory),
@@ -3126,6 +3149,8 @@ fbCaseDef fb_case_def_default(void) {
     def.bridge.bridge.pontoon_count = 0; /* one pontoon unless a bridge is asked for */
     def.bridge.bridge.length = 0.0;      /* 125 m x (pontoons + 1) */
     def.bridge.bridge.zone_end[0] = 0.0; /* the girder: section over the whole length */
+    /* The pontoon's own frequency-domain data, installed with the library (data/hydro). */
+    snprintf(def.body.wamit_prefix, sizeof def.body.wamit_prefix, "%s", FB_DEFAULT_WAMIT);
     return def;
 }
 

@@ -441,7 +441,7 @@ static void memory_integrate(const Nodes* nd, const int active[36], fbMemory* me
  * A(w) + (1 / w) integral_0^t_max K(t) sin(w t) dt (K linear between samples, integrated
  * exactly), and the spread of the diagonal estimates. */
 static void ogilvie(const fbRadiation* rad, const fbMemory* mem, const int active[36],
-                    double mean[36], double spread[6]) {
+                    double mean[36], double spread[6], double est_diag[]) {
     double sum[36] = {0.0};
     double sum2[6] = {0.0};
     double h = 0.5 * mem->dt;
@@ -469,6 +469,7 @@ static void ogilvie(const fbRadiation* rad, const fbMemory* mem, const int activ
             sum[e] += est;
             if (e % 7 == 0) {
                 sum2[e / 7] += est * est;
+                est_diag[6 * m + e / 7] = est;
             }
         }
     }
@@ -486,6 +487,29 @@ static void ogilvie(const fbRadiation* rad, const fbMemory* mem, const int activ
         double mu = mean[7 * d];
         double var = fmax(0.0, sum2[d] / n - mu * mu);
         spread[d] = fabs(mu) > 1e-9 * scale && scale > 0.0 ? sqrt(var) / fabs(mu) : -1.0;
+    }
+}
+
+/* The error of A_ii(w) rebuilt from a_inf and K(t): at frequency m the rebuilt value is a_inf -
+ * (1/w) int K sin(w t) dt = A_ii(w_m) + a_inf - est_m (est the per-frequency Ogilvie estimate),
+ * so the RMS of a_inf - est_m over the RMS of A_ii(w_m); -1 where that is ~0 against the
+ * largest diagonal's. */
+static void rebuild_error(const fbRadiation* rad, const double a_inf[36], const double* est,
+                          double out[6]) {
+    double rms_a[6] = {0.0}, rms_d[6] = {0.0}, top = 0.0;
+    for (int m = 0; m < rad->count; m++) {
+        for (int d = 0; d < 6; d++) {
+            double a = rad->A[36 * (size_t)m + 7 * (size_t)d], diff = a_inf[7 * d] - est[6 * m + d];
+            rms_a[d] += a * a;
+            rms_d[d] += diff * diff;
+        }
+    }
+    for (int d = 0; d < 6; d++) {
+        top = fmax(top, sqrt(rms_a[d]));
+    }
+    for (int d = 0; d < 6; d++) {
+        double a = sqrt(rms_a[d]);
+        out[d] = a > 1e-9 * top && top > 0.0 ? sqrt(rms_d[d]) / a : -1.0;
     }
 }
 
@@ -538,11 +562,19 @@ fbStatus fb_memory_create(const fbRadiation* radiation, double dt, double t_max,
     /* K(t), then A_inf by Ogilvie. */
     memory_integrate(&nd, active, mem);
     double a_ogilvie[36], spread[6];
-    ogilvie(radiation, mem, active, a_ogilvie, spread);
+    double* est = malloc(6 * (size_t)radiation->count * sizeof *est);
+    if (est == NULL) {
+        free(nd.w);
+        free(nd.b);
+        fb_memory_destroy(mem);
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "radiation memory: out of memory");
+    }
+    ogilvie(radiation, mem, active, a_ogilvie, spread, est);
     for (size_t k = 0; k < (size_t)mem->count * 36; k++) {
         if (!isfinite(mem->K[k])) {
             free(nd.w);
             free(nd.b);
+            free(est);
             fb_memory_destroy(mem);
             return fb_fail(FB_ERR_NUMERIC, msg, msg_size,
                            "radiation memory: K is not finite at t = %g s", (double)(k / 36) * dt);
@@ -563,6 +595,7 @@ fbStatus fb_memory_create(const fbRadiation* radiation, double dt, double t_max,
         memcpy(report->negative_b_dof, nd.negative_dof, sizeof report->negative_b_dof);
         report->a_inf_from_table = radiation->has_A_inf != 0;
         memcpy(report->ogilvie_spread, spread, sizeof report->ogilvie_spread);
+        rebuild_error(radiation, mem->A_inf, est, report->ogilvie_rebuild);
         report->ogilvie_error = -1.0;
         for (int d = 0; d < 6; d++) {
             report->ogilvie_dof_error[d] = -1.0;
@@ -586,6 +619,7 @@ fbStatus fb_memory_create(const fbRadiation* radiation, double dt, double t_max,
     }
     free(nd.w);
     free(nd.b);
+    free(est);
     *out = mem;
     return FB_OK;
 }

@@ -426,42 +426,71 @@ static double diagonal_min(const Poles* p, const double* res, double w_lo, doubl
     return hi > 0.0 ? lo / hi : -INFINITY;
 }
 
-/* Fits one pair (its target in wk): the lowest order that meets the tolerance (for a diagonal
- * pair, the lowest that also keeps Re K^ >= 0 on the check's range, when one does), else the
- * best. */
+/* The order of a pair aims at AIM_FRACTION of the tolerance: the lowest order whose error is
+ * within the tolerance can still be off by a percent of a resonant response (pontoon53's heave
+ * RAO at 6 s: 1.2 % at order 4 with e = 0.009 < 0.02), and the passivity damping adds to the
+ * error; a quarter brings the checks of issue 17 within theirs (docs/theory.md). */
+#define AIM_FRACTION 0.25
+
+/* Whether order n's fit (poles p, residues res, error e) is acceptable at tolerance tol: within
+ * it and, for a diagonal pair, with Re K^ >= 0 on the check's range. */
+static int fit_ok(const Work* wk, const fbRadiationPair* pair, const Poles* p, const double* res,
+                  double e, double tol) {
+    double w_lo = wk->w[0] / 10.0, w_hi = 10.0 * wk->w[wk->nf - 1];
+    return e <= tol && (pair->i != pair->j || diagonal_min(p, res, w_lo, w_hi) >= -PASSIVITY_TOL);
+}
+
+/* A candidate fit of a pair: its poles, residues and error (INFINITY: none yet). */
+typedef struct Candidate {
+    Poles p;
+    double res[MAX_ORDER];
+    double e;
+} Candidate;
+
+static void candidate_keep(Candidate* c, const Poles* p, const double* res, double e) {
+    c->p = *p;
+    memcpy(c->res, res, sizeof c->res);
+    c->e = e;
+}
+
+/* Fits one pair (its target in wk), taking the first of: the lowest order within AIM_FRACTION
+ * of the tolerance that is passive on its own (Re K^ >= 0 on the check's range, for a diagonal
+ * pair), the lowest within that aim (the block's passivity damping decides), the lowest within
+ * the tolerance passive on its own, the lowest within the tolerance, the best. */
 static fbStatus fit_pair(Work* wk, const fbStateSpaceDef* def, double scale,
                          fbRadiationPair* pair) {
-    Poles p, best_p = {0}, first_p = {0};
-    double res[MAX_ORDER], best_res[MAX_ORDER], first_res[MAX_ORDER], best = INFINITY;
-    double first = INFINITY, w_lo = wk->w[0] / 10.0, w_hi = 10.0 * wk->w[wk->nf - 1];
-    for (int n = 2; n <= def->max_order; ++n) {
+    enum { AIM_PASSIVE, AIM, TOL_PASSIVE, TOL, BEST, KINDS };
+    Candidate c[KINDS];
+    for (int k = 0; k < KINDS; ++k) {
+        c[k].e = INFINITY;
+    }
+    Poles p;
+    double res[MAX_ORDER];
+    double aim = AIM_FRACTION * def->tolerance;
+    for (int n = 2; n <= def->max_order && !isfinite(c[AIM_PASSIVE].e); ++n) {
         double e = fit_order(wk, n, &p, res) / scale;
-        if (e < best) {
-            best = e;
-            best_p = p;
-            memcpy(best_res, res, sizeof res);
+        if (e < c[BEST].e) {
+            candidate_keep(c + BEST, &p, res, e);
         }
-        if (e <= def->tolerance && pair->i == pair->j && !isfinite(first)) {
-            first = e;
-            first_p = p;
-            memcpy(first_res, res, sizeof res);
-        }
-        if (e <= def->tolerance &&
-            (pair->i != pair->j || diagonal_min(&p, res, w_lo, w_hi) >= -PASSIVITY_TOL)) {
-            best = e;
-            best_p = p;
-            memcpy(best_res, res, sizeof res);
-            first = INFINITY;
-            break;
+        const int within[KINDS] = {
+            [AIM_PASSIVE] = fit_ok(wk, pair, &p, res, e, aim),
+            [AIM] = e <= aim,
+            [TOL_PASSIVE] = fit_ok(wk, pair, &p, res, e, def->tolerance),
+            [TOL] = e <= def->tolerance,
+        };
+        for (int k = 0; k < BEST; ++k) {
+            if (within[k] && !isfinite(c[k].e)) {
+                candidate_keep(c + k, &p, res, e);
+            }
         }
     }
-    if (isfinite(first)) {
-        /* No order was passive on its own: the lowest within the tolerance (the block's check
-         * decides). */
-        best = first;
-        best_p = first_p;
-        memcpy(best_res, first_res, sizeof res);
+    int pick = 0;
+    while (pick < BEST && !isfinite(c[pick].e)) {
+        pick++;
     }
+    Poles best_p = c[pick].p;
+    double best_res[MAX_ORDER], best = c[pick].e;
+    memcpy(best_res, c[pick].res, sizeof best_res);
     if (!isfinite(best)) {
         pair->kind = FB_SS_CONVOLUTION;
         pair->error = -1.0;
@@ -817,9 +846,34 @@ static fbStatus block_damp(fbRadiationFit* fit, const fbRadiation* rad, const do
     return FB_OK;
 }
 
+/* The largest error of the pairs in `mask`. */
+static double block_error(const fbRadiationFit* fit, const int* mask) {
+    double e = 0.0;
+    for (int p = 0; p < fit->pair_count; ++p) {
+        if (mask[p]) {
+            e = fmax(e, fit->pairs[p].error);
+        }
+    }
+    return e;
+}
+
+/* The pairs in `mask` of `fit` replaced by those of `kept` (a copy of the same fit; the two
+ * swap their poles and residues). */
+static void block_restore(fbRadiationFit* fit, fbRadiationFit* kept, const int* mask) {
+    for (int p = 0; p < fit->pair_count; ++p) {
+        if (mask[p]) {
+            fbRadiationPair t = fit->pairs[p];
+            fit->pairs[p] = kept->pairs[p];
+            kept->pairs[p] = t;
+        }
+    }
+}
+
 /* Makes block b passive by block_damp; when that fails, its pairs are fitted again to a
- * tolerance four times tighter and damped again (TIGHTEN_ROUNDS at most, up to max_order);
- * a block that still fails falls back to the convolution with the reason. */
+ * tolerance four times tighter and damped again (TIGHTEN_ROUNDS at most, up to max_order),
+ * as it is when the damping left it within the tolerance but not within AIM_FRACTION of it (the
+ * passive result within the tolerance is kept for when no tighter one is passive within the
+ * aim); a block that still fails falls back to the convolution with the reason. */
 static fbStatus block_passive(fbRadiationFit* fit, const fbRadiation* rad, const double A_inf[36],
                               const fbStateSpaceDef* def, const double* norm, const int* block,
                               int b, Work* wk) {
@@ -829,6 +883,7 @@ static fbStatus block_passive(fbRadiationFit* fit, const fbRadiation* rad, const
     }
     char why[160] = "";
     fbStateSpaceDef tight = *def;
+    fbRadiationFit* kept = NULL; /* a passive block within the tolerance, not the aim */
     for (int round = 0; round <= TIGHTEN_ROUNDS; ++round) {
         if (round > 0) {
             tight.tolerance *= 0.25;
@@ -838,6 +893,7 @@ static fbStatus block_passive(fbRadiationFit* fit, const fbRadiation* rad, const
                     target(rad, A_inf, pr->i, pr->j, wk->hr, wk->hi);
                     fbStatus st = fit_pair(wk, &tight, fmax(norm[7 * pr->i], norm[7 * pr->j]), pr);
                     if (st != FB_OK) {
+                        fb_radiation_fit_destroy(kept);
                         return st;
                     }
                     pr->kind = FB_SS_FITTED;
@@ -846,9 +902,30 @@ static fbStatus block_passive(fbRadiationFit* fit, const fbRadiation* rad, const
             }
         }
         fbStatus st = block_damp(fit, rad, A_inf, def, norm, mask, wk, why, sizeof why);
-        if (st != FB_OK || !why[0]) {
+        if (st != FB_OK) {
+            fb_radiation_fit_destroy(kept);
             return st;
         }
+        if (!why[0]) {
+            /* Passive and within the tolerance: done when within the aim too (or no tighter
+             * round is left); else kept while a tighter fit is tried. */
+            if (block_error(fit, mask) <= AIM_FRACTION * def->tolerance ||
+                round == TIGHTEN_ROUNDS) {
+                fb_radiation_fit_destroy(kept);
+                return FB_OK;
+            }
+            fb_radiation_fit_destroy(kept);
+            kept = NULL;
+            if (fb_radiation_fit_copy(fit, &kept) != FB_OK) {
+                return FB_ERR_NOMEM;
+            }
+        }
+    }
+    if (kept) {
+        /* No tighter fit was passive within the aim: the one kept. */
+        block_restore(fit, kept, mask);
+        fb_radiation_fit_destroy(kept);
+        return FB_OK;
     }
     for (int p = 0; p < fit->pair_count; ++p) {
         if (mask[p]) {

@@ -36,8 +36,8 @@ static void relative_to_case(const char* case_path, const char* rel, char* out, 
  * dropped. Returns 0 if the result does not fit or the working directory is unknown. */
 static int absolute_path(const char* case_path, char* path, size_t size) {
     char joined[4096], cwd[2048];
-    if (path[0] == '\0' || path[0] == '/') {
-        return 1;
+    if (path[0] == '\0' || path[0] == '/' || fb_case_path_is_data(path)) {
+        return 1; /* "data:REL": the data folder's, wherever the case is */
     }
     const char* slash = case_path ? strrchr(case_path, '/') : NULL;
     int dir_len = slash ? (int)(slash - case_path) : 0;
@@ -131,9 +131,15 @@ fbStatus fb_run_load_files(fbCaseDef* d, const char* case_path, fbRunFiles* file
         d->body.coefficients = files->coefficients;
     }
     if (d->body.wamit_prefix[0] != '\0') {
-        relative_to_case(case_path, d->body.wamit_prefix, path, sizeof path);
-        fbStatus st = fb_wamit_load(path, d->water.density, d->water.gravity, 1.0, NULL,
-                                    &files->wamit, sub, sizeof sub);
+        fbStatus st = fb_case_wamit_check(d, msg, msg_size);
+        if (st != FB_OK) {
+            return st;
+        }
+        st = fb_case_file_path(case_path, d->body.wamit_prefix, path, sizeof path, sub, sizeof sub);
+        if (st == FB_OK) {
+            st = fb_wamit_load(path, d->water.density, d->water.gravity, 1.0, NULL, &files->wamit,
+                               sub, sizeof sub);
+        }
         if (st != FB_OK) {
             snprintf(msg, msg_size, "hydro.wamit: %s", sub);
             return st;
@@ -616,6 +622,17 @@ void fb_run_write_radiation(FILE* f, const fbSim* sim, const char* indent) {
     fprintf(f, ", \"ogilvie_spread\": [");
     for (int i = 0; i < 6; ++i) {
         fb_json_number(f, rep.ogilvie_spread[i] >= 0.0 ? rep.ogilvie_spread[i] : NAN);
+        fprintf(f, "%s", i < 5 ? ", " : "]");
+    }
+    /* The error of A(w) rebuilt from the A_inf used and K(t); that A_inf's diagonal. */
+    fprintf(f, ", \"a_inf_rebuild_error\": [");
+    for (int i = 0; i < 6; ++i) {
+        fb_json_number(f, rep.ogilvie_rebuild[i] >= 0.0 ? rep.ogilvie_rebuild[i] : NAN);
+        fprintf(f, "%s", i < 5 ? ", " : "]");
+    }
+    fprintf(f, ", \"a_inf_used\": [");
+    for (int i = 0; i < 6; ++i) {
+        fb_json_number(f, fb_sim_memory(sim, NULL)->A_inf[7 * i]);
         fprintf(f, "%s", i < 5 ? ", " : "]");
     }
     if (fit) {

@@ -308,7 +308,8 @@ static fbStatus build_state_space(fbSim* s, const fbSim* like, const fbPontoonDe
     }
     st = fb_radiation_step_create(s->fit, s->def.dt, &s->ss);
     if (st != FB_OK) {
-        return st;
+        return fb_fail(st, msg, msg_size, "%s for the state-space radiation memory",
+                       st == FB_ERR_NOMEM ? "out of memory" : "simulation.dt is not valid");
     }
     s->ss_states = fb_radiation_step_states(s->ss);
     return FB_OK;
@@ -590,8 +591,8 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
             memcpy(A, s->memory->A_inf, sizeof A);
             memset(B, 0, sizeof B);
             st = build_state_space(s, like, pontoon, msg, msg_size);
-            if (st == FB_OK) {
-                st = build_memory_pairs(s);
+            if (st == FB_OK && build_memory_pairs(s) != FB_OK) {
+                st = fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the radiation memory");
             }
             if (st != FB_OK) {
                 fb_sim_destroy(s);

@@ -13,8 +13,10 @@ trap 'rm -rf "$tmp"' EXIT
 . "$2/tests/lib_cli.sh"
 cd "$tmp" || exit 1
 
-# Five pontoons on a straight girder, with and without a sway mooring at the middle one.
-printf 'bridge:\n  pontoons: 5\n  radius: 0\n' > plain.yml
+# Five pontoons on a straight girder, with and without a sway mooring at the middle one (pinned
+# to the model it was made on: the constant, uncoupled added mass (WAMIT's A(w) couples sway with
+# roll) and each pontoon at its displaced mass).
+printf 'hydro:\n  wamit: none\nbody:\n  mass: 3803038.262061321\nbridge:\n  pontoons: 5\n  radius: 0\n' > plain.yml
 cp plain.yml moored.yml
 printf '  moorings:\n    - {pontoon: 3, stiffness: [0, 5.0e6, 0, 0, 0, 0]}\n' >> moored.yml
 "$fb" modes plain.yml --out mp --count 3 > /dev/null 2>&1

@@ -49,8 +49,9 @@ for c in table sum coefficients wamit bridge; do
     (cd elsewhere && "$fb" simulate --format csv deeper/case.resolved.yml --out "../again_$c" > /dev/null 2> ../err_$c.txt)
     check "$c: the resolved case runs from elsewhere" [ $? -eq 0 ]
     check "$c: and repeats the run exactly" cmp -s "first_$c/timeseries.csv" "again_$c/timeseries.csv"
+    # (the default hydro.wamit, data:hydro/pontoon53/pontoon53, is the data folder's wherever)
     check "$c: its paths are absolute" \
-        sh -c "! grep -E '(spectrum_file|wamit|coefficients): \"[^/]' first_$c/case.resolved.yml"
+        sh -c "! grep -E '(spectrum_file|wamit|coefficients): \"[^/]' first_$c/case.resolved.yml | grep -v ': \"data:'"
 done
 check "the table's path is the file's" grep -q "spectrum_file: \"$tmp/in/data/sea.csv\"" first_table/case.resolved.yml
 check "the WAMIT prefix is the files'" grep -q "wamit: \"$tmp/in/data/w/p\"" first_wamit/case.resolved.yml
@@ -59,7 +60,9 @@ check "the WAMIT prefix is the files'" grep -q "wamit: \"$tmp/in/data/w/p\"" fir
 # displaced mass rho A D of the default pontoon, 3.803e6 kg), not 0; without A_inf (PER = 0) in the .1
 # file the memory report says there is nothing to check the Ogilvie A_inf against.
 check "13: the resolved case holds the mass used" grep -q '^  mass: 3803038.26' first_wamit/case.resolved.yml
-check "13: so does a bridge's" grep -q '^  mass: 3803038.26' first_bridge/case.resolved.yml
+# A bridge's keeps body.mass 0: each pontoon's mass is its displaced mass less its own share of
+# the girder's (fb_bridge_sim_create), not one number.
+check "13: a bridge's keeps 0" grep -q '^  mass: 0.0$' first_bridge/case.resolved.yml
 "$fb" simulate in/wamit.yml --out w_report > out.txt 2>&1
 check "13: Ogilvie check against the table's A_inf" grep -q 'A_inf from the table, Ogilvie check [0-9.]* %' out.txt
 grep -v '^ 0.000000E+00' in/data/w/p.1 > in/data/w/q.1 # PER = 0: infinite frequency
@@ -69,7 +72,7 @@ printf "hydro:\n  wamit: data/w/q\n$sim" > in/noinf.yml
 "$fb" simulate in/noinf.yml --out w_noinf > out.txt 2>&1
 check "13: no A_inf: runs" [ $? -eq 0 ]
 check "13: no A_inf: no Ogilvie 0 %" sh -c "! grep -q 'Ogilvie check' out.txt"
-check "13: no A_inf: says so" grep -q 'A_inf from the Ogilvie relation (no A_inf in the table to check it against)' out.txt
+check "13: no A_inf: says so" grep -q 'A_inf from the Ogilvie relation (no A_inf rows in the table): its spread over the frequencies up to [0-9.e+-]* %, A(w) rebuilt from it within [0-9.e+-]* %' out.txt
 
 echo "$pass passed, $failures failed"
 [ $failures -eq 0 ]

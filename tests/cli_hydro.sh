@@ -47,7 +47,7 @@ check "sphere: the others dropped" [ "$(grep -c ',dropped,' S/pairs.csv)" -eq 33
 check "sphere: a drop says why" grep -q 'below 0.001' S/pairs.csv
 
 # No WAMIT data: refused, nothing written.
-printf 'name: none\n' > none.yml
+printf 'name: none\nhydro:\n  wamit: none\n' > none.yml
 "$fb" hydro none.yml --out N > out.txt 2> err.txt
 check "hydro without wamit exits 1" [ $? -eq 1 ]
 check "it says why" grep -q 'no hydro.wamit' err.txt

@@ -15,7 +15,7 @@ trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
 
 # Without frequency-dependent data: refused with a sentence that says what to give.
-printf 'bridge:\n  pontoons: 5\n  radius: 0\n' > b5.yml
+printf 'bridge:\n  pontoons: 5\n  radius: 0\nhydro:\n  wamit: none\n' > b5.yml
 "$fb" modes b5.yml --out none --added-mass iterated > out.txt 2> err.txt
 check "no A(w): iterated refused (exit 1)" [ $? -eq 1 ]
 check "no A(w): explained" grep -q 'needs frequency-dependent added mass A(w).*hydro.wamit' err.txt

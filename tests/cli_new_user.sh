@@ -56,9 +56,11 @@ check "3: --zero naming a column the record has: usage error" [ $? -eq 2 ]
 check "3: --zero with an unknown name: usage error" [ $? -eq 2 ]
 
 # Item 5: the bridge's columns end on the pontoon deck, at pontoon.freeboard: with beam columns
-# a higher deck gives shorter, stiffer columns and so a shorter first period.
+# a higher deck gives shorter, stiffer columns and so a shorter first period. Pinned to the model
+# this was found on: constant coefficients, each pontoon at its full displaced mass (with
+# body.mass 0 the shorter columns' lighter share would go to the pontoons).
 for f in 1.5 6.0; do
-    printf "pontoon:\n  shape: circtangle\n  length: 53\n  beam: 14.9\n  draft: 5\n  freeboard: $f\nbridge:\n  pontoons: 5\n  radius: 0\n  columns: beam\n" > deck$f.yml
+    printf "pontoon:\n  shape: circtangle\n  length: 53\n  beam: 14.9\n  draft: 5\n  freeboard: $f\nbridge:\n  pontoons: 5\n  radius: 0\n  columns: beam\nhydro:\n  wamit: none\nbody:\n  mass: 3803038.262061321\n" > deck$f.yml
     "$fb" modes deck$f.yml --out modes$f --count 2 > /dev/null 2>&1
 done
 t15=$(awk -F, 'NR == 2 { print $2 }' modes1.5/modes.csv)
@@ -174,7 +176,7 @@ for key in $(grep -o '^| `[a-z_]*\.[a-z_.]*`' "$src/docs/cli.md" | sed 's/^| `//
         END { exit !found }' init.yml || missing="$missing $key"
 done
 check "14: init writes every key (missing:$missing)" [ -z "$missing" ]
-check "14: a key that does not apply is commented out" grep -q '^  # wamit: <a file path>' init.yml
+check "14: a key that does not apply is commented out" grep -q '^  # frequency: 0.0 ' init.yml
 "$fb" simulate --format csv init.yml --duration 5 --out init_run > /dev/null 2>&1
 "$fb" simulate --format csv --duration 5 --out default_run > /dev/null 2>&1
 check "14: the written case is the default case" cmp -s init_run/timeseries.csv default_run/timeseries.csv
@@ -195,7 +197,8 @@ printf 'set: {simulation.duration: 5, simulation.ramp: 0, waves.hs: 0.5}\naxes:\
 "$fb" sweep labels.yml --out labels > out.txt 2>&1
 check "12: whole labels (1)" grep -q '^  pontoon.freeboard=3.5000001 model.alpha=1.2 waves.direction=90 H_max' out.txt
 check "12: whole labels (2)" grep -q '^  pontoon.freeboard=3.5000002 model.alpha=1.2 waves.direction=90 H_max' out.txt
-printf 'set: {simulation.duration: 20, simulation.ramp: 0, waves.hs: 2.5}\naxes:\n  waves.seed: {count: 5}\n' > zeros.yml
+# (pinned to the constant coefficients, on which these 20 s have mostly no exceedance)
+printf 'set: {simulation.duration: 20, simulation.ramp: 0, waves.hs: 2.5, hydro.wamit: none}\naxes:\n  waves.seed: {count: 5}\n' > zeros.yml
 "$fb" sweep zeros.yml --out zeros > out.txt 2>&1
 check "12: a fit of mostly zero maxima is marked" grep -q '^  all  *H_max .* \*$' out.txt
 check "12: and explained" grep -q 'most of the group.s maxima are zero' out.txt

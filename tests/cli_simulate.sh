@@ -58,6 +58,9 @@ waves:
 simulation:
   duration: 30
   output_interval: 0.5
+# The golden record's model: the constant-coefficient estimates (before pontoon53 was the default).
+hydro:
+  wamit: none
 YML
 "$fb" simulate --format csv regular.yml --out reg --no-baseline > /dev/null 2>&1
 check "regular case runs" [ -s reg/timeseries.csv ]

@@ -23,6 +23,7 @@ content() {
 cat > sweep.yml << 'EOF'
 set:                     # case keys overridden for every case
   simulation.duration: 60
+  hydro.wamit: none      # pinned: the constant coefficients (every group's fit is made)
 axes:                    # the cartesian product of these
   waves.seed: [1, 2, 3, 4]
   waves.direction: [0, 30]

@@ -531,6 +531,77 @@ static void test_two_pontoon_static(void** state) {
     fb_bridge_sim_destroy(m);
 }
 
+/* ---- The pontoon mass in a bridge ------------------------------------------------------- */
+
+/* body.mass 0 in a bridge: each pontoon takes its displaced mass less its share of the girder's
+ * mass (the static reaction with the girder clamped at the pontoons) and the share's weight as a
+ * load. Five pontoons on a straight girder of six equal 125 m spans between fixed ends, rigid
+ * (massless) columns: each span is a fixed-ended beam under its own weight, so each pontoon
+ * carries one span's mass, w L (the abutments half a span each); 1e-6 relative for the supports'
+ * penalty stiffness (bridge_mass.c; measured 1.6e-7 at the end spans, 1e-12 inside). At rest in
+ * still water the static balance of every pontoon is zero (to round-off against the 3.7e7 N of
+ * its buoyancy) and 60 s of stepping leave every pontoon's heave below 1e-9 m: no drift of the
+ * mean heave. */
+static void test_girder_shares(void** state) {
+    (void)state;
+    Case c = make_case();
+    straight(&c, 5, 125.0);
+    c.sim.duration = 60.0;
+    c.sim.ramp = 0.0;
+    const double wL = c.bridge.bridge.zones[0].mass * 125.0;
+    double share[5];
+    char msg[256] = "";
+    assert_int_equal(
+        fb_bridge_girder_shares(&c.bridge.bridge, c.water.gravity, share, msg, sizeof msg), FB_OK);
+    fbBridgeSim* m = make_bridge(&c, NULL);
+    for (int p = 0; p < 5; ++p) {
+        double load[6], mass, displaced;
+        fb_sim_static_balance(fb_bridge_sim_pontoon(m, p), load, &mass, &displaced);
+        print_message("pontoon %d: share %.6f t (w L %.6f t), mass %.6f t of %.6f t displaced, "
+                      "static heave force %.3g N\n",
+                      p + 1, share[p] / 1e3, wL / 1e3, mass / 1e3, displaced / 1e3, load[2]);
+        assert_true(fabs(share[p] - wL) < 1e-6 * wL);
+        assert_true(fabs(mass - (displaced - share[p])) < 1e-9 * displaced);
+        assert_true(fabs(load[2]) < 1e-6 * displaced * c.water.gravity);
+    }
+
+    /* Still water: no drift. */
+    fbBridgeSimState* st = NULL;
+    assert_int_equal(fb_bridge_sim_state_create(m, &st), FB_OK);
+    const fbBridge* br = fb_bridge_sim_bridge(m);
+    double worst = 0.0;
+    for (long k = 0; k < fb_bridge_sim_step_count(m); ++k) {
+        assert_int_equal(fb_bridge_sim_step(m, st, msg, sizeof msg), FB_OK);
+        for (int p = 0; p < 5; ++p) {
+            double u[6];
+            fb_beam_node_motion(br->beam, fb_bridge_sim_displacement(st), br->pontoons[p].body_node,
+                                u);
+            worst = fmax(worst, fabs(u[2]));
+        }
+    }
+    print_message("still water, %ld steps: largest |heave| %.3g m\n", fb_bridge_sim_step_count(m),
+                  worst);
+    assert_true(worst < 1e-9);
+    fb_bridge_sim_state_destroy(st);
+    fb_bridge_sim_destroy(m);
+}
+
+/* A share at least the displaced mass is refused, naming the pontoon and the masses. */
+static void test_girder_share_too_heavy(void** state) {
+    (void)state;
+    Case c = make_case();
+    straight(&c, 3, 125.0);
+    c.bridge.bridge.zones[0].mass = 40000.0; /* 5000 t a span against 3803 t displaced */
+    fbBridgeSim* m = NULL;
+    char msg[512] = "";
+    assert_int_equal(fb_bridge_sim_create(&c.bridge, &c.pontoon, &c.deck, &c.model, &c.water,
+                                          &c.body, &c.sim, NULL, &m, msg, sizeof msg),
+                     FB_ERR_INVALID);
+    assert_non_null(strstr(msg, "body.mass"));
+    assert_non_null(strstr(msg, "pontoon 1"));
+    assert_null(m);
+}
+
 /* ---- Moorings at chosen pontoons -------------------------------------------------------- */
 
 /* Solves the n x n system a x = b in place (Gauss elimination, partial pivoting; b becomes x). */
@@ -750,15 +821,19 @@ static int band_same(const fbBeamBand* a, const fbBeamBand* b) {
  * stiffness bands. Different zones do change the stiffness. */
 static void test_case_stations_zones_exact(void** state) {
     (void)state;
-    const char* plain = "bridge:\n  pontoons: 3\n  radius: 1000\n  girder: {EIy: 1.5e12}\n";
+    /* Every pontoon at the displaced mass given (with body.mass 0 a girder of another stiffness
+     * shares its mass out otherwise, and the masses would differ with it). */
+#define FULL_MASS "body:\n  mass: 3803038.262061321\n"
+    const char* plain =
+        "bridge:\n  pontoons: 3\n  radius: 1000\n  girder: {EIy: 1.5e12}\n" FULL_MASS;
     const char* stations = "bridge:\n  pontoons: 3\n  radius: 1000\n  girder: {EIy: 1.5e12}\n"
-                           "  stations: [125, 250, 375]\n";
+                           "  stations: [125, 250, 375]\n" FULL_MASS;
     const char* zones = "bridge:\n  pontoons: 3\n  radius: 1000\n  zones:\n"
                         "    - {end: 140, EIy: 1.5e12}\n    - {end: 260, EIy: 1.5e12}\n"
-                        "    - {end: 500, EIy: 1.5e12}\n";
+                        "    - {end: 500, EIy: 1.5e12}\n" FULL_MASS;
     const char* other = "bridge:\n  pontoons: 3\n  radius: 1000\n  zones:\n"
                         "    - {end: 140, EIy: 1.5e12}\n    - {end: 260, EIy: 3.0e12}\n"
-                        "    - {end: 500, EIy: 1.5e12}\n";
+                        "    - {end: 500, EIy: 1.5e12}\n" FULL_MASS;
     fbBridgeSim* a = bridge_from_yaml(plain);
     fbBridgeSim* b = bridge_from_yaml(stations);
     fbBridgeSim* c = bridge_from_yaml(zones);
@@ -773,6 +848,7 @@ static void test_case_stations_zones_exact(void** state) {
     fb_bridge_sim_destroy(b);
     fb_bridge_sim_destroy(c);
     fb_bridge_sim_destroy(d);
+#undef FULL_MASS
 }
 
 /* Spring ends of 1e17 [N/m, N m/rad] on every dof against fixed ends (a straight three-pontoon
@@ -1110,6 +1186,8 @@ int main(void) {
         cmocka_unit_test(test_one_pontoon_memory),
         cmocka_unit_test(test_phase),
         cmocka_unit_test(test_two_pontoon_static),
+        cmocka_unit_test(test_girder_shares),
+        cmocka_unit_test(test_girder_share_too_heavy),
         cmocka_unit_test(test_mooring_static),
         cmocka_unit_test(test_mooring_body_frame),
         cmocka_unit_test(test_case_stations_zones_exact),

@@ -77,8 +77,10 @@ static void test_pontoon_spread_sea(void** state) {
     /* The default pontoon, drag on (linearised in the frequency domain, quadratic in the time
      * domain), the 100-year sea from 45 deg spread cos-2s over 15 directions, 1180 s after a 20 s
      * ramp (repeat period 1200 s). Measured: heave, roll and pitch within 0.4 %, zeta within
-     * 0.1 % (the record is 1180 s of a 1200 s period). 1 % is the issue's bound. */
+     * 0.1 % (the record is 1180 s of a 1200 s period). 1 % is the issue's bound. Pinned to the
+     * constant-coefficient model these figures were measured on (hydro.wamit: none). */
     fbCaseDef def = fb_case_def_default();
+    def.body.wamit_prefix[0] = '\0';
     def.sim.duration = 1180.0;
     def.waves.sea.direction = 45.0;
     def.waves.sea.spreading = FB_SPREADING_COS2S;

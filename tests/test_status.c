@@ -133,8 +133,12 @@ static fbStatus op_case(char* msg, size_t msg_size) {
     return fb_case_load_string(text, sizeof text - 1, "oom.yml", &oom_case, msg, msg_size);
 }
 
+/* The default case pinned to the constant coefficients (hydro.wamit: none): on pontoon53 with
+ * the state-space fit, each of its hundreds of allocations failed in turn is a run with a fit,
+ * minutes in all (op_run_wamit fails those of the WAMIT files and the convolution). */
 static fbStatus op_run(char* msg, size_t msg_size) {
     fbCaseDef def = fb_case_def_default();
+    def.body.wamit_prefix[0] = '\0';
     def.sim.duration = 20.0;
     fbRun* run = NULL;
     char warnings[256];
@@ -148,8 +152,29 @@ static fbStatus op_run(char* msg, size_t msg_size) {
     return st;
 }
 
+/* The default case on pontoon53: its files, the radiation memory by convolution (5 s of K) and
+ * the WAMIT excitation; the state-space fit's allocations are left out (see op_run). */
+static fbStatus op_run_wamit(char* msg, size_t msg_size) {
+    fbCaseDef def = fb_case_def_default();
+    def.body.radiation_memory = FB_MEMORY_CONVOLUTION;
+    def.body.memory_time = 5.0;
+    def.sim.duration = 5.0;
+    fbRun* run = NULL;
+    fbStatus st = fb_run_create(&def, NULL, 0, &run, msg, msg_size, NULL, 0);
+    if (st == FB_OK) {
+        fbRunStats stats;
+        fb_run_stats_init(&stats);
+        st = fb_run_model(fb_run_sim(run), &stats, NULL, NULL, NULL, msg, msg_size);
+    }
+    fb_run_destroy(run);
+    return st;
+}
+
+/* The default case with a bridge of three pontoons, pinned to the constant coefficients as
+ * op_run. */
 static fbStatus op_bridge(char* msg, size_t msg_size) {
     fbCaseDef def = fb_case_def_default();
+    def.body.wamit_prefix[0] = '\0';
     def.sim.duration = 5.0;
     def.bridge.bridge.pontoon_count = 3;
     fbBridgeRun* run = NULL;
@@ -214,11 +239,8 @@ static void test_out_of_memory_has_a_message(void** state) {
     static const struct {
         const char* name;
         Operation op;
-    } ops[] = {{"case", op_case},
-               {"readers", op_readers},
-               {"dambreak", op_dambreak},
-               {"run", op_run},
-               {"bridge", op_bridge}};
+    } ops[] = {{"case", op_case}, {"readers", op_readers},     {"dambreak", op_dambreak},
+               {"run", op_run},   {"run_wamit", op_run_wamit}, {"bridge", op_bridge}};
     for (size_t i = 0; i < sizeof ops / sizeof ops[0]; ++i) {
         long n = fail_each_allocation(ops[i].name, ops[i].op);
         print_message("%s: %ld allocations, each failed once: every error had a message\n",

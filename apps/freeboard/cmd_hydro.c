@@ -197,6 +197,15 @@ static void print_fit(const fbCaseDef* def, const fbMemoryReport* rep, const fbR
     for (int i = 0; i < 6; ++i) {
         printf(rep->ogilvie_spread[i] >= 0.0 ? " %.2g" : " -", rep->ogilvie_spread[i]);
     }
+    printf("\n  A(w) rebuilt from that A_inf and K(t), RMS error / RMS A_ii:");
+    for (int i = 0; i < 6; ++i) {
+        printf(rep->ogilvie_rebuild[i] >= 0.0 ? " %.2g" : " -", rep->ogilvie_rebuild[i]);
+    }
+    printf("\n  the state-space fits' own A_inf,ii / the A_inf used - 1:");
+    for (int i = 0; i < 6; ++i) {
+        double a = fit->A_inf[7 * i];
+        printf(a != 0.0 ? " %.2g" : " -", a != 0.0 ? fit->A_inf_fit[7 * i] / a - 1.0 : 0.0);
+    }
     printf("\n  state-space fits (tolerance %g, max_order %d):\n", def->body.state_space.tolerance,
            def->body.state_space.max_order);
     printf("  %4s %4s  %-12s %5s %7s %9s  %s\n", "i", "j", "model", "order", "damping", "error",

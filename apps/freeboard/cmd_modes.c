@@ -26,14 +26,18 @@ static const CliOption modes_options[] = {
     {"max-iterations", "N", "with iterated: eigenvalue solves per mode (default 50)"},
 };
 
-/* A path relative to the case file's directory (absolute paths and no case file: as given). */
-static void beside_case(const char* case_path, const char* rel, char* out, size_t size) {
-    const char* slash = case_path ? strrchr(case_path, '/') : NULL;
-    if (rel[0] == '/' || !slash) {
-        snprintf(out, size, "%s", rel);
-    } else {
-        snprintf(out, size, "%.*s/%s", (int)(slash - case_path), case_path, rel);
+/* A table without infinite-frequency rows takes the A_inf its radiation memory uses (Ogilvie's,
+ * averaged over the frequencies, from K(t) at simulation.dt to hydro.memory_time: the one of
+ * simulate's convolution and state-space model). */
+static fbStatus ogilvie_a_inf(fbRadiation* rad, const fbCaseDef* def, char* msg, size_t size) {
+    fbMemory* mem = NULL;
+    fbStatus st = fb_memory_create(rad, def->sim.dt, def->body.memory_time, &mem, NULL, msg, size);
+    if (st == FB_OK) {
+        memcpy(rad->A_inf, mem->A_inf, sizeof rad->A_inf);
+        rad->has_A_inf = 1;
+        fb_memory_destroy(mem);
     }
+    return st;
 }
 
 /* The added-mass choice and the iteration's settings from the command line; `wamit` says whether
@@ -113,7 +117,8 @@ static void print_added_mass(const fbBridgeModesDef* md, const char* wamit, int 
             printf("the case's constant hydro.added_mass");
             break;
         case FB_MODES_INFINITE:
-            printf("infinite-frequency A_inf of hydro.wamit '%s'", wamit);
+            printf("infinite-frequency A_inf of hydro.wamit '%s'%s", wamit,
+                   a_inf ? "" : " (Ogilvie's, as the radiation memory's)");
             break;
         case FB_MODES_FIXED:
             printf("A(w) of hydro.wamit '%s' at w = %.6g rad/s (T = %.6g s)", wamit, md->frequency,
@@ -178,23 +183,26 @@ static int run_modes(const CliArgs* args) {
     fbWamitData wd;
     memset(&wd, 0, sizeof wd);
     char wamit_path[2048] = "";
+    int wamit_a_inf = 0; /* the table's own A_inf rows */
     if (wamit) {
-        beside_case(case_path, def.body.wamit_prefix, wamit_path, sizeof wamit_path);
-        if (fb_wamit_load(wamit_path, def.water.density, def.water.gravity, 1.0, NULL, &wd, msg,
+        if (fb_case_wamit_check(&def, msg, sizeof msg) != FB_OK ||
+            fb_case_file_path(case_path, def.body.wamit_prefix, wamit_path, sizeof wamit_path, msg,
+                              sizeof msg) != FB_OK ||
+            fb_wamit_load(wamit_path, def.water.density, def.water.gravity, 1.0, NULL, &wd, msg,
                           sizeof msg) != FB_OK) {
             cli_error(args, "hydro.wamit: %s", msg);
             return CLI_EXIT_ERROR;
         }
+        wamit_a_inf = wd.radiation.has_A_inf;
         def.body.wamit = &wd;
         def.body.radiation_memory = 0;
         if (!(def.body.frequency > 0.0)) {
             def.body.frequency = md.added_mass == FB_MODES_FIXED ? md.frequency : 1.0;
         }
-        if (md.added_mass == FB_MODES_INFINITE && !wd.radiation.has_A_inf) {
-            cli_error(args,
-                      "--added-mass infinite: %s.1 has no infinite-frequency rows (PER = 0); "
-                      "use iterated or fixed",
-                      wamit_path);
+        if (md.added_mass == FB_MODES_INFINITE && !wd.radiation.has_A_inf &&
+            ogilvie_a_inf(&wd.radiation, &def, msg, sizeof msg) != FB_OK) {
+            cli_error(args, "--added-mass infinite: %s.1 has no infinite-frequency rows: %s",
+                      wamit_path, msg);
             fb_wamit_free(&wd);
             return CLI_EXIT_ERROR;
         }
@@ -300,7 +308,7 @@ static int run_modes(const CliArgs* args) {
     /* A table on stdout. */
     printf("freeboard modes: case '%s', %d pontoons, %d dofs; added mass: ", def.name,
            bridge->pontoon_count, n);
-    print_added_mass(&md, def.body.wamit_prefix, wamit && wd.radiation.has_A_inf);
+    print_added_mass(&md, def.body.wamit_prefix, wamit && wamit_a_inf);
     printf("\n");
     if (md.added_mass != FB_MODES_CONSTANT && def.body.viscous == FB_VISCOUS_CFD) {
         printf("  note: hydro.viscous cfd's long-axis added mass is not used here: WAMIT's A(w) "

@@ -303,20 +303,33 @@ static void print_model_notes(const fbSim* sim) {
     fbMemoryReport mem;
     if (fb_sim_memory(sim, &mem)) {
         /* With A_inf in the table, how far Ogilvie's estimate is from it; without, how much
-         * that estimate spreads over the frequencies (the one A_inf the memory uses). */
-        double spread = 0.0;
+         * that estimate spreads over the frequencies (the one A_inf the memory uses), how well
+         * A(w) is rebuilt from it, and how far the state-space fit's own estimate is. */
+        double spread = 0.0, rebuild = 0.0, own = -1.0;
         for (int i = 0; i < 6; ++i) {
             spread = fmax(spread, mem.ogilvie_spread[i]);
+            rebuild = fmax(rebuild, mem.ogilvie_rebuild[i]);
+        }
+        const fbRadiationFit* fit = fb_sim_radiation_fit(sim);
+        for (int i = 0; fit && i < 6; ++i) {
+            double a = fit->A_inf[7 * i];
+            if (fabs(a) > 0.0 && fit->A_inf_fit[7 * i] != a) {
+                own = fmax(own, fabs(fit->A_inf_fit[7 * i] - a) / fabs(a));
+            }
         }
         printf("  radiation memory: K(t) to %.4g s from B(w) up to %.4g rad/s; A_inf from %s",
                mem.t_max, mem.w_max, mem.a_inf_from_table ? "the table" : "the Ogilvie relation");
         if (mem.a_inf_from_table && mem.ogilvie_error >= 0) {
-            printf(", Ogilvie check %.2g %%\n", 100.0 * mem.ogilvie_error);
+            printf(", Ogilvie check %.2g %%", 100.0 * mem.ogilvie_error);
         } else {
-            printf(" (no A_inf in the table to check it against); its spread over the frequencies "
-                   "up to %.2g %%\n",
+            printf(" (no A_inf rows in the table): its spread over the frequencies up to %.2g %%",
                    100.0 * spread);
         }
+        printf(", A(w) rebuilt from it within %.2g %%", 100.0 * rebuild);
+        if (own >= 0.0) {
+            printf(", the state-space fit's own A_inf within %.2g %% of it", 100.0 * own);
+        }
+        printf("\n");
     }
 }
 

@@ -227,21 +227,13 @@ static void put_line(DigestText* t, const char* a, const char* b, const char* c)
     t->n += (size_t)w;
 }
 
-/* A path relative to the case file's folder (absolute paths as given), as fb_run_load_files. */
-static void relative_to_case(const char* case_path, const char* rel, char* out, size_t size) {
-    const char* slash = case_path ? strrchr(case_path, '/') : NULL;
-    if (rel[0] == '/' || !slash) {
-        snprintf(out, size, "%s", rel);
-    } else {
-        snprintf(out, size, "%.*s/%s", (int)(slash - case_path), case_path, rel);
-    }
-}
-
 /* A "file" line for one file the case names (`given` as the case gives it). Returns 0 or -1. */
 static int put_file(DigestText* t, SweepdirFiles* files, const char* case_path, const char* key,
                     const char* given, char* msg, size_t msg_size) {
     char path[2048], hex[65];
-    relative_to_case(case_path, given, path, sizeof path);
+    if (fb_case_file_path(case_path, given, path, sizeof path, msg, msg_size) != FB_OK) {
+        return -1;
+    }
     int err = file_digest(files, path, hex);
     if (err) {
         snprintf(msg, msg_size, "%s: cannot read '%s': %s", key, path, strerror(err));
@@ -259,7 +251,9 @@ static int compare_names(const void* a, const void* b) {
 static int put_prefix(DigestText* t, SweepdirFiles* files, const char* case_path,
                       const char* prefix, char* msg, size_t msg_size) {
     char full[2048], folder[2048];
-    relative_to_case(case_path, prefix, full, sizeof full);
+    if (fb_case_file_path(case_path, prefix, full, sizeof full, msg, msg_size) != FB_OK) {
+        return -1;
+    }
     const char* slash = strrchr(full, '/');
     const char* base = slash ? slash + 1 : full;
     snprintf(folder, sizeof folder, "%.*s", slash ? (int)(slash - full) : 1, slash ? full : ".");

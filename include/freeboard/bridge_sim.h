@@ -82,12 +82,25 @@ typedef struct fbBridgeSim fbBridgeSim;
  * its own body-frame velocities (a ring of memory_time / dt + 1 rows of 6 in the state, as for one
  * pontoon). Not supported: the shallow-water deck model (FB_ERR_INVALID with a sentence). A mooring
  * at a pontoon that does not exist, or with a non-finite or non-symmetric stiffness, is
- * FB_ERR_INVALID naming it. */
+ * FB_ERR_INVALID naming it. With body->mass 0 (and no WAMIT .mmx mass) each pontoon's mass is its
+ * displaced mass less its share of the girder's and columns' (fb_bridge_girder_shares), and that
+ * share's weight is a constant load on the pontoon (the column's static force), so the
+ * structure's mass is counted once and the bridge is in static balance at rest; a share at
+ * least the displaced mass is FB_ERR_INVALID. A body->mass given is every pontoon's own. */
 FB_API fbStatus fb_bridge_sim_create(const fbBridgeSimDef* def, const fbPontoonDef* pontoon,
                                      const fbDeckDef* deck, const fbDeckModelDef* model,
                                      const fbWaterDef* water, const fbBodyDef* body,
                                      const fbSimDef* sim, const fbWaves* waves, fbBridgeSim** out,
                                      char* msg, size_t msg_size);
+
+/** The mass of the girder and columns each pontoon carries [kg] (pontoon_count values into
+ * share): the static vertical reactions at the pontoons of the structure's own weight (its mass
+ * matrix under gravity g [m/s^2]) with the structure clamped at every pontoon's body node (all
+ * six dofs held) and at its ends as def gives them: a uniform span between two pontoons gives
+ * half its weight to each; the abutments take the rest. Errors of fb_bridge_create,
+ * FB_ERR_NOMEM. */
+FB_API fbStatus fb_bridge_girder_shares(const fbBridgeDef* def, double g, double* share, char* msg,
+                                        size_t msg_size);
 
 /** Frees a model. NULL is allowed. */
 FB_API void fb_bridge_sim_destroy(fbBridgeSim* model);

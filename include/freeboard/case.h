@@ -22,6 +22,10 @@
 extern "C" {
 #endif
 
+/** The default case's `hydro.wamit`: pontoon53 (A(w), B(w), excitation, hydrostatics of the
+ * default pontoon) in the data folder installed with the library (fb_data_dir). */
+#define FB_DEFAULT_WAMIT "data:hydro/pontoon53/pontoon53"
+
 /** Longest case name kept, terminating zero included. */
 #define FB_CASE_NAME_MAX 128
 
@@ -93,6 +97,27 @@ FB_API void fb_case_resolve_bridge(fbCaseDef* def);
 /** Writes a case as YAML that fb_case_load reads back to the same definition. With `comments`
  * non-zero every key carries its unit, range and default as a comment (freeboard init). */
 FB_API fbStatus fb_case_write(FILE* stream, const fbCaseDef* def, int comments);
+
+/** The folder of the data installed with the library (DATADIR/freeboard: hydro/pontoon53/...)
+ * into `out`: $FREEBOARD_DATA_DIR when set, else the folder beside the library as installed,
+ * else the source tree's data/ (an uninstalled build), else the install prefix's; the first
+ * holding hydro/. FB_ERR_IO with the places tried when none does. */
+FB_API fbStatus fb_data_dir(char* out, size_t size, char* msg, size_t msg_size);
+
+/** Whether a path a case gives (`hydro.wamit`) names a file of the data folder: "data:REL". */
+FB_API int fb_case_path_is_data(const char* given);
+
+/** The path to open for a file a case gives: "data:REL" is REL in fb_data_dir (the default
+ * `hydro.wamit: data:hydro/pontoon53/pontoon53`), an absolute path or one without a case file
+ * is as given, another is relative to the case file's folder. FB_ERR_IO when the data folder is
+ * not found, FB_ERR_INVALID when the result does not fit in `size`. */
+FB_API fbStatus fb_case_file_path(const char* case_path, const char* given, char* out, size_t size,
+                                  char* msg, size_t msg_size);
+
+/** FB_ERR_INVALID, saying what to give, when a case keeps the default `hydro.wamit`
+ * (FB_DEFAULT_WAMIT, the default pontoon's data) with another pontoon (shape, length, beam or
+ * draft changed); FB_OK otherwise. The runs check it before they read the data. */
+FB_API fbStatus fb_case_wamit_check(const fbCaseDef* def, char* msg, size_t msg_size);
 
 #ifdef __cplusplus
 }

@@ -77,6 +77,10 @@ typedef struct fbMemoryReport {
                                     frequencies of the Ogilvie estimate of A_inf,ii divided by
                                     |its mean| (-1 where the mean is ~0): how well A(w) and B(w)
                                     agree with each other (causality) */
+    double ogilvie_rebuild[6];   /* per degree of freedom, the error of A_ii(w) rebuilt from the
+                                    A_inf used and K(t), A_inf - (1/w) int K sin(w t) dt: its
+                                    RMS difference from the table's A_ii over the frequencies
+                                    divided by the table's RMS A_ii (-1 where that is ~0) */
 } fbMemoryReport;
 
 /** Frees the arrays of a radiation table (the struct itself is the caller's). */

@@ -24,6 +24,9 @@ model:
 waves:
   hs: 2.5
   tp: 6.0
+# not the default pontoon: the constant coefficients (pontoon53's data are the default's)
+hydro:
+  wamit: none
 """
 
 

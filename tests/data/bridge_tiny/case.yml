@@ -8,3 +8,9 @@ simulation:
 waves:
   hs: 3.0
   seed: 7
+# Pinned to the model of the golden files (before pontoon53 was the default): the constant
+# coefficients and each pontoon at its full displaced mass.
+hydro:
+  wamit: none
+body:
+  mass: 3803038.262061321
