@@ -76,8 +76,8 @@ check "... and says so" grep -q 'raise --max-iterations' out.txt
 # The Bjornafjorden bridge with its columns as beams (issue 20 item 6): a slow mode of this stiff
 # model reaches a shape residual of about 1e-7 (what the eigenvalue solve gives it, measured
 # 1.2e-7 for mode 1), above the fixed 1e-8 that used to fail it; the residual is reported.
-sed 's/^\( *columns:\).*/\1 beam/' "$src/examples/bjornafjorden-bridge.yml" > case/beam.yml
-printf 'hydro:\n  wamit: sphere/sphere\n' >> case/beam.yml
+sed -e 's/^\( *columns:\).*/\1 beam/' -e 's|^\(  wamit:\).*|\1 sphere/sphere|' \
+    "$src/examples/bjornafjorden-bridge.yml" > case/beam.yml
 "$fb" modes case/beam.yml --out beam --count 3 > out.txt 2> err.txt
 check "beam columns, iterated: runs" [ $? -eq 0 ]
 check "... the terminal shows the residual" grep -q 'residual' out.txt
@@ -95,6 +95,15 @@ check "unknown choice: usage error" [ $? -eq 2 ]
 check "a frequency with iterated: usage error" [ $? -eq 2 ]
 "$fb" modes case/s5.yml --out none --tolerance 0.5 > /dev/null 2>&1
 check "tolerance out of range: usage error" [ $? -eq 2 ]
+
+# pontoon53 (the default hydro.wamit) has no infinite-frequency rows: infinite takes Ogilvie's
+# A_inf, the one of the radiation memory (issue 17), and says so; it sits between A(w) at the
+# table's top and below it, so its heave modes are within a few % of the iterated ones.
+printf 'bridge:\n  pontoons: 5\n  radius: 0\n' > p53.yml
+"$fb" modes p53.yml --out p53inf --count 12 --added-mass infinite > out.txt 2> err.txt
+check "pontoon53: infinite runs" [ $? -eq 0 ]
+check "pontoon53: infinite is Ogilvie's A_inf" grep -q "A_inf of hydro.wamit 'data:hydro/pontoon53/pontoon53' (Ogilvie's, as the radiation memory's)" out.txt
+check "pontoon53: infinite writes its modes" [ "$(wc -l < p53inf/modes.csv)" -eq 13 ]
 
 echo "$pass passed, $failures failed"
 [ $failures -eq 0 ]
