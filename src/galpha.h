@@ -3,7 +3,8 @@
  * rho_inf, the values at the alpha point, the predictor, the trial state of a Newton iteration
  * and the accepted step (docs/theory.md, "Time integration"). Private; inline, so that a
  * 6-dof step costs what it did when each solver had its own loops, and the same expressions in
- * the same order, so that both stay bit for bit. */
+ * the same order, so that both stay bit for bit. The vectors a function takes never overlap
+ * (restrict). */
 #ifndef FREEBOARD_GALPHA_H
 #define FREEBOARD_GALPHA_H
 
@@ -29,16 +30,16 @@ static inline fbGalpha fb_galpha_make(double rho_inf, double dt) {
 }
 
 /* out = (1 - af) now + af prev: a value at the alpha point t_{n+1-af} (the waves). */
-static inline void fb_galpha_at_alpha(double af, int n, const double* now, const double* prev,
-                                      double* out) {
+static inline void fb_galpha_at_alpha(double af, int n, const double* restrict now,
+                                      const double* restrict prev, double* restrict out) {
     for (int i = 0; i < n; ++i) {
         out[i] = (1.0 - af) * now[i] + af * prev[i];
     }
 }
 
 /* The first guess of a_{n+1}: extrapolated from the last two (a_n at the first step). */
-static inline void fb_galpha_predict(int n, long step, const double* a, const double* a_prev,
-                                     double* a1) {
+static inline void fb_galpha_predict(int n, long step, const double* restrict a,
+                                     const double* restrict a_prev, double* restrict a1) {
     for (int i = 0; i < n; ++i) {
         a1[i] = step > 0 ? 2.0 * a[i] - a_prev[i] : a[i];
     }
@@ -46,9 +47,10 @@ static inline void fb_galpha_predict(int n, long step, const double* a, const do
 
 /* The trial state of an iteration on a1 = a_{n+1}: x_f, v_f at t_{n+1-af} and a_m at
  * t_{n+1-am} (Newmark's x_{n+1}, v_{n+1} from a1). */
-static inline void fb_galpha_trial(const fbGalpha* g, int n, const double* x, const double* v,
-                                   const double* a, const double* a1, double* xf, double* vf,
-                                   double* amid) {
+static inline void fb_galpha_trial(const fbGalpha* g, int n, const double* restrict x,
+                                   const double* restrict v, const double* restrict a,
+                                   const double* restrict a1, double* restrict xf,
+                                   double* restrict vf, double* restrict amid) {
     const double dt = g->dt, am = g->am, af = g->af, beta = g->beta, gamma = g->gamma;
     for (int i = 0; i < n; ++i) {
         const double x1 = x[i] + dt * v[i] + dt * dt * ((0.5 - beta) * a[i] + beta * a1[i]);
@@ -67,8 +69,10 @@ static inline void fb_galpha_slopes(const fbGalpha* g, double* dm, double* dv, d
 }
 
 /* The accepted step: x_{n+1}, v_{n+1} from a_{n+1} (Newmark). */
-static inline void fb_galpha_accept(const fbGalpha* g, int n, const double* x, const double* v,
-                                    const double* a, const double* a1, double* x1, double* v1) {
+static inline void fb_galpha_accept(const fbGalpha* g, int n, const double* restrict x,
+                                    const double* restrict v, const double* restrict a,
+                                    const double* restrict a1, double* restrict x1,
+                                    double* restrict v1) {
     const double dt = g->dt, beta = g->beta, gamma = g->gamma;
     for (int i = 0; i < n; ++i) {
         x1[i] = x[i] + dt * v[i] + dt * dt * ((0.5 - beta) * a[i] + beta * a1[i]);
