@@ -96,5 +96,24 @@ printf 'name: b\nhydro:\n  wamit: sphere/sphere\n  radiation_memory: statespace\
 check "misspelt model exits non-zero" [ $? -ne 0 ]
 check "the choices are named" grep -q 'false, true, state-space or convolution' err.txt
 
+# The default hydro.wamit (issue 17): pontoon53 from the data folder; $FREEBOARD_DATA_DIR
+# without hydro/ is an error that names it; the default data with another pontoon are refused,
+# saying what to give; hydro.wamit: none runs on the constant estimates.
+"$fb" hydro --out D > out.txt 2> err.txt
+check "hydro on the default case runs" [ $? -eq 0 ]
+check "  ... on pontoon53 from the data folder" grep -q "hydro.wamit 'data:hydro/pontoon53/pontoon53'" out.txt
+mkdir empty
+FREEBOARD_DATA_DIR=$PWD/empty "$fb" hydro --out E > out.txt 2> err.txt
+check "FREEBOARD_DATA_DIR without hydro/: exit 1" [ $? -eq 1 ]
+check "  ... naming it" grep -q "FREEBOARD_DATA_DIR '$PWD/empty' holds no folder hydro/" err.txt
+check "  ... nothing written" [ ! -e E ]
+printf 'pontoon:\n  shape: circtangle\n  length: 40\n  beam: 14.9\n  draft: 5\n  freeboard: 3.5\nsimulation:\n  duration: 5\n' > long.yml
+"$fb" simulate long.yml --out L > out.txt 2> err.txt
+check "the default data with another pontoon: exit 1" [ $? -eq 1 ]
+check "  ... saying what to give" grep -q 'hydro.wamit: the default, data:hydro/pontoon53/pontoon53, holds the hydrodynamics of the default pontoon.*hydro.wamit: none' err.txt
+printf 'pontoon:\n  shape: circtangle\n  length: 40\n  beam: 14.9\n  draft: 5\n  freeboard: 3.5\nhydro:\n  wamit: none\nsimulation:\n  duration: 5\n' > none5.yml
+"$fb" simulate none5.yml --out L2 --no-baseline > out.txt 2> err.txt
+check "  ... and hydro.wamit: none runs" [ $? -eq 0 ]
+
 echo "cli_hydro: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]
