@@ -700,8 +700,11 @@ static fbStatus iterate(Ctx* c, BridgeWork* k, const fbSpectralDef* def, BridgeV
                         void* user, int* iterations, double* change, char* msg, size_t msg_size) {
     int used = 0;
     for (int p = 0; p < c->np; ++p) {
-        body_sigma_start(c, c->b + p,
-                         def->sigma_start ? def->sigma_start + FB_SPECTRAL_SIGMAS * p : NULL);
+        const double* start = def->sigma_start ? def->sigma_start + FB_SPECTRAL_SIGMAS * p : NULL;
+        body_sigma_start(c, c->b + p, start);
+        if (def->fixed && start) {
+            memcpy(c->b[p].sigma, start, LINEARISED * sizeof *start);
+        }
         for (int s = 0; s < LINEARISED; ++s) {
             used += sigma_used(c->b + p, s);
         }
@@ -745,7 +748,7 @@ static fbStatus iterate(Ctx* c, BridgeWork* k, const fbSpectralDef* def, BridgeV
         }
         *iterations = it;
         *change = worst;
-        converged = used == 0 || worst <= def->tolerance;
+        converged = used == 0 || worst <= def->tolerance || def->fixed;
         if (converged) {
             break;
         }

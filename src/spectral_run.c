@@ -313,8 +313,8 @@ static void unit_free(Unit* u) {
 
 /* A case's amplitudes on the unit components: a = sqrt(2 sum_s S_s(w) D_sd dw) at each of its
  * sea states' directions, zero elsewhere. */
-static fbStatus unit_amplitudes(const Unit* u, const fbCaseDef* d, double* a, char* msg,
-                                size_t msg_size) {
+static fbStatus unit_amplitudes(const Unit* u, const fbCaseDef* d, int cut_weakest, double* a,
+                                char* msg, size_t msg_size) {
     size_t J = (size_t)u->nf * (size_t)u->nb;
     for (size_t j = 0; j < J; ++j) {
         a[j] = 0.0;
@@ -338,6 +338,12 @@ static fbStatus unit_amplitudes(const Unit* u, const fbCaseDef* d, double* a, ch
     /* The components that carry the least variance, together no more than the part of m0 the
      * time domain's cut-off leaves out (1 - waves.cutoff), are dropped: as in the case's own band
      * (fb_waves_band), and they are the ones not solved for. */
+    if (st == FB_OK && !cut_weakest) {
+        for (size_t j = 0; j < J; ++j) {
+            a[j] = sqrt(a[j]);
+        }
+        return st;
+    }
     double* sorted = st == FB_OK ? malloc(J * sizeof *sorted) : NULL;
     if (st == FB_OK && !sorted) {
         st = fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency grid");
@@ -431,7 +437,7 @@ static fbStatus sea_states_reused(fbCaseDef* cases, int count, const char* case_
     fbSpectralResult* prev = NULL;
     for (int n = 0; st == FB_OK && n < count; ++n) {
         int i = order[n].index;
-        st = unit_amplitudes(&u, &cases[i], a, msg, msg_size);
+        st = unit_amplitudes(&u, &cases[i], 1, a, msg, msg_size);
         fbSpectralDef sd = fb_spectral_def_default();
         sd.amplitude = a;
         sd.sigma_start = prev ? prev->sigma : NULL; /* the neighbour's fixed point */
@@ -508,13 +514,18 @@ fbStatus fb_spectral_sea_states(const fbCaseDef* cases, int count, const char* c
 
 /* ---- The refined grid of one case ------------------------------------------------------------ */
 
-/* Refinement: an interval that carries more than this share of some channel's m0 is split in
- * three, and so are its neighbours (a resonance narrower than the grid shows on its flanks);
- * until no m0 changes by more than REFINE_CHANGE from one round to the next. */
-#define REFINE_SHARE 0.005
-#define REFINE_CHANGE 1e-3
-#define REFINE_ROUNDS 10
-#define REFINE_MAX 20000
+/* The adaptive grid (spectral.h, fbSpectralDef.refine). The spectra of a bridge are full of
+ * structure narrower than a uniform grid: its girder modes in the wave band are lightly damped,
+ * and the loads of pontoons kilometres apart interfere with a phase k . x that turns quickly with
+ * the frequency. The midpoint rule converges only once that structure is resolved, so every
+ * interval is split in three (the middle one keeps the midpoint and its solution), and a split's
+ * children are split again where the split changed some channel's m0 by more than the
+ * tolerance times the interval's share of the band. The drag's linearisation is held at the first
+ * grid's fixed point while the grid is refined (each new frequency is solved once), and then the
+ * final grid is solved to its own fixed point. */
+#define REFINE_ROUNDS 16
+#define REFINE_BLOCKS 20
+#define REFINE_MAX 40000
 
 /* Whether the sea has densities for the unit components (JONSWAP, PM, tables) and waves. */
 static int case_refinable(const fbCaseDef* d) {
@@ -531,41 +542,9 @@ static int case_refinable(const fbCaseDef* d) {
     return waves;
 }
 
-/* Splits the flagged intervals in three (the middle one keeps the midpoint). */
-static fbStatus unit_split(Unit* u, const unsigned char* split) {
-    int n = 0;
-    for (int q = 0; q < u->nf; ++q) {
-        n += split[q] ? 3 : 1;
-    }
-    double* wq = malloc((size_t)n * sizeof *wq);
-    double* dq = malloc((size_t)n * sizeof *dq);
-    if (!wq || !dq) {
-        free(wq);
-        free(dq);
-        return FB_ERR_NOMEM;
-    }
-    int k = 0;
-    for (int q = 0; q < u->nf; ++q) {
-        if (!split[q]) {
-            wq[k] = u->wq[q];
-            dq[k++] = u->dq[q];
-            continue;
-        }
-        for (int i = -1; i <= 1; ++i) {
-            wq[k] = u->wq[q] + i * u->dq[q] / 3.0;
-            dq[k++] = u->dq[q] / 3.0;
-        }
-    }
-    free(u->wq);
-    free(u->dq);
-    u->wq = wq;
-    u->dq = dq;
-    u->nf = n;
-    return unit_components(u);
-}
-
-/* The case's model on the unit components and its solution weighted by its sea. */
-static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sdef,
+/* The case's model on the unit components of u and its solution weighted by its sea (the
+ * weakest components cut as the time domain's band cuts them, or all kept). */
+static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sdef, int cut,
                            fbSpectralResult** out, char* msg, size_t msg_size) {
     fbWaves* waves = NULL;
     double* a = malloc((size_t)u->nf * (size_t)u->nb * sizeof *a);
@@ -575,7 +554,7 @@ static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sde
                                   u->b, &waves, msg, msg_size);
     }
     if (st == FB_OK) {
-        st = unit_amplitudes(u, d, a, msg, msg_size);
+        st = unit_amplitudes(u, d, cut, a, msg, msg_size);
     }
     fbSpectralDef sd = *sdef;
     sd.amplitude = a;
@@ -595,97 +574,291 @@ static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sde
     return st;
 }
 
-/* The intervals to split after a round: the largest share of any channel's m0 at each. */
-static int refine_flags(const Unit* u, const fbSpectralResult* r, unsigned char* split) {
-    memset(split, 0, (size_t)u->nf);
-    double top = 0.0;
-    for (int c = 0; c < r->channel_count; ++c) {
-        top = fmax(top, r->channels[c].m[0]);
-    }
-    int q = 0, count = 0;
-    for (int f = 0; f < r->frequency_count; ++f) {
-        while (q < u->nf && u->wq[q] < r->w[f]) {
-            ++q;
-        }
-        if (q == u->nf || u->wq[q] != r->w[f]) {
-            continue;
-        }
-        double share = 0.0;
-        for (int c = 0; c < r->channel_count; ++c) {
-            double m0 = r->channels[c].m[0];
-            if (m0 > 1e-20 * top) {
-                size_t i = (size_t)c * (size_t)r->frequency_count + (size_t)f;
-                share = fmax(share, r->S[i] * r->dw[f] / m0);
-            }
-        }
-        if (share > REFINE_SHARE) {
-            for (int k = q - 1; k <= q + 1; ++k) {
-                if (k >= 0 && k < u->nf && !split[k]) {
-                    split[k] = 1;
-                    count++;
-                }
-            }
-        }
-    }
-    return count;
+/* The refined grid: its intervals (midpoint wq, width dq, increasing), each one's density of every
+ * channel, and whether it is to be split in the next round. */
+typedef struct Grid {
+    int n, cap, channels;
+    double *wq, *dq, *S; /* S: n x channels */
+    unsigned char* split;
+    int* block;          /* n: the block of the first grid an interval lies in */
+    int blocks;          /* REFINE_BLOCKS, or fewer intervals */
+    double* block_width; /* blocks [rad/s] */
+    double* m0;          /* channels: the m0 on the grid */
+    double top;          /* the largest m0 */
+    double band;         /* the width of the band [rad/s] */
+} Grid;
+
+static void grid_free(Grid* g) {
+    free(g->wq);
+    free(g->dq);
+    free(g->S);
+    free(g->split);
+    free(g->block);
+    free(g->block_width);
+    free(g->m0);
 }
 
-/* The largest relative change of an m0 between two rounds. */
-static double refine_change(const fbSpectralResult* a, const fbSpectralResult* b) {
-    double top = 0.0, worst = 0.0;
-    for (int c = 0; c < b->channel_count; ++c) {
-        top = fmax(top, b->channels[c].m[0]);
+static fbStatus grid_reserve(Grid* g, int n) {
+    if (n <= g->cap) {
+        return FB_OK;
     }
-    for (int c = 0; c < b->channel_count && c < a->channel_count; ++c) {
-        double x = a->channels[c].m[0], y = b->channels[c].m[0];
-        if (y > 1e-20 * top) {
-            worst = fmax(worst, fabs(x / y - 1.0));
+    int cap = 2 * n;
+    double* wq = realloc(g->wq, (size_t)cap * sizeof *wq);
+    g->wq = wq ? wq : g->wq;
+    double* dq = realloc(g->dq, (size_t)cap * sizeof *dq);
+    g->dq = dq ? dq : g->dq;
+    double* S = realloc(g->S, (size_t)cap * (size_t)g->channels * sizeof *S);
+    g->S = S ? S : g->S;
+    unsigned char* split = realloc(g->split, (size_t)cap);
+    g->split = split ? split : g->split;
+    int* block = realloc(g->block, (size_t)cap * sizeof *block);
+    g->block = block ? block : g->block;
+    if (!wq || !dq || !S || !split || !block) {
+        return FB_ERR_NOMEM;
+    }
+    g->cap = cap;
+    return FB_OK;
+}
+
+/* Interval q's densities from a solution on unit components: the variance of its frequency
+ * (zero when the solution left it out) over the interval's width. */
+static void grid_take(Grid* g, int q, const fbSpectralResult* r, int f) {
+    double* S = g->S + (size_t)q * (size_t)g->channels;
+    for (int c = 0; c < g->channels; ++c) {
+        S[c] = f < 0
+                   ? 0.0
+                   : r->S[(size_t)c * (size_t)r->frequency_count + (size_t)f] * r->dw[f] / g->dq[q];
+    }
+}
+
+/* The index of frequency w in a result (its increasing axis), or -1. */
+static int result_frequency(const fbSpectralResult* r, double w) {
+    int lo = 0, hi = r->frequency_count - 1;
+    while (lo <= hi) {
+        int mid = (lo + hi) / 2;
+        if (r->w[mid] == w) {
+            return mid;
+        }
+        if (r->w[mid] < w) {
+            lo = mid + 1;
+        } else {
+            hi = mid - 1;
         }
     }
-    return worst;
+    return -1;
+}
+
+static void grid_moments(Grid* g) {
+    g->top = 0.0;
+    for (int c = 0; c < g->channels; ++c) {
+        double m0 = 0.0;
+        for (int q = 0; q < g->n; ++q) {
+            m0 += g->S[(size_t)q * (size_t)g->channels + (size_t)c] * g->dq[q];
+        }
+        g->m0[c] = m0;
+        g->top = fmax(g->top, m0);
+    }
+}
+
+/* The first grid's intervals from its solution, every one to be split. */
+static fbStatus grid_start(Grid* g, const Unit* u, const fbSpectralResult* r) {
+    memset(g, 0, sizeof *g);
+    g->channels = r->channel_count;
+    g->blocks = u->nf < REFINE_BLOCKS ? u->nf : REFINE_BLOCKS;
+    g->m0 = malloc((size_t)g->channels * sizeof *g->m0);
+    g->block_width = calloc((size_t)g->blocks, sizeof *g->block_width);
+    if (!g->m0 || !g->block_width || grid_reserve(g, u->nf) != FB_OK) {
+        return FB_ERR_NOMEM;
+    }
+    g->n = u->nf;
+    g->band = 0.0;
+    for (int q = 0; q < u->nf; ++q) {
+        g->wq[q] = u->wq[q];
+        g->dq[q] = u->dq[q];
+        g->band += u->dq[q];
+        g->split[q] = 1;
+        g->block[q] = (int)((long)q * g->blocks / u->nf);
+        g->block_width[g->block[q]] += u->dq[q];
+        grid_take(g, q, r, result_frequency(r, u->wq[q]));
+    }
+    grid_moments(g);
+    return FB_OK;
+}
+
+/* The new frequencies of a round (the outer thirds of every interval to split) as unit
+ * components. */
+static fbStatus grid_new_unit(const Grid* g, const Unit* base, Unit* u) {
+    memset(u, 0, sizeof *u);
+    int n = 0;
+    for (int q = 0; q < g->n; ++q) {
+        n += g->split[q] ? 2 : 0;
+    }
+    u->nb = base->nb;
+    u->beta = malloc((size_t)u->nb * sizeof *u->beta);
+    u->wq = malloc((size_t)(n > 0 ? n : 1) * sizeof *u->wq);
+    u->dq = malloc((size_t)(n > 0 ? n : 1) * sizeof *u->dq);
+    if (!u->beta || !u->wq || !u->dq) {
+        return FB_ERR_NOMEM;
+    }
+    memcpy(u->beta, base->beta, (size_t)u->nb * sizeof *u->beta);
+    for (int q = 0; q < g->n; ++q) {
+        for (int i = -1; g->split[q] && i <= 1; i += 2) {
+            u->wq[u->nf] = g->wq[q] + i * g->dq[q] / 3.0;
+            u->dq[u->nf++] = g->dq[q] / 3.0;
+        }
+    }
+    return unit_components(u);
+}
+
+/* Splits the flagged intervals with the new frequencies' solution, and flags every interval of a
+ * block for the next round when the split changed some channel's m0 over the block by more than
+ * the tolerance (relative, times the block's share of the band). Returns the number flagged, or
+ * -1 (no memory). */
+static int grid_split(Grid* g, const fbSpectralResult* r) {
+    int n = 0;
+    for (int q = 0; q < g->n; ++q) {
+        n += g->split[q] ? 3 : 1;
+    }
+    const size_t C = (size_t)g->channels;
+    double* change = calloc((size_t)g->blocks * C, sizeof *change);
+    if (!change || grid_reserve(g, n) != FB_OK) {
+        free(change);
+        return -1;
+    }
+    /* From the end backwards, so that the intervals move up in place. */
+    for (int q = g->n - 1, k = n - 1; q >= 0; --q) {
+        int blk = g->block[q];
+        g->block[k] = blk;
+        if (!g->split[q]) {
+            g->wq[k] = g->wq[q];
+            g->dq[k] = g->dq[q];
+            memmove(g->S + (size_t)k * C, g->S + (size_t)q * C, C * sizeof *g->S);
+            k--;
+            continue;
+        }
+        double w = g->wq[q], d = g->dq[q] / 3.0;
+        memmove(g->S + (size_t)(k - 1) * C, g->S + (size_t)q * C, C * sizeof *g->S);
+        for (int i = 1; i >= -1; --i, --k) {
+            g->wq[k] = w + i * d;
+            g->dq[k] = d;
+            g->block[k] = blk;
+            if (i != 0) {
+                grid_take(g, k, r, result_frequency(r, g->wq[k]));
+            }
+        }
+        /* The change of the interval's contribution to each m0, summed over its block. */
+        const double *L = g->S + (size_t)(k + 1) * C, *M = L + C, *R = M + C;
+        double* sum = change + (size_t)blk * C;
+        for (size_t c = 0; c < C; ++c) {
+            sum[c] += (L[c] + R[c] - 2.0 * M[c]) * d;
+        }
+    }
+    g->n = n;
+    grid_moments(g);
+    /* The blocks to split again. */
+    unsigned char* again = calloc((size_t)g->blocks, 1);
+    if (!again) {
+        free(change);
+        return -1;
+    }
+    for (int b = 0; b < g->blocks; ++b) {
+        double limit = FB_SPECTRAL_REFINE_TOLERANCE * g->block_width[b] / g->band;
+        for (size_t c = 0; c < C && !again[b]; ++c) {
+            double m0 = g->m0[c];
+            again[b] = m0 > 1e-20 * g->top && fabs(change[(size_t)b * C + c]) > limit * m0;
+        }
+    }
+    int flagged = 0;
+    for (int q = 0; q < g->n; ++q) {
+        g->split[q] = again[g->block[q]];
+        flagged += g->split[q];
+    }
+    free(again);
+    free(change);
+    return flagged;
+}
+
+/* The refined grid as unit components. */
+static fbStatus grid_unit(const Grid* g, const Unit* base, Unit* u) {
+    memset(u, 0, sizeof *u);
+    u->nb = base->nb;
+    u->nf = g->n;
+    u->beta = malloc((size_t)u->nb * sizeof *u->beta);
+    u->wq = malloc((size_t)g->n * sizeof *u->wq);
+    u->dq = malloc((size_t)g->n * sizeof *u->dq);
+    if (!u->beta || !u->wq || !u->dq) {
+        return FB_ERR_NOMEM;
+    }
+    memcpy(u->beta, base->beta, (size_t)u->nb * sizeof *u->beta);
+    memcpy(u->wq, g->wq, (size_t)g->n * sizeof *u->wq);
+    memcpy(u->dq, g->dq, (size_t)g->n * sizeof *u->dq);
+    return unit_components(u);
+}
+
+/* The rounds of splitting with the linearisation of `sigma` held. */
+static fbStatus grid_refine(fbCaseDef* d, Grid* g, const Unit* base, const fbSpectralDef* sdef,
+                            const double* sigma, char* msg, size_t msg_size) {
+    fbSpectralDef sd = *sdef;
+    sd.sigma_start = sigma;
+    sd.fixed = 1;
+    fbStatus st = FB_OK;
+    int flagged = g->n;
+    for (int round = 0; st == FB_OK && round < REFINE_ROUNDS && flagged > 0; ++round) {
+        if (g->n + 2 * flagged > REFINE_MAX) {
+            break;
+        }
+        Unit u;
+        fbSpectralResult* r = NULL;
+        st = grid_new_unit(g, base, &u);
+        if (st == FB_OK) {
+            st = unit_solve(d, &u, &sd, 0, &r, msg, msg_size);
+        }
+        if (st == FB_OK) {
+            flagged = grid_split(g, r);
+            st = flagged < 0
+                     ? fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency grid")
+                     : FB_OK;
+        }
+        fb_spectral_result_destroy(r);
+        unit_free(&u);
+    }
+    return st;
 }
 
 static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef* sdef,
                              fbSpectralResult** out, char* msg, size_t msg_size) {
-    Unit u;
-    fbStatus st = unit_make(d, 1, frequencies, &u, msg, msg_size);
-    fbSpectralResult* prev = NULL;
-    unsigned char* split = NULL;
-    int iterations = 0;
-    for (int round = 0; st == FB_OK; ++round) {
-        fbSpectralDef sd = *sdef;
-        sd.sigma_start = prev ? prev->sigma : sdef->sigma_start;
-        fbSpectralResult* r = NULL;
-        st = unit_solve(d, &u, &sd, &r, msg, msg_size);
-        if (st != FB_OK) {
-            break;
-        }
-        iterations += r->iterations;
-        r->iterations = iterations;
-        /* Done when the m0 have settled, or no interval needs splitting, or at the limits. */
-        int done = (prev && refine_change(prev, r) <= REFINE_CHANGE) || round == REFINE_ROUNDS;
-        unsigned char* s2 = done ? NULL : realloc(split, (size_t)u.nf);
-        if (!done && !s2) {
-            st = fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency grid");
-        }
-        split = s2 ? s2 : split;
-        int count = done || !s2 ? 0 : refine_flags(&u, r, split);
-        if (done || count == 0 || u.nf + 2 * count > REFINE_MAX || st != FB_OK) {
-            fb_spectral_result_destroy(prev);
-            prev = NULL;
-            if (st == FB_OK) {
-                *out = r;
-            } else {
-                fb_spectral_result_destroy(r);
-            }
-            break;
-        }
-        st = unit_split(&u, split);
-        fb_spectral_result_destroy(prev);
-        prev = r;
+    Unit base, fine;
+    memset(&fine, 0, sizeof fine);
+    Grid g;
+    memset(&g, 0, sizeof g);
+    fbSpectralResult* first = NULL;
+    /* The first grid to its fixed point, its refinement, the final grid to its own. */
+    fbStatus st = unit_make(d, 1, frequencies, &base, msg, msg_size);
+    if (st == FB_OK) {
+        st = unit_solve(d, &base, sdef, 0, &first, msg, msg_size);
     }
-    fb_spectral_result_destroy(prev);
-    free(split);
-    unit_free(&u);
+    if (st == FB_OK) {
+        st = grid_start(&g, &base, first) == FB_OK
+                 ? FB_OK
+                 : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency grid");
+    }
+    if (st == FB_OK) {
+        st = grid_refine(d, &g, &base, sdef, first->sigma, msg, msg_size);
+    }
+    if (st == FB_OK) {
+        st = grid_unit(&g, &base, &fine);
+    }
+    if (st == FB_OK) {
+        fbSpectralDef sd = *sdef;
+        sd.sigma_start = first->sigma;
+        st = unit_solve(d, &fine, &sd, 0, out, msg, msg_size);
+    }
+    if (st == FB_OK) {
+        (*out)->iterations += first->iterations;
+    }
+    fb_spectral_result_destroy(first);
+    grid_free(&g);
+    unit_free(&fine);
+    unit_free(&base);
     return st;
 }

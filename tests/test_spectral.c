@@ -340,6 +340,58 @@ static void test_grid(void** state) {
     fb_spectral_result_destroy(b);
 }
 
+/* The largest relative change of an m0 between two results of one case (channels whose m0 is
+ * above 1e-20 of the largest, as the command-line test takes them). */
+static double worst_change(const fbSpectralResult* a, const fbSpectralResult* b) {
+    assert_int_equal(a->channel_count, b->channel_count);
+    double top = 0.0, worst = 0.0;
+    for (int c = 0; c < b->channel_count; ++c) {
+        top = fmax(top, b->channels[c].m[0]);
+    }
+    for (int c = 0; c < b->channel_count; ++c) {
+        assert_string_equal(a->channels[c].name, b->channels[c].name);
+        double x = a->channels[c].m[0], y = b->channels[c].m[0];
+        if (y > 1e-20 * top) {
+            worst = fmax(worst, fabs(x / y - 1.0));
+        }
+    }
+    return worst;
+}
+
+static void test_bridge_grid(void** state) {
+    (void)state;
+    /* A three-pontoon bridge (straight, 125 m spans, no structural damping, the built-in
+     * coefficients pinned), the 100-year sea from 45 deg. Its girder modes are lightly damped and
+     * the uniform grid does not converge: measured 45 % between 100 and 200 frequencies (the
+     * check below asks for more than the issue's 0.5 %, so that the refined grid is shown to be
+     * needed). The adaptive grid (fbSpectralDef.refine) from 100 and from 200 frequencies (2250
+     * and 2280 after refinement): every m0 within 0.5 % (the issue's bound; measured 5e-5), and
+     * each fixed point's change within the tolerance. */
+    fbCaseDef def = fb_case_def_default();
+    def.bridge.bridge.pontoon_count = 3;
+    def.bridge.bridge.radius = 0.0;
+    def.body.wamit_prefix[0] = '\0';
+    def.waves.sea.direction = 45.0;
+    char msg[512];
+    fbSpectralResult* r[4] = {NULL, NULL, NULL, NULL};
+    for (int k = 0; k < 4; ++k) {
+        fbSpectralDef sd = fb_spectral_def_default();
+        sd.refine = k < 2;
+        assert_int_equal(
+            fb_spectral_case(&def, NULL, k % 2 ? 200 : 100, &sd, &r[k], NULL, msg, sizeof msg),
+            FB_OK);
+        assert_true(r[k]->change <= sd.tolerance);
+    }
+    double refined = worst_change(r[0], r[1]), uniform = worst_change(r[2], r[3]);
+    printf("bridge grid: refined %d and %d frequencies, worst m0 change %.3g; uniform %.3g\n",
+           r[0]->frequency_count, r[1]->frequency_count, refined, uniform);
+    assert_true(refined < 0.005);
+    assert_true(uniform > 0.005);
+    for (int k = 0; k < 4; ++k) {
+        fb_spectral_result_destroy(r[k]);
+    }
+}
+
 /* ---- A bridge ----------------------------------------------------------------------------------
  */
 
@@ -419,6 +471,7 @@ int main(void) {
         cmocka_unit_test(test_rice),        cmocka_unit_test(test_pontoon_spread_sea),
         cmocka_unit_test(test_regular_rao), cmocka_unit_test(test_grid),
         cmocka_unit_test(test_bridge),      cmocka_unit_test(test_rayleigh_seeds),
+        cmocka_unit_test(test_bridge_grid),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -46,10 +46,17 @@ typedef struct fbSpectralDef {
                                   amplitude (a sea state's weights on a fixed set of unit
                                   components) */
     int refine;                /* fb_spectral_case: 1 (default) refines the frequency grid
-                                  where one frequency carries more than 0.5 % of some channel's
-                                  m0 (and its neighbours), in rounds until no m0 changes by more
-                                  than 0.1 % (at most 10 rounds, 20000 frequencies); 0 keeps the
-                                  uniform grid of fb_waves_create_grid */
+                                  adaptively (docs/theory.md, "The directional sea"): the band
+                                  is cut into 20 blocks, every interval split in three, and a
+                                  block's intervals split again while that split changed some
+                                  channel's m0 over the block by more than
+                                  FB_SPECTRAL_REFINE_TOLERANCE times m0 times the block's share
+                                  of the band (at most 16 rounds, 40000 frequencies); the
+                                  linearisation held at the first grid's fixed point while
+                                  refining, then the final grid solved to its own fixed point;
+                                  0 keeps the uniform grid of fb_waves_create_grid */
+    int fixed;                 /* 0 (default); 1: one pass with the linearisation of sigma_start
+                                  as given (not scaled, not iterated; sigma_start required) */
     int coherent;              /* 0 (default): the variances of the components add (the
                                   expectation over random phases: the spectrum); 1: the
                                   components at one frequency add as complex amplitudes first
@@ -63,6 +70,12 @@ typedef struct fbSpectralDef {
  * start taken from another sea state is scaled (each relative velocity by its fluid velocity's
  * ratio, the dof velocities by the larger ratio). */
 #define FB_SPECTRAL_SIGMAS 10
+
+/** The adaptive grid's bound on the change of a channel's m0 over a block of the band when its
+ * intervals are split in three, relative to the m0, per unit share of the band the block covers
+ * [-]. The midpoint rule on a block's uniform intervals converges exponentially once the
+ * block's structure is resolved, so the m0 are far closer than this (docs/theory.md). */
+#define FB_SPECTRAL_REFINE_TOLERANCE 1e-2
 
 /** The defaults: tolerance 1e-4, 200 iterations, no start, amplitudes as the model's, the grid
  * refined. */
