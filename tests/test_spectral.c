@@ -466,12 +466,97 @@ static void test_bridge(void** state) {
     fb_bridge_run_destroy(run);
 }
 
+/* ---- Sea states through one model ---------------------------------------------------------------
+ */
+
+typedef struct Kept {
+    int count, stop_after; /* stop_after: return 1 after this many (0: never) */
+    double* m0[6];         /* per sea state index: its channels' m0 */
+    int channels;
+} Kept;
+
+/* Keeps each sea state's m0 (the callback's result is valid during the call only). */
+static int keep_m0(void* user, int index, const fbSpectralResult* r) {
+    Kept* k = user;
+    k->channels = r->channel_count;
+    k->m0[index] = malloc((size_t)r->channel_count * sizeof *k->m0[index]);
+    assert_non_null(k->m0[index]);
+    for (int c = 0; c < r->channel_count; ++c) {
+        k->m0[index][c] = r->channels[c].m[0];
+    }
+    k->count++;
+    return k->stop_after > 0 && k->count >= k->stop_after;
+}
+
+static void test_sea_states(void** state) {
+    (void)state;
+    /* A three-pontoon bridge (built-in coefficients pinned) in six sea states (Hs 1-3 m, Tp 4-7 s,
+     * 30 and 60 deg) through one model, each sea state's linearisation started from its
+     * neighbour's fixed point. Every m0 must equal that of the same sea state solved first, from
+     * the fluid's standard deviations, on the same unit components (the same union of bands: the
+     * other five given again but turned by 100 deg, so that they sort after it and their
+     * directions carry none of its weight) within 1e-3: both stop where no standard deviation
+     * changes by more than 1e-4 of itself, so their linearisations differ by about that much and
+     * a response's m0 by a few times it. */
+    enum { N = 6 };
+    fbCaseDef cases[N];
+    for (int i = 0; i < N; ++i) {
+        cases[i] = fb_case_def_default();
+        cases[i].bridge.bridge.pontoon_count = 3;
+        cases[i].bridge.bridge.radius = 0.0;
+        cases[i].body.wamit_prefix[0] = '\0';
+        cases[i].waves.sea.hs = 1.0 + 0.4 * i;
+        cases[i].waves.sea.tp = 4.0 + 0.6 * i;
+        cases[i].waves.sea.direction = i % 2 ? 30.0 : 60.0;
+    }
+    char msg[512];
+    Kept all;
+    memset(&all, 0, sizeof all);
+    int reused = 0;
+    assert_int_equal(
+        fb_spectral_sea_states(cases, N, NULL, 100, keep_m0, &all, &reused, msg, sizeof msg),
+        FB_OK);
+    assert_int_equal(reused, 1);
+    assert_int_equal(all.count, N);
+    double worst = 0.0;
+    for (int i = 0; i < N; ++i) {
+        fbCaseDef alone[N];
+        alone[0] = cases[i];
+        for (int j = 1, k = 0; j < N; ++k) {
+            if (k != i) {
+                alone[j] = cases[k];
+                alone[j++].waves.sea.direction = cases[i].waves.sea.direction + 100.0;
+            }
+        }
+        Kept one;
+        memset(&one, 0, sizeof one);
+        one.stop_after = 1;
+        assert_int_equal(
+            fb_spectral_sea_states(alone, N, NULL, 100, keep_m0, &one, &reused, msg, sizeof msg),
+            FB_OK);
+        assert_non_null(one.m0[0]);
+        assert_int_equal(one.channels, all.channels);
+        for (int c = 0; c < all.channels; ++c) {
+            double x = all.m0[i][c], y = one.m0[0][c];
+            if (y > 0.0) {
+                worst = fmax(worst, fabs(x / y - 1.0));
+            }
+        }
+        free(one.m0[0]);
+    }
+    printf("sea states through one model: worst m0 change against each alone %.3g\n", worst);
+    assert_true(worst < 1e-3);
+    for (int i = 0; i < N; ++i) {
+        free(all.m0[i]);
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rice),        cmocka_unit_test(test_pontoon_spread_sea),
         cmocka_unit_test(test_regular_rao), cmocka_unit_test(test_grid),
         cmocka_unit_test(test_bridge),      cmocka_unit_test(test_rayleigh_seeds),
-        cmocka_unit_test(test_bridge_grid),
+        cmocka_unit_test(test_bridge_grid), cmocka_unit_test(test_sea_states),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
