@@ -2,7 +2,8 @@
  * pontoons) at 200 frequencies (uniform, and refined as freeboard spectral does), long-crested
  * (the default sea) and spread over 15 directions, drag linearised to the fixed point; then a
  * scatter diagram of sea states on the default bridge (fb_spectral_sea_states: one model, its
- * transfer functions weighted by each sea state). Prints wall and processor time against the
+ * transfer functions weighted by each sea state), and the adaptive grid's convergence (the
+ * default bridge from 200 and 400 frequencies). Prints wall and processor time against the
  * issue's targets (2 s for the bridge; 60 s for 1,000 sea states). Usage: bench_spectral [sea
  * states, default 100; the time for 1,000 is then scaled]. */
 #define _POSIX_C_SOURCE 200809L
@@ -41,6 +42,38 @@ static void one(const char* label, const fbCaseDef* def, int refine, double targ
     fb_spectral_result_destroy(r);
 }
 
+/* The adaptive grid from 200 and from 400 frequencies: the largest relative change of an m0
+ * (the issue's bound 0.5 %). */
+static void refined_convergence(const fbCaseDef* def) {
+    char msg[512];
+    fbSpectralResult* r[2] = {NULL, NULL};
+    for (int k = 0; k < 2; ++k) {
+        if (fb_spectral_case(def, NULL, 200 * (k + 1), NULL, &r[k], NULL, msg, sizeof msg) !=
+            FB_OK) {
+            fprintf(stderr, "bench_spectral: %s\n", msg);
+            exit(1);
+        }
+    }
+    double top = 0.0, worst = 0.0;
+    int at = 0;
+    for (int c = 0; c < r[1]->channel_count; ++c) {
+        top = fmax(top, r[1]->channels[c].m[0]);
+    }
+    for (int c = 0; c < r[1]->channel_count; ++c) {
+        double x = r[0]->channels[c].m[0], y = r[1]->channels[c].m[0];
+        if (y > 1e-20 * top && fabs(x / y - 1.0) > worst) {
+            worst = fabs(x / y - 1.0);
+            at = c;
+        }
+    }
+    printf("  refined from 200 and 400 frequencies (%d and %d): largest m0 change %.2g %% (%s; "
+           "bound 0.5 %%: %s)\n",
+           r[0]->frequency_count, r[1]->frequency_count, 100.0 * worst, r[1]->channels[at].name,
+           worst < 0.005 ? "met" : "missed");
+    fb_spectral_result_destroy(r[0]);
+    fb_spectral_result_destroy(r[1]);
+}
+
 static int count_iterations(void* user, int index, const fbSpectralResult* r) {
     (void)index;
     *(int*)user += r->iterations;
@@ -66,6 +99,7 @@ int main(int argc, char** argv) {
     spread.waves.directions = 15;
     one("default bridge, cos-2s 15 directions, uniform", &spread, 0, 2.0);
     one("default bridge (38 pontoons), refined", &bridge, 1, 0.0);
+    refined_convergence(&bridge);
 
     /* A scatter diagram: Hs 0.5-3.2 m, Tp 3-7.5 s, ten directions, in that order. */
     fbCaseDef* cases = malloc((size_t)states * sizeof *cases);

@@ -412,14 +412,21 @@ typedef struct BridgeWork {
     int n, kd;
     fbBeamBand *Zr, *Zi;
     fbCBand Z;
-    double *br, *bi; /* n x max_group */
+    double *lr, *li;   /* (kd + 1) x n: the L D L^T factor of the symmetric band */
+    double *br, *bi;   /* n x max_group */
+    double *b0r, *b0i; /* n: the first right-hand side, for the residual */
     double *vr, *vi;
+    int pivoted; /* frequencies the residual sent to the pivoted LU */
 } BridgeWork;
 
 static void work_free(BridgeWork* k) {
     fb_beam_band_destroy(k->Zr);
     fb_beam_band_destroy(k->Zi);
     fb_cband_free(&k->Z);
+    free(k->lr);
+    free(k->li);
+    free(k->b0r);
+    free(k->b0i);
     free(k->br);
     free(k->bi);
     free(k->vr);
@@ -442,7 +449,12 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     k->bi = malloc(n * (size_t)c->max_group * sizeof *k->bi);
     k->vr = malloc(n * sizeof *k->vr);
     k->vi = malloc(n * sizeof *k->vi);
-    return k->br && k->bi && k->vr && k->vi ? FB_OK : FB_ERR_NOMEM;
+    k->lr = malloc((size_t)(k->kd + 1) * n * sizeof *k->lr);
+    k->li = malloc((size_t)(k->kd + 1) * n * sizeof *k->li);
+    k->b0r = malloc(n * sizeof *k->b0r);
+    k->b0i = malloc(n * sizeof *k->b0i);
+    return k->br && k->bi && k->vr && k->vi && k->lr && k->li && k->b0r && k->b0i ? FB_OK
+                                                                                  : FB_ERR_NOMEM;
 }
 
 /* The impedance at w in the complex band: Z = K - w^2 M + i w C of the bridge's bands plus each
@@ -469,7 +481,11 @@ static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
         fb_bridge_rotate_block(c->b[p].R, im, G);
         fb_beam_band_add_block(beam, k->Zi, c->b[p].node, G);
     }
-    /* Lower symmetric band (ab[(i - j) + (kd + 1) j]) to the general band, both triangles. */
+}
+
+/* The impedance's lower symmetric band (ab[(i - j) + (kd + 1) j]) to the general band, both
+ * triangles. */
+static void bridge_general_band(BridgeWork* k) {
     const int n = k->n, kd = k->kd, ld = kd + 1;
     fb_cband_zero(&k->Z);
     for (int j = 0; j < n; ++j) {
@@ -529,6 +545,60 @@ static void bridge_motions(Ctx* c, BridgeWork* k, int j, int g, int m) {
     }
 }
 
+/* |Z x - b| / |b| of the first right-hand side (Z the lower symmetric band, x its solution). */
+static double bridge_residual(const BridgeWork* k, int m) {
+    const int n = k->n, kd = k->kd, ld = kd + 1;
+    const double *zr = k->Zr->ab, *zi = k->Zi->ab;
+    double rr = 0.0, bb = 0.0;
+    for (int i = 0; i < n; ++i) {
+        double sr = -k->b0r[i], si = -k->b0i[i];
+        int lo = i - kd > 0 ? i - kd : 0, hi = i + kd < n - 1 ? i + kd : n - 1;
+        for (int j = lo; j <= hi; ++j) {
+            size_t e = j <= i ? (size_t)(i - j) + (size_t)ld * (size_t)j
+                              : (size_t)(j - i) + (size_t)ld * (size_t)i;
+            double xr = k->br[(size_t)j * (size_t)m], xi = k->bi[(size_t)j * (size_t)m];
+            sr += zr[e] * xr - zi[e] * xi;
+            si += zr[e] * xi + zi[e] * xr;
+        }
+        rr += sr * sr + si * si;
+        bb += k->b0r[i] * k->b0r[i] + k->b0i[i] * k->b0i[i];
+    }
+    return bb > 0.0 ? sqrt(rr / bb) : sqrt(rr);
+}
+
+/* Solves one frequency's components (g0 .. g0 + ng in the order) into br, bi: the symmetric
+ * band's L D L^T (a quarter of the pivoted LU's work), kept when the first component's residual
+ * is below 1e-10 of its load, else the pivoted LU. Returns non-zero when singular. */
+static int bridge_solve(const Ctx* c, BridgeWork* k, int g0, int ng) {
+    const size_t band = (size_t)(k->kd + 1) * (size_t)k->n;
+    for (int g = 0; g < ng; ++g) {
+        bridge_load(c, k, c->order[g0 + g], g, ng);
+    }
+    for (int i = 0; i < k->n; ++i) {
+        k->b0r[i] = k->br[(size_t)i * (size_t)ng];
+        k->b0i[i] = k->bi[(size_t)i * (size_t)ng];
+    }
+    memcpy(k->lr, k->Zr->ab, band * sizeof *k->lr);
+    memcpy(k->li, k->Zi->ab, band * sizeof *k->li);
+    if (fb_csband_factor(k->n, k->kd, k->lr, k->li) == 0) {
+        fb_csband_solve(k->n, k->kd, k->lr, k->li, ng, k->br, k->bi);
+        if (bridge_residual(k, ng) <= 1e-10) {
+            return 0;
+        }
+    }
+    /* The pivoted LU from the loads again. */
+    k->pivoted++;
+    for (int g = 0; g < ng; ++g) {
+        bridge_load(c, k, c->order[g0 + g], g, ng);
+    }
+    bridge_general_band(k);
+    if (fb_cband_factor(&k->Z) != 0) {
+        return 1;
+    }
+    fb_cband_solve(&k->Z, ng, k->br, k->bi);
+    return 0;
+}
+
 /* Called with each solved component in the last pass (stations' forces from the reduced vector in
  * vr, vi). */
 typedef void (*BridgeVisit)(void* user, int j, const BridgeWork* k);
@@ -544,16 +614,10 @@ static fbStatus bridge_pass(Ctx* c, BridgeWork* k, BridgeVisit visit, void* user
         int g0 = c->start[f], ng = c->start[f + 1] - g0;
         double w = c->w[c->order[g0]];
         bridge_impedance(c, k, w);
-        for (int g = 0; g < ng; ++g) {
-            bridge_load(c, k, c->order[g0 + g], g, ng);
-        }
-        int info = fb_cband_factor(&k->Z);
-        if (info != 0) {
+        if (bridge_solve(c, k, g0, ng) != 0) {
             return fb_fail(FB_ERR_NUMERIC, msg, msg_size,
-                           "spectral: the bridge's system is singular at %g rad/s (zero pivot %d)",
-                           w, info);
+                           "spectral: the bridge's system is singular at %g rad/s", w);
         }
-        fb_cband_solve(&k->Z, ng, k->br, k->bi);
         for (int g = 0; g < ng; ++g) {
             int j = c->order[g0 + g];
             bridge_motions(c, k, j, g, ng);

@@ -105,7 +105,46 @@ static void axpy_row(int nrhs, double lr, double li, const double* jr, const dou
     }
 }
 
+/* The solve of one right-hand side: the same steps with the loops over the right-hand sides gone
+ * (a loop of length one costs more than its work). */
+static void solve_one(const fbCBand* a, double* br, double* bi) {
+    const int n = a->n, kl = a->kl, kv = a->kl + a->ku;
+    for (int j = 0; j < n - 1; ++j) {
+        int km = kl < n - 1 - j ? kl : n - 1 - j;
+        int p = a->ipiv[j];
+        double xr = br[p], xi = bi[p];
+        br[p] = br[j];
+        bi[p] = bi[j];
+        br[j] = xr;
+        bi[j] = xi;
+        const double* lr = a->re + fb_cband_at(a, j, j);
+        const double* li = a->im + fb_cband_at(a, j, j);
+        for (int i = 1; i <= km; ++i) {
+            br[j + i] -= lr[i] * xr - li[i] * xi;
+            bi[j + i] -= lr[i] * xi + li[i] * xr;
+        }
+    }
+    for (int j = n - 1; j >= 0; --j) {
+        const double* ur = a->re + fb_cband_at(a, j, j);
+        const double* ui = a->im + fb_cband_at(a, j, j);
+        double d = ur[0] * ur[0] + ui[0] * ui[0];
+        double pr = ur[0] / d, pi = -ui[0] / d;
+        double xr = br[j] * pr - bi[j] * pi, xi = br[j] * pi + bi[j] * pr;
+        br[j] = xr;
+        bi[j] = xi;
+        int top = j - kv > 0 ? j - kv : 0;
+        for (int i = top; i < j; ++i) {
+            br[i] -= ur[i - j] * xr - ui[i - j] * xi;
+            bi[i] -= ur[i - j] * xi + ui[i - j] * xr;
+        }
+    }
+}
+
 void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi) {
+    if (nrhs == 1) {
+        solve_one(a, br, bi);
+        return;
+    }
     const int n = a->n, kl = a->kl, kv = a->kl + a->ku;
     const size_t m = (size_t)nrhs;
     /* L: the row swaps and the multipliers, in their order. */
@@ -147,6 +186,110 @@ void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi) {
         for (int i = top; i < j; ++i) {
             /* u_ij is stored at offset i - j from the diagonal of column j. */
             axpy_row(nrhs, ur[i - j], ui[i - j], xr, xi, br + (size_t)i * m, bi + (size_t)i * m);
+        }
+    }
+}
+
+int fb_csband_factor(int n, int kd, double* re, double* im) {
+    const int ld = kd + 1;
+    for (int j = 0; j < n; ++j) {
+        double* cr = re + (size_t)ld * (size_t)j;
+        double* ci = im + (size_t)ld * (size_t)j;
+        double d = cr[0] * cr[0] + ci[0] * ci[0];
+        if (!(d > 0.0)) {
+            return j + 1;
+        }
+        double pr = cr[0] / d, pi = -ci[0] / d;
+        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        /* Columns j + 1 .. j + km lose l_ij t_k, t_k = a_kj = l_kj d_j (rows k .. j + km). */
+        for (int k = 1; k <= km; ++k) {
+            double* kr = re + (size_t)ld * (size_t)(j + k);
+            double* ki = im + (size_t)ld * (size_t)(j + k);
+            double tr = cr[k], ti = ci[k];
+            double lr = tr * pr - ti * pi, li = tr * pi + ti * pr;
+            for (int i = k; i <= km; ++i) {
+                kr[i - k] -= lr * cr[i] - li * ci[i];
+                ki[i - k] -= lr * ci[i] + li * cr[i];
+            }
+        }
+        for (int i = 1; i <= km; ++i) {
+            double xr = cr[i], xi = ci[i];
+            cr[i] = xr * pr - xi * pi;
+            ci[i] = xr * pi + xi * pr;
+        }
+    }
+    return 0;
+}
+
+/* fb_csband_solve of one right-hand side (solve_one's reason). */
+static void csband_solve_one(int n, int kd, const double* re, const double* im, double* br,
+                             double* bi) {
+    const int ld = kd + 1;
+    for (int j = 0; j < n; ++j) {
+        const double* lr = re + (size_t)ld * (size_t)j;
+        const double* li = im + (size_t)ld * (size_t)j;
+        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        double xr = br[j], xi = bi[j];
+        for (int i = 1; i <= km; ++i) {
+            br[j + i] -= lr[i] * xr - li[i] * xi;
+            bi[j + i] -= lr[i] * xi + li[i] * xr;
+        }
+    }
+    for (int j = n - 1; j >= 0; --j) {
+        const double* lr = re + (size_t)ld * (size_t)j;
+        const double* li = im + (size_t)ld * (size_t)j;
+        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        double d = lr[0] * lr[0] + li[0] * li[0];
+        double sr = br[j] * lr[0] + bi[j] * li[0], si = bi[j] * lr[0] - br[j] * li[0];
+        sr /= d;
+        si /= d;
+        for (int i = 1; i <= km; ++i) {
+            sr -= lr[i] * br[j + i] - li[i] * bi[j + i];
+            si -= lr[i] * bi[j + i] + li[i] * br[j + i];
+        }
+        br[j] = sr;
+        bi[j] = si;
+    }
+}
+
+void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs, double* br,
+                     double* bi) {
+    if (nrhs == 1) {
+        csband_solve_one(n, kd, re, im, br, bi);
+        return;
+    }
+    const int ld = kd + 1;
+    const size_t m = (size_t)nrhs;
+    /* L y = b, then D z = y, then L^T x = z. */
+    for (int j = 0; j < n; ++j) {
+        const double* lr = re + (size_t)ld * (size_t)j;
+        const double* li = im + (size_t)ld * (size_t)j;
+        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        for (int i = 1; i <= km; ++i) {
+            axpy_row(nrhs, lr[i], li[i], br + (size_t)j * m, bi + (size_t)j * m,
+                     br + (size_t)(j + i) * m, bi + (size_t)(j + i) * m);
+        }
+    }
+    for (int j = 0; j < n; ++j) {
+        const double* dr = re + (size_t)ld * (size_t)j;
+        const double* di = im + (size_t)ld * (size_t)j;
+        double d = dr[0] * dr[0] + di[0] * di[0];
+        double pr = dr[0] / d, pi = -di[0] / d;
+        double* xr = br + (size_t)j * m;
+        double* xi = bi + (size_t)j * m;
+        for (size_t r = 0; r < m; ++r) {
+            double vr = xr[r], vi = xi[r];
+            xr[r] = vr * pr - vi * pi;
+            xi[r] = vr * pi + vi * pr;
+        }
+    }
+    for (int j = n - 1; j >= 0; --j) {
+        const double* lr = re + (size_t)ld * (size_t)j;
+        const double* li = im + (size_t)ld * (size_t)j;
+        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        for (int i = 1; i <= km; ++i) {
+            axpy_row(nrhs, lr[i], li[i], br + (size_t)(j + i) * m, bi + (size_t)(j + i) * m,
+                     br + (size_t)j * m, bi + (size_t)j * m);
         }
     }
 }

@@ -38,4 +38,14 @@ int fb_cband_factor(fbCBand* a);
  * br[i * nrhs + r], bi the same of the imaginary parts; X replaces B. */
 void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi);
 
+/* A complex symmetric band (the lower triangle: element (i, j), i >= j, at (i - j) + (kd + 1) j,
+ * as fbBeamBand holds it) factored in place as L D L^T without pivoting (Golub and Van Loan
+ * 4.1.2, complex symmetric: no conjugates). Returns the 1-based index of a zero pivot, else 0.
+ * Without pivoting it may be inaccurate where the pivoted LU is not: check a residual. */
+int fb_csband_factor(int n, int kd, double* re, double* im);
+
+/* Solves after fb_csband_factor, the right-hand sides held as fb_cband_solve holds them. */
+void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs, double* br,
+                     double* bi);
+
 #endif
