@@ -342,6 +342,58 @@ static void test_grid(void** state) {
     fb_spectral_result_destroy(b);
 }
 
+/* The largest relative change of an m0 between two results of one case (channels whose m0 is
+ * above 1e-20 of the largest, as the command-line test takes them). */
+static double worst_change(const fbSpectralResult* a, const fbSpectralResult* b) {
+    assert_int_equal(a->channel_count, b->channel_count);
+    double top = 0.0, worst = 0.0;
+    for (int c = 0; c < b->channel_count; ++c) {
+        top = fmax(top, b->channels[c].m[0]);
+    }
+    for (int c = 0; c < b->channel_count; ++c) {
+        assert_string_equal(a->channels[c].name, b->channels[c].name);
+        double x = a->channels[c].m[0], y = b->channels[c].m[0];
+        if (y > 1e-20 * top) {
+            worst = fmax(worst, fabs(x / y - 1.0));
+        }
+    }
+    return worst;
+}
+
+static void test_bridge_grid(void** state) {
+    (void)state;
+    /* A three-pontoon bridge (straight, 125 m spans, no structural damping, the built-in
+     * coefficients pinned), the 100-year sea from 45 deg. Its girder modes are lightly damped and
+     * the uniform grid does not converge: measured 45 % between 100 and 200 frequencies (the
+     * check below asks for more than the issue's 0.5 %, so that the refined grid is shown to be
+     * needed). The adaptive grid (fbSpectralDef.refine) from 100 and from 200 frequencies (2250
+     * and 2280 after refinement): every m0 within 0.5 % (the issue's bound; measured 5e-5), and
+     * each fixed point's change within the tolerance. */
+    fbCaseDef def = fb_case_def_default();
+    def.bridge.bridge.pontoon_count = 3;
+    def.bridge.bridge.radius = 0.0;
+    def.body.wamit_prefix[0] = '\0';
+    def.waves.sea.direction = 45.0;
+    char msg[512];
+    fbSpectralResult* r[4] = {NULL, NULL, NULL, NULL};
+    for (int k = 0; k < 4; ++k) {
+        fbSpectralDef sd = fb_spectral_def_default();
+        sd.refine = k < 2;
+        assert_int_equal(
+            fb_spectral_case(&def, NULL, k % 2 ? 200 : 100, &sd, &r[k], NULL, msg, sizeof msg),
+            FB_OK);
+        assert_true(r[k]->change <= sd.tolerance);
+    }
+    double refined = worst_change(r[0], r[1]), uniform = worst_change(r[2], r[3]);
+    printf("bridge grid: refined %d and %d frequencies, worst m0 change %.3g; uniform %.3g\n",
+           r[0]->frequency_count, r[1]->frequency_count, refined, uniform);
+    assert_true(refined < 0.005);
+    assert_true(uniform > 0.005);
+    for (int k = 0; k < 4; ++k) {
+        fb_spectral_result_destroy(r[k]);
+    }
+}
+
 /* ---- A bridge ----------------------------------------------------------------------------------
  */
 
@@ -416,11 +468,97 @@ static void test_bridge(void** state) {
     fb_bridge_run_destroy(run);
 }
 
+/* ---- Sea states through one model ---------------------------------------------------------------
+ */
+
+typedef struct Kept {
+    int count, stop_after; /* stop_after: return 1 after this many (0: never) */
+    double* m0[6];         /* per sea state index: its channels' m0 */
+    int channels;
+} Kept;
+
+/* Keeps each sea state's m0 (the callback's result is valid during the call only). */
+static int keep_m0(void* user, int index, const fbSpectralResult* r) {
+    Kept* k = user;
+    k->channels = r->channel_count;
+    k->m0[index] = malloc((size_t)r->channel_count * sizeof *k->m0[index]);
+    assert_non_null(k->m0[index]);
+    for (int c = 0; c < r->channel_count; ++c) {
+        k->m0[index][c] = r->channels[c].m[0];
+    }
+    k->count++;
+    return k->stop_after > 0 && k->count >= k->stop_after;
+}
+
+static void test_sea_states(void** state) {
+    (void)state;
+    /* A three-pontoon bridge (built-in coefficients pinned) in six sea states (Hs 1-3 m, Tp 4-7 s,
+     * 30 and 60 deg) through one model, each sea state's linearisation started from its
+     * neighbour's fixed point. Every m0 must equal that of the same sea state solved first, from
+     * the fluid's standard deviations, on the same unit components (the same union of bands: the
+     * other five given again but turned by 100 deg, so that they sort after it and their
+     * directions carry none of its weight) within 1e-3: both stop where no standard deviation
+     * changes by more than 1e-4 of itself, so their linearisations differ by about that much and
+     * a response's m0 by a few times it. */
+    enum { N = 6 };
+    fbCaseDef cases[N];
+    for (int i = 0; i < N; ++i) {
+        cases[i] = fb_case_def_default();
+        cases[i].bridge.bridge.pontoon_count = 3;
+        cases[i].bridge.bridge.radius = 0.0;
+        cases[i].body.wamit_prefix[0] = '\0';
+        cases[i].waves.sea.hs = 1.0 + 0.4 * i;
+        cases[i].waves.sea.tp = 4.0 + 0.6 * i;
+        cases[i].waves.sea.direction = i % 2 ? 30.0 : 60.0;
+    }
+    char msg[512];
+    Kept all;
+    memset(&all, 0, sizeof all);
+    int reused = 0;
+    assert_int_equal(
+        fb_spectral_sea_states(cases, N, NULL, 100, keep_m0, &all, &reused, msg, sizeof msg),
+        FB_OK);
+    assert_int_equal(reused, 1);
+    assert_int_equal(all.count, N);
+    double worst = 0.0;
+    for (int i = 0; i < N; ++i) {
+        fbCaseDef alone[N];
+        alone[0] = cases[i];
+        for (int j = 1, k = 0; j < N; ++k) {
+            if (k != i) {
+                alone[j] = cases[k];
+                alone[j++].waves.sea.direction = cases[i].waves.sea.direction + 100.0;
+            }
+        }
+        Kept one;
+        memset(&one, 0, sizeof one);
+        one.stop_after = 1;
+        assert_int_equal(
+            fb_spectral_sea_states(alone, N, NULL, 100, keep_m0, &one, &reused, msg, sizeof msg),
+            FB_OK);
+        assert_non_null(one.m0[0]);
+        assert_int_equal(one.channels, all.channels);
+        for (int c = 0; c < all.channels; ++c) {
+            double x = all.m0[i][c], y = one.m0[0][c];
+            if (y > 0.0) {
+                worst = fmax(worst, fabs(x / y - 1.0));
+            }
+        }
+        free(one.m0[0]);
+    }
+    printf("sea states through one model: worst m0 change against each alone %.3g\n", worst);
+    assert_true(worst < 1e-3);
+    for (int i = 0; i < N; ++i) {
+        free(all.m0[i]);
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rice),        cmocka_unit_test(test_pontoon_spread_sea),
         cmocka_unit_test(test_regular_rao), cmocka_unit_test(test_grid),
         cmocka_unit_test(test_bridge),      cmocka_unit_test(test_rayleigh_seeds),
+        cmocka_unit_test(test_bridge_grid), cmocka_unit_test(test_sea_states),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
