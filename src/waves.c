@@ -68,7 +68,6 @@ typedef struct SeaState {
 struct fbWaves {
     int count;
     double *a, *w, *k, *beta, *e; /* components */
-    long* m;                      /* grid index w = m dw, or -1 off the grid */
     double g, depth, ramp, T_rep, dw;
     fbStretching stretching;
     int sea_count;
@@ -88,6 +87,7 @@ struct fbWaveField {
     double *c, *s;   /* STEP: cos, sin of w_j t, count each */
     double *cb, *sb; /* cos and sin of beta_j, once (here, not in the model: only a field uses
                         them, and a long record has hundreds of thousands of components) */
+    long* m;         /* grid index of each component, or -1 off the grid (grid_index) */
     /* Records: the transform of rec_M points, its input and output scratch, kept from call to
      * call so that a long record made block by block plans and allocates once. */
     long rec_M;
@@ -673,13 +673,18 @@ static fbStatus reserve(fbWaves* m, int* capacity, int need, char* msg, size_t m
         }
         *arrays[i] = p;
     }
-    long* pm = realloc(m->m, (size_t)cap * sizeof(long));
-    if (pm == NULL) {
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for %d wave components", need);
-    }
-    m->m = pm;
     *capacity = cap;
     return FB_OK;
+}
+
+/* Component j's grid index m (w_j = m dw), or -1 off the grid: the grid components' own q
+ * (w = q dw: (q dw) / dw rounds to q), a regular wave's when its frequency falls on the grid. */
+static long grid_index(const fbWaves* m, int j) {
+    if (!(m->dw > 0.0)) {
+        return -1;
+    }
+    double r = m->w[j] / m->dw;
+    return r < 1e15 && fabs(r - nearbyint(r)) < 1e-9 * r ? (long)nearbyint(r) : -1;
 }
 
 /* Gives back the capacity beyond the components (up to half the arrays: reserve doubles them;
@@ -694,10 +699,6 @@ static void shrink(fbWaves* m, int capacity) {
         if (p != NULL) {
             *arrays[i] = p;
         }
-    }
-    long* pm = realloc(m->m, (size_t)m->count * sizeof(long));
-    if (pm != NULL) {
-        m->m = pm;
     }
 }
 
@@ -821,13 +822,11 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
             st = reserve(m, &capacity, m->count + 1, msg, msg_size);
             if (st == FB_OK) {
                 int j = m->count++;
-                double r = s->wp / m->dw;
                 m->a[j] = 0.5 * s->hs;
                 m->w[j] = s->wp;
                 m->k[j] = fb_wave_number(s->wp, gravity, def->depth);
                 m->beta[j] = s->dir;
                 m->e[j] = s->phase;
-                m->m[j] = r < 1e15 && fabs(r - nearbyint(r)) < 1e-9 * r ? (long)nearbyint(r) : -1;
             }
         } else {
             /* Directions, then the frequencies of the grid inside the band. */
@@ -879,7 +878,6 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
                     m->k[j] = fb_wave_number(w, gravity, def->depth);
                     m->beta[j] = beta;
                     m->e[j] = TWO_PI * u_phase;
-                    m->m[j] = q;
                 }
             }
             /* A sea with energy and no component: its band lies between two frequencies of
@@ -918,9 +916,7 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
     }
     for (int j = 0; j < m->count; j++) {
         m->w_max = fmax(m->w_max, m->w[j]);
-        if (m->m[j] > m->m_max) {
-            m->m_max = m->m[j];
-        }
+        m->m_max = grid_index(m, j) > m->m_max ? grid_index(m, j) : m->m_max;
     }
     *out = m;
     return FB_OK;
@@ -938,7 +934,6 @@ void fb_waves_destroy(fbWaves* waves) {
     free(waves->k);
     free(waves->beta);
     free(waves->e);
-    free(waves->m);
     free(waves);
 }
 
@@ -1102,10 +1097,12 @@ fbStatus fb_wave_field_create(const fbWaves* waves, int n, const double* x, cons
     f->y = malloc((size_t)n * sizeof *f->y);
     f->cb = malloc((J > 0 ? J : 1) * sizeof *f->cb);
     f->sb = malloc((J > 0 ? J : 1) * sizeof *f->sb);
-    int ok = f->x != NULL && f->y != NULL && f->cb != NULL && f->sb != NULL;
+    f->m = malloc((J > 0 ? J : 1) * sizeof *f->m);
+    int ok = f->x != NULL && f->y != NULL && f->cb != NULL && f->sb != NULL && f->m != NULL;
     for (size_t j = 0; ok && j < J; j++) {
         f->cb[j] = cos(waves->beta[j]);
         f->sb[j] = sin(waves->beta[j]);
+        f->m[j] = grid_index(waves, (int)j);
     }
     if (ok && nu != NULL && J > 0) {
         f->nu = malloc((size_t)n * J * sizeof *f->nu);
@@ -1170,6 +1167,7 @@ void fb_wave_field_destroy(fbWaveField* field) {
     free(field->s);
     free(field->cb);
     free(field->sb);
+    free(field->m);
     free(field);
 }
 
@@ -1308,7 +1306,7 @@ static double direct_sum(const fbWaveField* f, int i, double t, int off_grid_onl
     size_t J = (size_t)m->count;
     double z = 0.0;
     for (size_t j = 0; j < J; j++) {
-        if (off_grid_only && m->m[j] >= 0) {
+        if (off_grid_only && f->m[j] >= 0) {
             continue;
         }
         double a = m->a[j] * (f->nu ? f->nu[(size_t)i * J + j] : 1.0);
@@ -1389,7 +1387,7 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
     double *cphi = phi + J, *sphi = phi + 2 * J;
     size_t n_grid = 0;
     for (size_t j = 0; j < J; j++) {
-        if (m->m[j] >= 0) {
+        if (field->m[j] >= 0) {
             grid[n_grid++] = j;
         }
     }
@@ -1416,8 +1414,8 @@ fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samp
             for (size_t q = 0; q < n_grid; q++) {
                 size_t j = grid[q];
                 double a = 0.5 * m->a[j] * (field->nu ? field->nu[(size_t)i * J + j] : 1.0);
-                X[m->m[j]][0] += a * cphi[q];
-                X[m->m[j]][1] += a * sphi[q];
+                X[field->m[j]][0] += a * cphi[q];
+                X[field->m[j]][1] += a * sphi[q];
             }
             fftw_execute_dft_c2r(plan, X, y + (size_t)g * stride);
         }
@@ -1604,7 +1602,6 @@ fbStatus fb_waves_create_grid(const fbWaveDef* def, double gravity, double ramp,
                 m->k[j] = fb_wave_number(s->wp, gravity, def->depth);
                 m->beta[j] = s->dir;
                 m->e[j] = 0.0;
-                m->m[j] = -1;
             }
             continue;
         }
@@ -1628,7 +1625,6 @@ fbStatus fb_waves_create_grid(const fbWaveDef* def, double gravity, double ramp,
                 m->k[j] = fb_wave_number(w, gravity, def->depth);
                 m->beta[j] = s->dir + offset[d];
                 m->e[j] = 0.0;
-                m->m[j] = -1;
             }
         }
     }
@@ -1682,7 +1678,6 @@ fbStatus fb_waves_create_unit(const fbWaveDef* def, double gravity, double ramp,
         m->k[j] = fb_wave_number(w[j], gravity, def->depth);
         m->beta[j] = beta[j];
         m->e[j] = 0.0;
-        m->m[j] = -1;
         m->w_max = fmax(m->w_max, w[j]);
         m->m0_unscaled += 0.5;
     }
