@@ -203,6 +203,10 @@ double fb_deck_cell_nu(const fbDeck* deck, int i) {
     return deck->nu[i];
 }
 
+double fb_deck_cell_amplification(const fbDeck* deck, int i) {
+    return deck->an[i];
+}
+
 int fb_deck_nu_outside(const fbDeck* deck) {
     return deck->nu_outside;
 }

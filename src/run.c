@@ -424,6 +424,49 @@ void fb_run_stats_add(fbRunStats* r, const fbSimSample* s) {
     }
 }
 
+fbStatus fb_run_stats_upcrossings(fbRunStats* r, const fbSim* sim) {
+    const fbDeck* deck = fb_sim_deck(sim);
+    int n = fb_deck_cells(deck)->count;
+    fb_run_stats_release(r);
+    r->upcross_count = calloc((size_t)(n > 0 ? n : 1), sizeof *r->upcross_count);
+    r->upcross_prev = calloc((size_t)(n > 0 ? n : 1), sizeof *r->upcross_prev);
+    if (!r->upcross_count || !r->upcross_prev) {
+        fb_run_stats_release(r);
+        return FB_ERR_NOMEM;
+    }
+    r->upcross_cells = n;
+    r->upcross_s0 = fb_deck_freeboard(deck);
+    return FB_OK;
+}
+
+void fb_run_stats_release(fbRunStats* r) {
+    free(r->upcross_count);
+    free(r->upcross_prev);
+    r->upcross_count = NULL;
+    r->upcross_prev = NULL;
+    r->upcross_cells = 0;
+    r->upcross_started = 0;
+}
+
+/* Counts the step's upcrossings of s0 by every cell's relative elevation (eq. 3 before the
+ * threshold, from the cell elevations the step gave the deck model). */
+static void count_upcrossings(fbRunStats* r, const fbSim* sim, const fbSimState* st,
+                              const fbSimSample* s) {
+    const fbDeck* deck = fb_sim_deck(sim);
+    const fbCells* cells = fb_deck_cells(deck);
+    const double* zeta = fb_sim_cell_zeta(st);
+    const double s0 = r->upcross_s0;
+    for (int i = 0; i < r->upcross_cells; ++i) {
+        double zp = s->eta[2] + cells->y[i] * s->eta[3] - cells->x[i] * s->eta[4];
+        double rel = fb_deck_cell_amplification(deck, i) * zeta[i] - zp;
+        if (r->upcross_started && r->upcross_prev[i] <= s0 && rel > s0) {
+            r->upcross_count[i]++;
+        }
+        r->upcross_prev[i] = rel;
+    }
+    r->upcross_started = 1;
+}
+
 void fb_run_stats_finish(fbRunStats* r, const fbSimState* state) {
     fb_events_finish(&r->exceedance);
     fb_events_finish(&r->submerged);
@@ -533,6 +576,9 @@ fbStatus fb_run_model(const fbSim* sim, fbRunStats* r, fbRunSampleFn on_sample, 
         if (recorded) {
             fb_run_stats_add(r, &s);
         }
+        if (m >= 0 && r->upcross_cells > 0) {
+            count_upcrossings(r, sim, st, &s); /* every solver step of the record */
+        }
         if (on_sample && on_sample(user, &s, st, recorded, k, steps)) {
             stop = 1;
         }
@@ -627,6 +673,20 @@ void fb_run_write_radiation(FILE* f, const fbSim* sim, const char* indent) {
     fprintf(f, "}");
 }
 
+/* `,\n<indent>"upcrossings": {"s0": S0, "count": [...]}` when counted, nothing otherwise. */
+static void json_upcrossings(FILE* f, const fbRunStats* r, const char* indent) {
+    if (r->upcross_cells <= 0) {
+        return;
+    }
+    fprintf(f, ",\n%s\"upcrossings\": {\"s0\": ", indent);
+    fb_json_number(f, r->upcross_s0);
+    fprintf(f, ", \"count\": [");
+    for (int i = 0; i < r->upcross_cells; ++i) {
+        fprintf(f, "%s%ld", i ? ", " : "", r->upcross_count[i]);
+    }
+    fprintf(f, "]}");
+}
+
 fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r,
                               const fbRunStats* base) {
     fprintf(f, "{\n  \"case\": ");
@@ -666,9 +726,11 @@ fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r
         fprintf(f, "}");
     }
     fb_run_write_radiation(f, r->sim, "  ");
+    json_upcrossings(f, r, "  ");
     if (base) {
         fprintf(f, ",\n  \"baseline\": {\"channels\": ");
         json_channels(f, base, "    ");
+        json_upcrossings(f, base, "    ");
         fprintf(f, "}");
     }
     fprintf(f, "\n}\n");
@@ -688,6 +750,40 @@ static fbStatus summary_channels(const fbYamlNode* map, double* mn, double* mx, 
             return FB_ERR_PARSE;
         }
     }
+    return FB_OK;
+}
+
+void fb_run_summary_release(fbRunSummary* s) {
+    free(s->upcross_count);
+    free(s->baseline_upcross_count);
+    s->upcross_count = s->baseline_upcross_count = NULL;
+    s->upcross_cells = s->baseline_upcross_cells = 0;
+}
+
+/* An optional "upcrossings" mapping of `map` into s0 and a count array (absent: 0 cells).
+ * FB_ERR_PARSE when present but mistyped, FB_ERR_NOMEM. */
+static fbStatus summary_upcrossings(const fbYamlNode* map, int* cells, double* s0, long** count) {
+    const fbYamlNode* up = fb_yaml_find(map, "upcrossings", NULL);
+    if (!up) {
+        return FB_OK;
+    }
+    const fbYamlNode* seq = fb_yaml_find(up, "count", NULL);
+    if (fb_yaml_number(up, "s0", s0) != FB_OK || !seq || seq->kind != FB_YAML_SEQUENCE ||
+        seq->count > (size_t)FB_COUNT_MAX_CELLS) {
+        return FB_ERR_PARSE;
+    }
+    *count = calloc(seq->count ? seq->count : 1, sizeof **count);
+    if (!*count) {
+        return FB_ERR_NOMEM;
+    }
+    for (size_t i = 0; i < seq->count; ++i) {
+        double v;
+        if (fb_yaml_double(fb_yaml_item(seq, i), &v) != FB_OK || !(v >= 0.0) || v != floor(v)) {
+            return FB_ERR_PARSE; /* the caller releases the array */
+        }
+        (*count)[i] = (long)v;
+    }
+    *cells = (int)seq->count;
     return FB_OK;
 }
 
@@ -757,6 +853,11 @@ fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, 
         goto done;
     }
     out->cut_cell_steps = (long)v;
+    bad = "upcrossings";
+    if (summary_upcrossings(root, &out->upcross_cells, &out->upcross_s0, &out->upcross_count) !=
+        FB_OK) {
+        goto done;
+    }
 
     /* The baseline, when there is one. */
     base = fb_yaml_find(root, "baseline", NULL);
@@ -767,12 +868,18 @@ fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, 
                                       out->baseline_mean, out->baseline_std, &bad) != FB_OK) {
             goto done;
         }
+        bad = "baseline.upcrossings";
+        if (summary_upcrossings(base, &out->baseline_upcross_cells, &out->baseline_upcross_s0,
+                                &out->baseline_upcross_count) != FB_OK) {
+            goto done;
+        }
         out->has_baseline = 1;
     }
     st = FB_OK;
 
 done:
     if (st != FB_OK) {
+        fb_run_summary_release(out);
         snprintf(msg, msg_size, "%s:%d:%d: not a freeboard summary: '%s' is missing or mistyped",
                  name, root ? root->line : 1, root ? root->column : 1, bad);
     }

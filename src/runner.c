@@ -122,10 +122,11 @@ fbStatus fb_runner_stats_create(const fbRunner* r, fbRunnerStats** out) {
     fbRunnerStats* s = calloc(1, sizeof *s);
     fbStatus st = s ? FB_OK : FB_ERR_NOMEM;
     if (st == FB_OK && r->run) {
-        s->pontoon = malloc(sizeof *s->pontoon);
+        s->pontoon = calloc(1, sizeof *s->pontoon);
         st = s->pontoon ? FB_OK : FB_ERR_NOMEM;
         if (st == FB_OK) {
             fb_run_stats_init(s->pontoon);
+            st = fb_run_stats_upcrossings(s->pontoon, fb_run_sim(r->run));
         }
     } else if (st == FB_OK) {
         st = fb_bridge_run_stats_create(r->bridge, &s->bridge);
@@ -141,6 +142,9 @@ fbStatus fb_runner_stats_create(const fbRunner* r, fbRunnerStats** out) {
 void fb_runner_stats_destroy(fbRunnerStats* s) {
     if (!s) {
         return;
+    }
+    if (s->pontoon) {
+        fb_run_stats_release(s->pontoon);
     }
     free(s->pontoon);
     fb_bridge_run_stats_destroy(s->bridge);
@@ -240,6 +244,9 @@ void fb_runner_summary_destroy(fbRunnerSummary* s) {
     if (!s) {
         return;
     }
+    if (s->pontoon) {
+        fb_run_summary_release(s->pontoon);
+    }
     free(s->pontoon);
     free(s->pontoons);
     free(s->stations);
@@ -305,7 +312,7 @@ fbStatus fb_runner_summary_read(const char* text, size_t length, const char* nam
     if (fb_bridge_run_is_summary(text, length)) {
         st = read_bridge(text, length, name, s, msg, msg_size);
     } else {
-        s->pontoon = malloc(sizeof *s->pontoon);
+        s->pontoon = calloc(1, sizeof *s->pontoon);
         st = s->pontoon ? fb_run_read_summary(text, length, name, s->pontoon, msg, msg_size)
                         : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the summary");
         if (st == FB_OK) {

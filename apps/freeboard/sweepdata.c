@@ -565,6 +565,8 @@ void sd_read_case(SweepData* d, long c, const char* dir) {
         d->status[c] = SD_FAILED;
         snprintf(d->error[c], sizeof d->error[c], "%s",
                  st != FB_OK ? msg : "baseline.json is missing");
+        fb_run_summary_release(&s);
+        fb_run_summary_release(&b);
         return;
     }
     d->status[c] = SD_FINISHED;
@@ -591,6 +593,8 @@ void sd_read_case(SweepData* d, long c, const char* dir) {
     d->var[SD_EV_BASE_EXCEEDANCE_COUNT][c] = b.exceedance_count;
     d->var[SD_EV_BASE_EXCEEDANCE_DURATION][c] = b.exceedance_duration;
     d->var[SD_EV_BASE_SUBMERGED_COUNT][c] = b.submerged_count;
+    fb_run_summary_release(&s);
+    fb_run_summary_release(&b);
 }
 
 /* ---- Statistics ------------------------------------------------------------------------ */

@@ -94,6 +94,9 @@ FB_API const fbCells* fb_deck_cells(const fbDeck* deck);
 /** The amplification nu used at cell i (0-based). */
 FB_API double fb_deck_cell_nu(const fbDeck* deck, int i);
 
+/** The factor alpha nu of eq. 3 at cell i (0-based): the upwell is alpha nu zeta_i - z_p. */
+FB_API double fb_deck_cell_amplification(const fbDeck* deck, int i);
+
 /** Number of cells whose tabulated nu came from outside the memo's table (0 for a constant). */
 FB_API int fb_deck_nu_outside(const fbDeck* deck);
 

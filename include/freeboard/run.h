@@ -128,6 +128,14 @@ typedef struct fbRunStats {
     double flow_water, flow_in, flow_out; /* on deck at the end, total inflow and outflow */
     const fbSim* sim; /* the model run (not owned; set by fb_run_model): summary.json's
                          radiation_memory */
+    /* Upcrossings of the freeboard s0 per deck cell (fb_run_stats_upcrossings; 0 cells: not
+     * counted): r_c(t_{k-1}) <= s0 < r_c(t_k) over the solver's steps at t >= 0, r_c = alpha nu
+     * zeta_c - (eta3 + y_c eta4 - x_c eta5) the relative elevation of eq. 3 [m]. */
+    int upcross_cells;
+    double upcross_s0;    /* the freeboard [m] */
+    long* upcross_count;  /* per cell, in the cell numbering of cells.csv (owned) */
+    double* upcross_prev; /* r_c at the previous step [m] (owned) */
+    int upcross_started;  /* 1 once a step at t >= 0 was seen */
 } fbRunStats;
 
 /** An empty set of statistics. */
@@ -135,6 +143,14 @@ FB_API void fb_run_stats_init(fbRunStats* stats);
 
 /** Adds a recorded sample. */
 FB_API void fb_run_stats_add(fbRunStats* stats, const fbSimSample* sample);
+
+/** Makes `stats` (initialised) count the upcrossings of s0 per deck cell of `sim`'s deck (the
+ * run and its baseline have the same cells); summary.json then holds "upcrossings". Returns
+ * FB_ERR_NOMEM. Free with fb_run_stats_release. */
+FB_API fbStatus fb_run_stats_upcrossings(fbRunStats* stats, const fbSim* sim);
+
+/** Frees what fb_run_stats_upcrossings allocated (nothing otherwise) and stops the counting. */
+FB_API void fb_run_stats_release(fbRunStats* stats);
 
 /** Closes open events and takes the solver's counters from the final state. */
 FB_API void fb_run_stats_finish(fbRunStats* stats, const fbSimState* state);
@@ -197,7 +213,16 @@ typedef struct fbRunSummary {
     int has_baseline; /* 1 when "baseline" was present */
     double baseline_min[FB_RUN_CHANNELS], baseline_max[FB_RUN_CHANNELS];
     double baseline_mean[FB_RUN_CHANNELS], baseline_std[FB_RUN_CHANNELS];
+    /* "upcrossings" (absent in the file: 0 cells, NULL): s0 [m] and the count per deck cell;
+     * the baseline's likewise. Owned: free with fb_run_summary_release. */
+    int upcross_cells, baseline_upcross_cells;
+    double upcross_s0, baseline_upcross_s0;
+    long *upcross_count, *baseline_upcross_count;
 } fbRunSummary;
+
+/** Frees the arrays fb_run_read_summary allocated in `summary` (the struct itself is the
+ * caller's). */
+FB_API void fb_run_summary_release(fbRunSummary* summary);
 
 /** Writes `,\n<indent>"radiation_memory": {...}` for a model with a radiation memory (nothing
  * otherwise): the model (state-space or convolution), where A_inf came from, the spread of
@@ -207,13 +232,15 @@ typedef struct fbRunSummary {
 FB_API void fb_run_write_radiation(FILE* stream, const fbSim* sim, const char* indent);
 
 /** Reads a summary.json written by fb_run_write_summary (`length` bytes of `text`; `name` for
- * messages). Numbers come back exactly (17 digits). Returns FB_ERR_PARSE with
- * "name:line:column: sentence" in msg when the text is not such a summary. */
+ * messages). Numbers come back exactly (17 digits). Release the result with
+ * fb_run_summary_release (whatever `out` held before is overwritten, not freed). Returns
+ * FB_ERR_PARSE with "name:line:column: sentence" in msg when the text is not such a summary. */
 FB_API fbStatus fb_run_read_summary(const char* text, size_t length, const char* name,
                                     fbRunSummary* out, char* msg, size_t msg_size);
 
 /** Writes summary.json: {"case", "duration", "channels", "exceedance", "deck_submerged",
- * "solver", "baseline"} (baseline may be NULL). */
+ * "solver", "upcrossings" (when counted), "baseline"} (baseline may be NULL; its own
+ * "upcrossings" inside it when counted). */
 FB_API fbStatus fb_run_write_summary(FILE* stream, const fbCaseDef* def, const fbRunStats* stats,
                                      const fbRunStats* baseline);
 
