@@ -453,18 +453,14 @@ static char* read_text(const char* path, size_t* length) {
     return buf;
 }
 
-/* Case c of a bridge sweep from its summary.json (the baseline is inside it). */
-static void read_bridge_case(SweepData* d, long c, const char* text, size_t len, const char* path) {
-    char msg[512];
-    static fbBridgeRunSummary s;
-    if (fb_bridge_run_read_summary(text, len, path, &s, msg, sizeof msg) != FB_OK ||
-        !s.has_baseline || s.pontoon_count > d->pontoons || s.station_count > d->stations) {
+/* Case c of a bridge sweep from its summary (the baseline is inside it). */
+static void read_bridge_case(SweepData* d, long c, const fbRunnerSummary* s) {
+    if (!s->has_baseline || s->pontoon_count > d->pontoons || s->station_count > d->stations) {
         d->status[c] = SD_FAILED;
         snprintf(d->error[c], sizeof d->error[c], "%s",
-                 s.pontoon_count > d->pontoons || s.station_count > d->stations
-                     ? "the summary has more pontoons or stations than the sweep's cases"
-                 : !s.has_baseline ? "the summary has no baseline"
-                                   : msg);
+                 !s->has_baseline
+                     ? "the summary has no baseline"
+                     : "the summary has more pontoons or stations than the sweep's cases");
         return;
     }
     d->status[c] = SD_FINISHED;
@@ -474,11 +470,11 @@ static void read_bridge_case(SweepData* d, long c, const char* text, size_t len,
      * the times of its largest H and Fz. */
     double events[2] = {0.0, 0.0}, duration[2] = {0.0, 0.0}, hmax = -INFINITY, fzmin = INFINITY;
     double hmax_t = NAN, fzmin_t = NAN;
-    for (int p = 0; p < s.pontoon_count; ++p) {
+    for (int p = 0; p < s->pontoon_count; ++p) {
         size_t i = (size_t)c * d->pontoons + p;
-        d->pvar[SD_PV_S][i] = s.pontoons[p].s;
+        d->pvar[SD_PV_S][i] = s->pontoons[p].s;
         for (int b = 0; b < 2; ++b) {
-            const fbBridgeSummaryPontoon* q = b ? &s.baseline_pontoons[p] : &s.pontoons[p];
+            const fbBridgeSummaryPontoon* q = b ? &s->baseline_pontoons[p] : &s->pontoons[p];
             double* const* v = d->pvar + (b ? SD_PV_BASE : 0);
             v[SD_PV_EXCEEDANCE_COUNT][i] = q->exceedance_count;
             v[SD_PV_EXCEEDANCE_DURATION][i] = q->exceedance_duration;
@@ -495,32 +491,84 @@ static void read_bridge_case(SweepData* d, long c, const char* text, size_t len,
             events[b] += q->exceedance_count;
             duration[b] += q->exceedance_duration;
         }
-        if (s.pontoons[p].exceedance_count > 0 && s.pontoons[p].H_max > hmax) {
-            hmax = s.pontoons[p].H_max;
-            hmax_t = s.pontoons[p].H_max_t;
+        if (s->pontoons[p].exceedance_count > 0 && s->pontoons[p].H_max > hmax) {
+            hmax = s->pontoons[p].H_max;
+            hmax_t = s->pontoons[p].H_max_t;
         }
-        if (s.pontoons[p].exceedance_count > 0 && s.pontoons[p].Fz_min < fzmin) {
-            fzmin = s.pontoons[p].Fz_min;
-            fzmin_t = s.pontoons[p].Fz_min_t;
+        if (s->pontoons[p].exceedance_count > 0 && s->pontoons[p].Fz_min < fzmin) {
+            fzmin = s->pontoons[p].Fz_min;
+            fzmin_t = s->pontoons[p].Fz_min_t;
         }
     }
-    for (int k = 0; k < s.station_count; ++k) {
+    for (int k = 0; k < s->station_count; ++k) {
         size_t i = (size_t)c * d->stations + k;
-        d->svar[SD_SV_S][i] = s.stations[k].s;
+        d->svar[SD_SV_S][i] = s->stations[k].s;
         for (int m = 0; m < 4; ++m) {
-            d->svar[SD_SV_ABSMAX + m][i] = s.stations[k].absmax[m];
-            d->svar[SD_SV_BASE + m][i] = s.baseline_stations[k].absmax[m];
+            d->svar[SD_SV_ABSMAX + m][i] = s->stations[k].absmax[m];
+            d->svar[SD_SV_BASE + m][i] = s->baseline_stations[k].absmax[m];
         }
     }
-    d->var[SD_EV_DURATION][c] = s.duration;
+    d->var[SD_EV_DURATION][c] = s->duration;
     d->var[SD_EV_EXCEEDANCE_COUNT][c] = events[0];
     d->var[SD_EV_EXCEEDANCE_DURATION][c] = duration[0];
     d->var[SD_EV_H_MAX_T][c] = hmax_t;
     d->var[SD_EV_FZ_MIN_T][c] = fzmin_t;
-    d->var[SD_EV_UNCONVERGED][c] = (double)s.unconverged_steps;
+    d->var[SD_EV_UNCONVERGED][c] = (double)s->unconverged_steps;
     d->var[SD_EV_BASE_EXCEEDANCE_COUNT][c] = events[1];
     d->var[SD_EV_BASE_EXCEEDANCE_DURATION][c] = duration[1];
     sd_bridge_derive(d, c);
+}
+
+/* Case c of a pontoon sweep in `dir` from its summary and the baseline's own summary
+ * (baseline.json beside summary.json). */
+static void read_pontoon_case(SweepData* d, long c, const fbRunnerSummary* r, const char* dir) {
+    char path[2048], msg[512];
+    size_t len = 0;
+    const fbRunSummary* s = r->pontoon;
+    fbRunnerSummary* base = NULL;
+    fbStatus st = FB_OK;
+    snprintf(path, sizeof path, "%s/cases/%s/baseline.json", dir, d->name[c]);
+    char* text = read_text(path, &len);
+    const int found = text != NULL;
+    if (found) {
+        st = fb_runner_summary_read(text, len, path, &base, msg, sizeof msg);
+        free(text);
+    }
+    if (st != FB_OK || !found || !base->pontoon) {
+        d->status[c] = SD_FAILED;
+        snprintf(d->error[c], sizeof d->error[c], "%s",
+                 st != FB_OK ? msg
+                 : !found    ? "baseline.json is missing"
+                             : "baseline.json is a bridge's summary");
+        fb_runner_summary_destroy(base);
+        return;
+    }
+    const fbRunSummary* b = base->pontoon;
+    d->status[c] = SD_FINISHED;
+    d->error[c][0] = '\0';
+    for (int ch = 0; ch < FB_RUN_CHANNELS; ++ch) {
+        const double* w[SD_STATS] = {s->min, s->max, s->mean, s->std};
+        const double* o[SD_STATS] = {s->baseline_min, s->baseline_max, s->baseline_mean,
+                                     s->baseline_std};
+        for (int k = 0; k < SD_STATS; ++k) {
+            d->var[sd_channel_var(ch, k, 0)][c] = w[k][ch];
+            d->var[sd_channel_var(ch, k, 1)][c] = s->has_baseline ? o[k][ch] : NAN;
+        }
+    }
+    d->var[SD_EV_DURATION][c] = s->duration;
+    d->var[SD_EV_EXCEEDANCE_COUNT][c] = s->exceedance_count;
+    d->var[SD_EV_EXCEEDANCE_DURATION][c] = s->exceedance_duration;
+    d->var[SD_EV_H_MAX_T][c] = s->H_max_t;
+    d->var[SD_EV_FZ_MIN_T][c] = s->Fz_min_t;
+    d->var[SD_EV_SUBMERGED_COUNT][c] = s->submerged_count;
+    d->var[SD_EV_SUBMERGED_DURATION][c] = s->submerged_duration;
+    d->var[SD_EV_CLEARANCE_MIN_T][c] = s->clearance_min_t;
+    d->var[SD_EV_UNCONVERGED][c] = (double)s->unconverged_steps;
+    d->var[SD_EV_CUT_CELL][c] = (double)s->cut_cell_steps;
+    d->var[SD_EV_BASE_EXCEEDANCE_COUNT][c] = b->exceedance_count;
+    d->var[SD_EV_BASE_EXCEEDANCE_DURATION][c] = b->exceedance_duration;
+    d->var[SD_EV_BASE_SUBMERGED_COUNT][c] = b->submerged_count;
+    fb_runner_summary_destroy(base);
 }
 
 void sd_read_case(SweepData* d, long c, const char* dir) {
@@ -546,51 +594,23 @@ void sd_read_case(SweepData* d, long c, const char* dir) {
     if (!text) {
         return;
     }
-    if (d->bridge) {
-        read_bridge_case(d, c, text, len, path);
-        free(text);
-        return;
-    }
-    static fbRunSummary s, b;
-    fbStatus st = fb_run_read_summary(text, len, path, &s, msg, sizeof msg);
+    /* One reader for either kind; a summary of the other kind than the sweep's fails the case. */
+    fbRunnerSummary* s = NULL;
+    fbStatus st = fb_runner_summary_read(text, len, path, &s, msg, sizeof msg);
     free(text);
-    snprintf(path, sizeof path, "%s/cases/%s/baseline.json", dir, d->name[c]);
-    text = st == FB_OK ? read_text(path, &len) : NULL;
-    if (text) {
-        st = fb_run_read_summary(text, len, path, &b, msg, sizeof msg);
-        free(text);
-    }
-    if (st != FB_OK || !text) {
-        /* The summary's own error when it did not read, else the baseline's. */
+    if (st != FB_OK) {
         d->status[c] = SD_FAILED;
-        snprintf(d->error[c], sizeof d->error[c], "%s",
-                 st != FB_OK ? msg : "baseline.json is missing");
-        return;
+        snprintf(d->error[c], sizeof d->error[c], "%s", msg);
+    } else if ((s->pontoon != NULL) == (d->bridge != 0)) {
+        d->status[c] = SD_FAILED;
+        snprintf(d->error[c], sizeof d->error[c], "the summary is a %s's, the sweep's cases are %s",
+                 s->pontoon ? "pontoon" : "bridge", d->bridge ? "bridges" : "pontoons");
+    } else if (d->bridge) {
+        read_bridge_case(d, c, s);
+    } else {
+        read_pontoon_case(d, c, s, dir);
     }
-    d->status[c] = SD_FINISHED;
-    d->error[c][0] = '\0';
-    for (int ch = 0; ch < FB_RUN_CHANNELS; ++ch) {
-        const double* w[SD_STATS] = {s.min, s.max, s.mean, s.std};
-        const double* o[SD_STATS] = {s.baseline_min, s.baseline_max, s.baseline_mean,
-                                     s.baseline_std};
-        for (int k = 0; k < SD_STATS; ++k) {
-            d->var[sd_channel_var(ch, k, 0)][c] = w[k][ch];
-            d->var[sd_channel_var(ch, k, 1)][c] = s.has_baseline ? o[k][ch] : NAN;
-        }
-    }
-    d->var[SD_EV_DURATION][c] = s.duration;
-    d->var[SD_EV_EXCEEDANCE_COUNT][c] = s.exceedance_count;
-    d->var[SD_EV_EXCEEDANCE_DURATION][c] = s.exceedance_duration;
-    d->var[SD_EV_H_MAX_T][c] = s.H_max_t;
-    d->var[SD_EV_FZ_MIN_T][c] = s.Fz_min_t;
-    d->var[SD_EV_SUBMERGED_COUNT][c] = s.submerged_count;
-    d->var[SD_EV_SUBMERGED_DURATION][c] = s.submerged_duration;
-    d->var[SD_EV_CLEARANCE_MIN_T][c] = s.clearance_min_t;
-    d->var[SD_EV_UNCONVERGED][c] = (double)s.unconverged_steps;
-    d->var[SD_EV_CUT_CELL][c] = (double)s.cut_cell_steps;
-    d->var[SD_EV_BASE_EXCEEDANCE_COUNT][c] = b.exceedance_count;
-    d->var[SD_EV_BASE_EXCEEDANCE_DURATION][c] = b.exceedance_duration;
-    d->var[SD_EV_BASE_SUBMERGED_COUNT][c] = b.submerged_count;
+    fb_runner_summary_destroy(s);
 }
 
 /* ---- Statistics ------------------------------------------------------------------------ */
