@@ -1,8 +1,9 @@
 /* The frequency domain (spectral.h) against the time domain it linearises: Rice's rate and
  * Davenport's peak factor against their formulas; with the drag off, the response to one regular
- * wave against `simulate`'s steady state; the standard deviations over one record of the default
- * pontoon in a spread sea and of a small bridge against the spectral ones computed on the time
- * domain's own components; the frequency grid's m0 against the target's; the grid converging. */
+ * wave against `simulate`'s steady state (also with the radiation memory); the standard deviations
+ * over one record of the default pontoon in a spread sea and of a small bridge against the spectral
+ * ones computed on the time domain's own components; the frequency grid's m0 against the target's;
+ * the grid converging. */
 #define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
 #include <stdarg.h>
@@ -92,11 +93,11 @@ static void test_pontoon_spread_sea(void** state) {
     }
 }
 
-/* The steady amplitude of a record's last `periods` periods at frequency w (least squares of a
- * cos + b sin + c). */
+/* The steady amplitudes of heave, roll and pitch from t_from on at frequency w (least squares of
+ * a cos + b sin + c). */
 typedef struct Fit {
     double w, t_from;
-    double s[3][3], r[3];
+    double s[3][3], r[3][3]; /* r[dof - 2][basis] */
 } Fit;
 
 static int fit_sample(void* user, const fbSimSample* sample, const fbSimState* st, int recorded,
@@ -111,12 +112,15 @@ static int fit_sample(void* user, const fbSimSample* sample, const fbSimState* s
         for (int j = 0; j < 3; ++j) {
             f->s[i][j] += b[i] * b[j];
         }
-        f->r[i] += b[i] * sample->eta[2];
+        for (int k = 0; k < 3; ++k) {
+            f->r[k][i] += b[i] * sample->eta[2 + k];
+        }
     }
     return 0;
 }
 
-static double fit_amplitude(Fit* f) {
+/* The amplitude of heave (k = 0), roll (1) or pitch (2). */
+static double fit_amplitude(Fit* f, int k_dof) {
     /* 3 x 3 normal equations by Cramer's rule. */
     double(*m)[3] = f->s;
     double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
@@ -127,7 +131,7 @@ static double fit_amplitude(Fit* f) {
         double a[3][3];
         memcpy(a, m, sizeof a);
         for (int i = 0; i < 3; ++i) {
-            a[i][k] = f->r[i];
+            a[i][k] = f->r[k_dof][i];
         }
         x[k] = (a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
                 a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
@@ -170,11 +174,77 @@ static void test_regular_rao(void** state) {
         fbRunStats stats;
         fb_run_stats_init(&stats);
         assert_int_equal(fb_run_model(sim, &stats, fit_sample, &f, NULL, msg, sizeof msg), FB_OK);
-        double td = fit_amplitude(&f);
+        double td = fit_amplitude(&f, 0);
         assert_true(fabs(td / spec - 1.0) < 0.005);
         fb_spectral_result_destroy(r);
         fb_run_destroy(run);
     }
+}
+
+static void test_regular_rao_memory(void** state) {
+    (void)state;
+    /* As test_regular_rao, on the default pontoon53 data (drag off, the baseline without deck
+     * loads) with the radiation memory carried both ways: the state-space fits (the default) and
+     * Cummins' convolution of K(t) over 40 s; heave, roll and pitch from 60 deg at 5, 6 and 8 s,
+     * the fit over the last whole periods of 600 s (from 296-304 s on). The frequency domain takes
+     * A(w), B(w) of the data at w; the time domain takes A_inf and a K(t) that is truncated at
+     * 40 s and summed by the trapezoid rule at dt 0.02 s, or fitted pair by pair to an error of
+     * 2 % (radiation_ss.h): its radiation impedance is the frequency domain's only to that fit's
+     * error or the truncation and quadrature, a part of the total impedance (with hydrostatics and
+     * inertia), plus what remains of the lightly damped pitch transient at 8 s (+0.26 % and
+     * +0.41 % with the fit over 400-800 s). Hence the issue's 2 %, not test_regular_rao's 0.5 %
+     * (the integrator's share is the same ~1e-4 as there). Measured: heave and roll within
+     * 0.29 % both ways; pitch -0.63 %, -0.79 %, +0.67 % (state-space) and -0.04 %, -0.37 %,
+     * +0.82 % (convolution) at 5, 6 and 8 s. */
+    const int memories[2] = {FB_MEMORY_STATE_SPACE, FB_MEMORY_CONVOLUTION};
+    const double periods[3] = {5.0, 6.0, 8.0};
+    const char* names[3] = {"eta3", "eta4", "eta5"};
+    double worst[2] = {0.0, 0.0};
+    for (int m = 0; m < 2; ++m) {
+        for (int i = 0; i < 3; ++i) {
+            fbCaseDef def = fb_case_def_default();
+            assert_true(def.body.wamit_prefix[0] != '\0');
+            def.body.radiation_memory = memories[m];
+            def.waves.sea.spectrum = FB_SPECTRUM_REGULAR;
+            def.waves.sea.hs = 1.0;
+            def.waves.sea.tp = periods[i];
+            def.waves.sea.direction = 60.0;
+            def.body.viscous = FB_VISCOUS_NONE;
+            def.sim.duration = 600.0;
+            def.sim.dt = 0.02;
+            def.sim.output_interval = 0.02;
+            char msg[512];
+            fbRun* run = NULL;
+            assert_int_equal(fb_run_create(&def, NULL, 1, &run, msg, sizeof msg, NULL, 0), FB_OK);
+            const fbSim* sim = fb_run_baseline(run);
+            assert_non_null(fb_sim_memory(sim, NULL));
+            assert_true((fb_sim_radiation_fit(sim) != NULL) == (m == 0));
+            fbSpectralDef sd = fb_spectral_def_default();
+            fbSpectralResult* r = NULL;
+            assert_int_equal(fb_spectral_sim(sim, def.model.alpha, &sd, &r, msg, sizeof msg),
+                             FB_OK);
+            assert_int_equal(r->frequency_count, 1);
+            Fit f;
+            memset(&f, 0, sizeof f);
+            f.w = 2.0 * PI / periods[i];
+            f.t_from = 600.0 - periods[i] * floor(300.0 / periods[i]); /* whole periods */
+            fbRunStats stats;
+            fb_run_stats_init(&stats);
+            assert_int_equal(fb_run_model(sim, &stats, fit_sample, &f, NULL, msg, sizeof msg),
+                             FB_OK);
+            for (int k = 0; k < 3; ++k) {
+                double spec = sqrt(2.0 * r->channels[fb_spectral_channel(r, names[k])].m[0]);
+                double td = fit_amplitude(&f, k);
+                worst[m] = fmax(worst[m], fabs(td / spec - 1.0));
+                assert_true(fabs(td / spec - 1.0) < 0.02);
+            }
+            fb_spectral_result_destroy(r);
+            fb_run_destroy(run);
+        }
+    }
+    printf("regular RAO with the memory: worst |td / spectral - 1| state-space %.2e, "
+           "convolution %.2e\n",
+           worst[0], worst[1]);
 }
 
 /* ---- Rayleigh amplitudes over seeds ------------------------------------------------------------
@@ -555,10 +625,11 @@ static void test_sea_states(void** state) {
 
 int main(void) {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_rice),        cmocka_unit_test(test_pontoon_spread_sea),
-        cmocka_unit_test(test_regular_rao), cmocka_unit_test(test_grid),
-        cmocka_unit_test(test_bridge),      cmocka_unit_test(test_rayleigh_seeds),
-        cmocka_unit_test(test_bridge_grid), cmocka_unit_test(test_sea_states),
+        cmocka_unit_test(test_rice),           cmocka_unit_test(test_pontoon_spread_sea),
+        cmocka_unit_test(test_regular_rao),    cmocka_unit_test(test_regular_rao_memory),
+        cmocka_unit_test(test_grid),           cmocka_unit_test(test_bridge),
+        cmocka_unit_test(test_rayleigh_seeds), cmocka_unit_test(test_bridge_grid),
+        cmocka_unit_test(test_sea_states),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
