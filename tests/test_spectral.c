@@ -170,7 +170,7 @@ static void test_regular_rao(void** state) {
         Fit f;
         memset(&f, 0, sizeof f);
         f.w = 2.0 * PI / periods[i];
-        f.t_from = 200.0; /* the start-up transient has decayed (heave damping ratio 0.11 on pontoon53) */
+        f.t_from = 200.0; /* the start-up transient has decayed (pontoon53: heave zeta 0.11) */
         fbRunStats stats;
         fb_run_stats_init(&stats);
         assert_int_equal(fb_run_model(sim, &stats, fit_sample, &f, NULL, msg, sizeof msg), FB_OK);
