@@ -17,15 +17,21 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <pthread.h>
 #include <string.h>
 
 #include <freeboard/radiation_ss.h>
 
 #include "internal.h"
 
-extern void dgels_(const char* trans, const int* m, const int* n, const int* nrhs, double* a,
-                   const int* lda, double* b, const int* ldb, double* work, const int* lwork,
-                   int* info, size_t trans_len);
+extern void dgeqrf_(const int* m, const int* n, double* a, const int* lda, double* tau,
+                    double* work, const int* lwork, int* info);
+extern void dormqr_(const char* side, const char* trans, const int* m, const int* n, const int* k,
+                    const double* a, const int* lda, const double* tau, double* c, const int* ldc,
+                    double* work, const int* lwork, int* info, size_t side_len, size_t trans_len);
+extern void dtrtrs_(const char* uplo, const char* trans, const char* diag, const int* n,
+                    const int* nrhs, const double* a, const int* lda, double* b, const int* ldb,
+                    int* info, size_t uplo_len, size_t trans_len, size_t diag_len);
 extern void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda,
                    double* wr, double* wi, double* vl, const int* ldvl, double* vr, const int* ldvr,
                    double* work, const int* lwork, int* info, size_t jobvl_len, size_t jobvr_len);
@@ -56,6 +62,7 @@ fbStateSpaceDef fb_state_space_def_default(void) {
     d.tolerance = 0.02;
     d.max_order = 10;
     d.length = 0.0;
+    d.threads = 1;
     return d;
 }
 
@@ -142,6 +149,7 @@ typedef struct Work {
     double* hi;
     double* a;    /* 2 nf x 2 MAX_ORDER, column-major */
     double* b;    /* 2 nf */
+    double* tau;  /* 2 MAX_ORDER: the QR's reflectors */
     double* work; /* lwork */
     int lwork;
     double* phr; /* nf x MAX_ORDER: the basis, re */
@@ -166,8 +174,18 @@ static int least_squares(Work* wk, int m, int n) {
             wk->a[(size_t)c * m + r] *= scale[c];
         }
     }
+    /* What dgels does for a full-rank m >= n problem without its range scaling (the columns
+     * have unit norm): A = QR, then R x = Q^T b. Its two dlange passes over A and b (a function
+     * call per element) were a fifth of the fit's time. */
     int one = 1, info = 0;
-    dgels_("N", &m, &n, &one, wk->a, &m, wk->b, &m, wk->work, &wk->lwork, &info, 1);
+    dgeqrf_(&m, &n, wk->a, &m, wk->tau, wk->work, &wk->lwork, &info);
+    if (info == 0) {
+        dormqr_("L", "T", &m, &one, &n, wk->a, &m, wk->tau, wk->b, &m, wk->work, &wk->lwork, &info,
+                1, 1);
+    }
+    if (info == 0) {
+        dtrtrs_("U", "N", "N", &n, &one, wk->a, &m, wk->b, &m, &info, 1, 1, 1);
+    }
     for (int c = 0; c < n; ++c) {
         wk->b[c] *= scale[c];
     }
@@ -947,6 +965,107 @@ static double pair_misfit(const fbRadiationPair* pr, const Work* wk) {
     return sqrt(sum);
 }
 
+/* Allocates a pair's work arrays for a table of nf frequencies; 0 when out of memory. */
+static int work_create(Work* wk, const fbRadiation* rad) {
+    int nf = rad->count;
+    memset(wk, 0, sizeof *wk);
+    wk->nf = nf;
+    wk->w = rad->w;
+    wk->lwork = 64 * (2 * nf + 4 * MAX_ORDER + 144);
+    wk->hr = malloc((size_t)nf * sizeof *wk->hr);
+    wk->hi = malloc((size_t)nf * sizeof *wk->hi);
+    wk->a = malloc((size_t)(2 * nf) * 2 * MAX_ORDER * sizeof *wk->a);
+    wk->b = malloc((size_t)(2 * nf) * sizeof *wk->b);
+    wk->tau = malloc(2 * MAX_ORDER * sizeof *wk->tau);
+    wk->work = malloc((size_t)wk->lwork * sizeof *wk->work);
+    wk->phr = malloc((size_t)nf * MAX_ORDER * sizeof *wk->phr);
+    wk->phi = malloc((size_t)nf * MAX_ORDER * sizeof *wk->phi);
+    return wk->hr && wk->hi && wk->a && wk->b && wk->tau && wk->work && wk->phr && wk->phi;
+}
+
+static void work_free(Work* wk) {
+    free(wk->hr);
+    free(wk->hi);
+    free(wk->a);
+    free(wk->b);
+    free(wk->tau);
+    free(wk->work);
+    free(wk->phr);
+    free(wk->phi);
+    memset(wk, 0, sizeof *wk);
+}
+
+/* The pairs' fits share nothing but the read-only table: a thread fits every pair p with
+ * p % threads == its index, each with its own work arrays, so the fits are the same for any
+ * number of threads. */
+typedef struct PairJob {
+    fbRadiationFit* fit;
+    const fbRadiation* rad;
+    const fbStateSpaceDef* def;
+    const double* norm;
+    int index, threads;
+    Work wk;
+    fbStatus st;
+} PairJob;
+
+static void* fit_pairs_part(void* user) {
+    PairJob* job = user;
+    fbRadiationFit* fit = job->fit;
+    for (int p = job->index; job->st == FB_OK && p < fit->pair_count; p += job->threads) {
+        fbRadiationPair* pr = fit->pairs + p;
+        if (drop_pair(fit, job->def, job->norm, pr)) {
+            continue;
+        }
+        target(job->rad, fit->A_inf, pr->i, pr->j, job->wk.hr, job->wk.hi);
+        job->st =
+            fit_pair(&job->wk, job->def, fmax(job->norm[7 * pr->i], job->norm[7 * pr->j]), pr);
+    }
+    return NULL;
+}
+
+/* Each pair: dropped when small against its diagonals, else fitted; in def->threads threads
+ * (job[0] is the caller's, its work arrays kept for the passivity step). */
+static fbStatus fit_all_pairs(fbRadiationFit* fit, const fbRadiation* rad,
+                              const fbStateSpaceDef* def, const double* norm, Work* wk) {
+    enum { MAX_THREADS = 8 };
+    int threads = def->threads < 1 ? 1 : def->threads > MAX_THREADS ? MAX_THREADS : def->threads;
+    threads = threads > fit->pair_count ? (fit->pair_count > 0 ? fit->pair_count : 1) : threads;
+    PairJob job[MAX_THREADS];
+    pthread_t id[MAX_THREADS];
+    int started[MAX_THREADS] = {0};
+    fbStatus st = FB_OK;
+    for (int t = 0; t < threads; ++t) {
+        job[t] = (PairJob){fit, rad, def, norm, t, threads, {0}, FB_OK};
+        if (t == 0) {
+            job[0].wk = *wk;
+        } else if (!work_create(&job[t].wk, rad)) {
+            job[t].st = FB_ERR_NOMEM;
+        }
+    }
+    for (int t = 1; t < threads; ++t) {
+        started[t] =
+            job[t].st == FB_OK && pthread_create(id + t, NULL, fit_pairs_part, job + t) == 0;
+    }
+    /* The caller's part, and the part of a thread that could not start. */
+    fit_pairs_part(job);
+    for (int t = 1; t < threads; ++t) {
+        if (started[t]) {
+            pthread_join(id[t], NULL);
+        } else if (job[t].st == FB_OK) {
+            job[t].wk = *wk;
+            fit_pairs_part(job + t);
+            memset(&job[t].wk, 0, sizeof job[t].wk);
+        }
+    }
+    for (int t = 0; t < threads; ++t) {
+        st = st == FB_OK ? job[t].st : st;
+        if (t > 0) {
+            work_free(&job[t].wk);
+        }
+    }
+    return st;
+}
+
 fbStatus fb_radiation_fit_create(const fbRadiation* radiation, const double A_inf[36],
                                  const int* dofs, const fbStateSpaceDef* def, fbRadiationFit** out,
                                  char* msg, size_t msg_size) {
@@ -957,35 +1076,15 @@ fbStatus fb_radiation_fit_create(const fbRadiation* radiation, const double A_in
         return st;
     }
     fbRadiationFit* fit = calloc(1, sizeof *fit);
-    Work wk = {0};
-    int nf = radiation->count;
-    wk.nf = nf;
-    wk.w = radiation->w;
-    wk.lwork = 64 * (2 * nf + 4 * MAX_ORDER + 144);
-    double* hr = malloc((size_t)nf * sizeof *hr);
-    double* hi = malloc((size_t)nf * sizeof *hi);
-    wk.a = malloc((size_t)(2 * nf) * 2 * MAX_ORDER * sizeof *wk.a);
-    wk.b = malloc((size_t)(2 * nf) * sizeof *wk.b);
-    wk.work = malloc((size_t)wk.lwork * sizeof *wk.work);
-    wk.phr = malloc((size_t)nf * MAX_ORDER * sizeof *wk.phr);
-    wk.phi = malloc((size_t)nf * MAX_ORDER * sizeof *wk.phi);
-    wk.hr = hr;
-    wk.hi = hi;
+    Work wk;
     double norm[36];
-    st = fit && hr && hi && wk.a && wk.b && wk.work && wk.phr && wk.phi ? FB_OK : FB_ERR_NOMEM;
+    st = work_create(&wk, radiation) && fit ? FB_OK : FB_ERR_NOMEM;
     if (st == FB_OK) {
         memcpy(fit->A_inf, A_inf, sizeof fit->A_inf);
-        st = fit_pairs(fit, radiation, dofs, hr, hi, norm);
+        st = fit_pairs(fit, radiation, dofs, wk.hr, wk.hi, norm);
     }
-
-    /* Each pair: dropped when small against its diagonals, else fitted. */
-    for (int p = 0; st == FB_OK && p < fit->pair_count; ++p) {
-        fbRadiationPair* pr = fit->pairs + p;
-        if (drop_pair(fit, def, norm, pr)) {
-            continue;
-        }
-        target(radiation, A_inf, pr->i, pr->j, hr, hi);
-        st = fit_pair(&wk, def, fmax(norm[7 * pr->i], norm[7 * pr->j]), pr);
+    if (st == FB_OK) {
+        st = fit_all_pairs(fit, radiation, def, norm, &wk);
     }
 
     /* A diagonal that fell back takes its row and column with it. */
@@ -1011,13 +1110,7 @@ fbStatus fb_radiation_fit_create(const fbRadiation* radiation, const double A_in
         fit->grid_count = PASSIVITY_GRID + radiation->count;
         own_a_inf(fit, radiation);
     }
-    free(hr);
-    free(hi);
-    free(wk.a);
-    free(wk.b);
-    free(wk.work);
-    free(wk.phr);
-    free(wk.phi);
+    work_free(&wk);
     if (st != FB_OK) {
         fb_radiation_fit_destroy(fit);
         return st == FB_ERR_NOMEM ? fb_fail(st, msg, msg_size, "out of memory for the fits") : st;

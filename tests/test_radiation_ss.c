@@ -186,7 +186,8 @@ static void test_discretisation_exact(void** state) {
 /* Fits a WAMIT body with the memory's A_inf and the defaults (length L [m]); checks every pair
  * is fitted within the tolerance or dropped, the poles in Re < 0, K^(0) = 0, and the passivity
  * over the grid; returns the fit. */
-static fbRadiationFit* fit_wamit(const char* prefix, double L, int* fitted, int* dropped) {
+static fbRadiationFit* fit_wamit(const char* prefix, double L, int threads, int* fitted,
+                                 int* dropped) {
     fbWamitData wd;
     char msg[512] = "";
     if (fb_wamit_load(prefix, 1025.0, 9.81, 1.0, NULL, &wd, msg, sizeof msg) != FB_OK) {
@@ -197,6 +198,7 @@ static fbRadiationFit* fit_wamit(const char* prefix, double L, int* fitted, int*
                      FB_OK);
     fbStateSpaceDef def = fb_state_space_def_default();
     def.length = L;
+    def.threads = threads;
     fbRadiationFit* fit = NULL;
     assert_int_equal(
         fb_radiation_fit_create(&wd.radiation, mem->A_inf, NULL, &def, &fit, msg, sizeof msg),
@@ -234,7 +236,7 @@ static fbRadiationFit* fit_wamit(const char* prefix, double L, int* fitted, int*
 static void test_sphere(void** state) {
     (void)state;
     int fitted, dropped;
-    fbRadiationFit* fit = fit_wamit(SPHERE, 5.0, &fitted, &dropped);
+    fbRadiationFit* fit = fit_wamit(SPHERE, 5.0, 1, &fitted, &dropped);
     assert_int_equal(fitted, 3);
     for (int p = 0; p < fit->pair_count; ++p) {
         const fbRadiationPair* pr = fit->pairs + p;
@@ -249,10 +251,28 @@ static void test_sphere(void** state) {
 static void test_pontoon53(void** state) {
     (void)state;
     int fitted, dropped;
-    fbRadiationFit* fit = fit_wamit(PONTOON53, 27.24, &fitted, &dropped);
+    fbRadiationFit* fit = fit_wamit(PONTOON53, 27.24, 1, &fitted, &dropped);
     assert_int_equal(fit->pair_count, 10);
     assert_int_equal(fitted, 10);
     assert_int_equal(dropped, 0);
+
+    /* The pairs fitted in 2 and in 3 threads: the same fits, bit for bit. */
+    for (int threads = 2; threads <= 3; ++threads) {
+        fbRadiationFit* par = fit_wamit(PONTOON53, 27.24, threads, &fitted, &dropped);
+        assert_int_equal(par->pair_count, fit->pair_count);
+        for (int p = 0; p < fit->pair_count; ++p) {
+            const fbRadiationPair *a = fit->pairs + p, *b = par->pairs + p;
+            assert_int_equal(a->kind, b->kind);
+            assert_int_equal(a->order, b->order);
+            assert_int_equal(a->mode_count, b->mode_count);
+            assert_true(a->error == b->error);
+            assert_memory_equal(a->pole, b->pole, 2 * (size_t)a->mode_count * sizeof *a->pole);
+            assert_memory_equal(a->residue, b->residue,
+                                2 * (size_t)a->mode_count * sizeof *a->residue);
+        }
+        assert_true(par->passivity_min == fit->passivity_min);
+        fb_radiation_fit_destroy(par);
+    }
     fb_radiation_fit_destroy(fit);
 }
 

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "plot.h"
+#include "runout.h"
 
 static const CliOption hydro_options[] = {
     {"case", "FILE", "the case file (alias of the first argument)"},
@@ -247,6 +248,7 @@ static int run_hydro(const CliArgs* args) {
     const fbRadiation* rad = &files.wamit.radiation;
     fbStateSpaceDef ssd = def.body.state_space;
     ssd.length = sqrt(fb_plan_area(&def.pontoon));
+    ssd.threads = runout_cpus() < 8 ? runout_cpus() : 8;
     if (fb_memory_create(rad, def.sim.dt, def.body.memory_time, &mem, &rep, msg, sizeof msg) !=
             FB_OK ||
         fb_radiation_fit_create(rad, mem->A_inf, def.sim.dofs, &ssd, &fit, msg, sizeof msg) !=

@@ -485,7 +485,9 @@ static int run_simulate(const CliArgs* args) {
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
 
-    /* The prepared run, a pontoon or a bridge: files read, defaults resolved, models built. */
+    /* The prepared run, a pontoon or a bridge: files read, defaults resolved, models built
+     * (the state-space fits in the run's threads: the same fits for any number). */
+    def.body.state_space.threads = opt.threads < 8 ? opt.threads : 8;
     fbRunnerDef rd = fb_runner_def_default();
     rd.def = &def;
     rd.case_path = case_path;

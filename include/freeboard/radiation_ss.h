@@ -31,6 +31,8 @@ typedef struct fbStateSpaceDef {
                          diagonal pair is dropped (with its row and column) when
                          ||K_ii|| / L^(2 r_i) < 1e-3 max_k ||K_kk|| / L^(2 r_k), r = 0 for a
                          translation, 1 for a rotation; 0 (the default): never dropped */
+    int threads;      /* threads the pairs are fitted in, 1..8 (default 1); the fit is the same
+                         for any number */
 } fbStateSpaceDef;
 
 /** The defaults: tolerance 0.02, max_order 10, length 0. */
