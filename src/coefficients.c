@@ -273,12 +273,8 @@ fbStatus fb_coefficients_parse(const char* text, size_t length, const char* name
     *out = NULL;
     Ctx c = {name != NULL ? name : "coefficients", msg, msg_size};
     fbYamlNode* root = NULL;
-    fbStatus st = fb_yaml_parse(text, length, c.name, &root, msg, msg_size);
-    if (st == FB_OK) {
-        st = fb_yaml_unique_keys(root, c.name, msg, msg_size);
-    }
+    fbStatus st = fb_yaml_parse_unique(text, length, c.name, &root, msg, msg_size);
     if (st != FB_OK) {
-        fb_yaml_free(root);
         return st;
     }
     fbCoefficients* set = calloc(1, sizeof *set);
@@ -663,12 +659,8 @@ fbStatus fb_harmonic_cases_parse(const char* text, size_t length, const char* na
     *out = NULL;
     Ctx c = {name != NULL ? name : "cases", msg, msg_size};
     fbYamlNode* root = NULL;
-    fbStatus st = fb_yaml_parse(text, length, c.name, &root, msg, msg_size);
-    if (st == FB_OK) {
-        st = fb_yaml_unique_keys(root, c.name, msg, msg_size);
-    }
+    fbStatus st = fb_yaml_parse_unique(text, length, c.name, &root, msg, msg_size);
     if (st != FB_OK) {
-        fb_yaml_free(root);
         return st;
     }
     fbHarmonicCases* list = calloc(1, sizeof *list);

@@ -225,7 +225,7 @@ fbStatus fb_drag_table_parse(const char* text, size_t length, const char* name,
     }
 
     /* A private copy to split in place. */
-    char* copy = malloc(length + 1);
+    char* copy = fb_text_copy(text, length, name, msg, msg_size);
     fbDragTable* table = calloc(1, sizeof *table);
     if (copy == NULL || table == NULL) {
         free(copy);
@@ -233,10 +233,6 @@ fbStatus fb_drag_table_parse(const char* text, size_t length, const char* name,
         return fb_text_fail(msg, msg_size, FB_ERR_NOMEM, name, 0,
                             "out of memory for the heading table");
     }
-    if (length > 0) {
-        memcpy(copy, text, length);
-    }
-    copy[length] = '\0';
     st = parse_lines(copy, length, name, base_dir, table, msg, msg_size);
     free(copy);
     if (st != FB_OK) {

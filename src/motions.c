@@ -544,17 +544,10 @@ fbStatus fb_motions_parse(const char* text, size_t length, const char* name, int
     }
 
     /* Parse a private, zero-terminated copy (fields are cut in place). */
-    char* copy = malloc(length + 1);
+    char* copy = fb_text_copy(text, length, name, msg, msg_size);
     if (copy == NULL) {
-        if (msg != NULL && msg_size > 0) {
-            snprintf(msg, msg_size, "%s: out of memory", name);
-        }
         return FB_ERR_NOMEM;
     }
-    if (length > 0) {
-        memcpy(copy, text, length);
-    }
-    copy[length] = '\0';
     status = parse_buffer(copy, length, name, cell_count, frame, out, msg, msg_size);
     free(copy);
     return status;

@@ -148,12 +148,8 @@ static fbStatus slurp(const char* path, char** text, size_t* length) {
 static fbStatus made_value(fbSweep* s, const char* text, int line, int column, SweepValue* v,
                            const char* file, char* msg, size_t msg_size) {
     fbYamlNode* node = NULL;
-    fbStatus st = fb_yaml_parse(text, strlen(text), file, &node, msg, msg_size);
-    if (st == FB_OK) {
-        st = fb_yaml_unique_keys(node, file, msg, msg_size);
-    }
+    fbStatus st = fb_yaml_parse_unique(text, strlen(text), file, &node, msg, msg_size);
     if (st != FB_OK) {
-        fb_yaml_free(node);
         return st;
     }
     if (!node) {

@@ -75,6 +75,21 @@ fbStatus fb_text_read_file(const char* path, char** out, size_t* out_length, int
     return FB_OK;
 }
 
+char* fb_text_copy(const char* text, size_t length, const char* name, char* msg, size_t msg_size) {
+    char* copy = malloc(length + 1);
+    if (copy == NULL) {
+        if (msg != NULL && msg_size > 0) {
+            snprintf(msg, msg_size, "%s: out of memory", name);
+        }
+        return NULL;
+    }
+    if (length > 0) {
+        memcpy(copy, text, length);
+    }
+    copy[length] = '\0';
+    return copy;
+}
+
 fbStatus fb_text_vfail(char* msg, size_t msg_size, fbStatus status, const char* name, long line,
                        const char* fmt, va_list args) {
     if (msg == NULL || msg_size == 0) {

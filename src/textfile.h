@@ -15,6 +15,10 @@
 fbStatus fb_text_read_file(const char* path, char** text, size_t* length, int* absent, char* msg,
                            size_t msg_size);
 
+/* A private zero-terminated copy of text[0..length) for a parser that cuts fields in place (the
+ * caller frees it); NULL when out of memory, with "name: out of memory" in msg (may be NULL). */
+char* fb_text_copy(const char* text, size_t length, const char* name, char* msg, size_t msg_size);
+
 /* Writes "name:line: sentence" (or "name: sentence" for line 0) into msg (may be NULL) and
  * returns `status`. */
 #if defined(__GNUC__)

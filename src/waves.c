@@ -3,6 +3,7 @@
  * come in through fbSeaStateDef.table (waves_io.c reads them).
  */
 #include <freeboard/waves.h>
+#include <freeboard/extremes.h>
 
 #include <assert.h>
 #include <float.h>
@@ -1524,39 +1525,9 @@ double fb_welch_dof(int segments) {
     return 2.0 * segments / (1.0 + 2.0 * c * c);
 }
 
-/* Inverse of the standard normal CDF (Acklam's rational approximation, |error| < 1.2e-9). */
-static double normal_quantile(double p) {
-    static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
-                               -2.759285104469687e+02, 1.383577518672690e+02,
-                               -3.066479806614716e+01, 2.506628277459239e+00};
-    static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
-                               -1.556989798598866e+02, 6.680131188771972e+01,
-                               -1.328068155288572e+01};
-    static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
-                               -2.400758277161838e+00, -2.549732539343734e+00,
-                               4.374664141464968e+00,  2.938163982698783e+00};
-    static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
-                               3.754408661907416e+00};
-    double q, r;
-    if (p < 0.02425) {
-        q = sqrt(-2.0 * log(p));
-        return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-               ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
-    }
-    if (p > 1.0 - 0.02425) {
-        q = sqrt(-2.0 * log(1.0 - p));
-        return -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-               ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
-    }
-    q = p - 0.5;
-    r = q * q;
-    return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-           (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
-}
-
 double fb_chi2_quantile(double dof, double p) {
     /* Wilson-Hilferty: (X / k)^(1/3) is nearly normal with mean 1 - 2/(9k), variance 2/(9k). */
-    double z = normal_quantile(p);
+    double z = fb_normal_quantile(p);
     double v = 2.0 / (9.0 * dof);
     double c = 1.0 - v + z * sqrt(v);
     return dof * c * c * c;

@@ -377,6 +377,19 @@ fbStatus fb_yaml_unique_keys(const fbYamlNode* node, const char* file, char* msg
     return unique_below(node, path, 0, sizeof path, file, msg, msg_size);
 }
 
+fbStatus fb_yaml_parse_unique(const char* text, size_t length, const char* name, fbYamlNode** root,
+                              char* msg, size_t msg_size) {
+    fbStatus st = fb_yaml_parse(text, length, name, root, msg, msg_size);
+    if (st == FB_OK) {
+        st = fb_yaml_unique_keys(*root, name, msg, msg_size);
+    }
+    if (st != FB_OK) {
+        fb_yaml_free(*root);
+        *root = NULL;
+    }
+    return st;
+}
+
 int fb_yaml_is_null(const fbYamlNode* node) {
     if (node == NULL || node->kind != FB_YAML_SCALAR || !node->plain) {
         return 0;

@@ -65,6 +65,11 @@ const fbYamlNode* fb_yaml_find(const fbYamlNode* mapping, const char* key,
  * keys repeated in file order is reported. FB_ERR_NOMEM without memory for the check. */
 fbStatus fb_yaml_unique_keys(const fbYamlNode* node, const char* file, char* msg, size_t msg_size);
 
+/** fb_yaml_parse, then fb_yaml_unique_keys on the document: *root NULL (and nothing to free)
+ * on either's failure. */
+fbStatus fb_yaml_parse_unique(const char* text, size_t length, const char* name, fbYamlNode** root,
+                              char* msg, size_t msg_size);
+
 /** 1 if the node is YAML's null: an empty plain scalar, `~` or `null`. */
 int fb_yaml_is_null(const fbYamlNode* node);
 

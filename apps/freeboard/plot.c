@@ -423,6 +423,23 @@ static FILE* open_in(const char* dir, const char* name, const char* ext) {
     return n > 0 && (size_t)n < sizeof path ? fopen(path, "w") : NULL;
 }
 
+/* Opens DIR/NAME.gp with its header (the title, how to rerun it, what its data are) and the
+ * script's beginning; NULL when it cannot be created. */
+static FILE* script_open(const char* dir, const char* name, const char* title, const char* data,
+                         int width, int height) {
+    FILE* f = open_in(dir, name, "gp");
+    if (!f) {
+        return NULL;
+    }
+    fprintf(f,
+            "# freeboard: %s\n"
+            "# Generated; edit to restyle and run `gnuplot %s.gp` (writes %s.svg and %s.png).\n"
+            "# Data: %s.\n",
+            title, name, name, name, data);
+    script_begin(f, name, width, height);
+    return f;
+}
+
 /* Closes dir/NAME.EXT opened by open_in. Returns 0 when all of it was written; else removes
  * it, counts a failure and returns -1. */
 static int close_written(FILE* f, const char* dir, const char* name, const char* ext) {
@@ -450,17 +467,13 @@ int plot_time_window(const char* dir, const char* name, const char* csv, double 
                      const char* title, double s0) {
     char quoted[1024];
     title = gp_string(title, quoted, sizeof quoted);
-    FILE* f = open_in(dir, name, "gp");
+    /* Columns of timeseries.csv: t, then channel c at column c + 2. */
+    char data[1100];
+    snprintf(data, sizeof data, "%s (timeseries.csv's columns)", csv);
+    FILE* f = script_open(dir, name, title, data, 900, 860);
     if (!f) {
         return -1;
     }
-    /* Columns of timeseries.csv: t, then channel c at column c + 2. */
-    fprintf(f,
-            "# freeboard: %s\n"
-            "# Generated; edit to restyle and run `gnuplot %s.gp` (writes %s.svg and %s.png).\n"
-            "# Data: %s (timeseries.csv's columns).\n",
-            title, name, name, name, csv);
-    script_begin(f, name, 900, 860);
     fprintf(f,
             "  set multiplot layout 4,1 title \"%s\" noenhanced\n"
             "  set grid\n  set key left top horizontal noenhanced\n  unset xlabel\n"
@@ -504,17 +517,14 @@ int plot_bridge_window(const char* dir, const char* name, const char* csv, doubl
                        double s0) {
     char quoted[1024];
     title = gp_string(title, quoted, sizeof quoted);
-    FILE* f = open_in(dir, name, "gp");
+    /* Columns of the bridge's timeseries.csv (plot_bridge_window_columns). */
+    char data[1100];
+    snprintf(data, sizeof data, "%s (the bridge's timeseries.csv: pontoon %d's columns p%02d_*)",
+             csv, pontoon, pontoon);
+    FILE* f = script_open(dir, name, title, data, 900, columns[5] ? 1000 : 860);
     if (!f) {
         return -1;
     }
-    /* Columns of the bridge's timeseries.csv (plot_bridge_window_columns). */
-    fprintf(f,
-            "# freeboard: %s\n"
-            "# Generated; edit to restyle and run `gnuplot %s.gp` (writes %s.svg and %s.png).\n"
-            "# Data: %s (the bridge's timeseries.csv: pontoon %d's columns p%02d_*).\n",
-            title, name, name, name, csv, pontoon, pontoon);
-    script_begin(f, name, 900, columns[5] ? 1000 : 860);
     fprintf(f,
             "  set multiplot layout %d,1 title \"%s\" noenhanced\n"
             "  set grid\n  set key left top horizontal noenhanced\n  unset xlabel\n"
@@ -549,16 +559,13 @@ int plot_bridge_window(const char* dir, const char* name, const char* csv, doubl
 int plot_deck_depth(const char* dir, const char* name, const char* csv, const char* title) {
     char quoted[1024];
     title = gp_string(title, quoted, sizeof quoted);
-    FILE* f = open_in(dir, name, "gp");
+    char data[1100];
+    snprintf(data, sizeof data, "%s (t,x,y,h: the depth on each cell of the shallow-water grid)",
+             csv);
+    FILE* f = script_open(dir, name, title, data, 520, 900);
     if (!f) {
         return -1;
     }
-    fprintf(f,
-            "# freeboard: %s\n"
-            "# Generated; edit to restyle and run `gnuplot %s.gp` (writes %s.svg and %s.png).\n"
-            "# Data: %s (t,x,y,h: the depth on each cell of the shallow-water grid).\n",
-            title, name, name, name, csv);
-    script_begin(f, name, 520, 900);
     fprintf(f,
             "  set title \"%s\" noenhanced\n"
             "  set size ratio -1\n  set xlabel 'x [m] (across)'\n  set ylabel 'y [m] (along)'\n"
