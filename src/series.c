@@ -201,6 +201,7 @@ struct fbSeriesWriter {
     size_t text_used, text_size;
     /* NetCDF */
     int nc, time_var, chunk, buffered;
+    long blocks; /* written so far (NC_REOPEN_BLOCKS) */
     double* tbuf[2];
     int var_count;
     SeriesVar* vars;
@@ -481,12 +482,6 @@ static fbStatus nc_define_var(fbSeriesWriter* w, const DimPlan* p, int i, Series
     if (st == NC_NOERR) {
         st = nc_def_var_fill(w->nc, v->varid, 1, NULL);
     }
-    if (st == NC_NOERR) {
-        /* A cache of two chunks, the written ones evicted first: every chunk is written whole
-         * once, so a larger cache only grows with the record (HDF5 keeps what fits). */
-        size_t bytes = 2 * (size_t)w->chunk * (size_t)v->width * sizeof(double);
-        st = nc_set_var_chunk_cache(w->nc, v->varid, bytes, 7, 1.0f);
-    }
     fbStatus fs = FB_OK;
     if (st == NC_NOERR) {
         fs = put_text_att(w, v->varid, "units", c->units, msg, msg_size);
@@ -506,6 +501,19 @@ static fbStatus nc_define_var(fbSeriesWriter* w, const DimPlan* p, int i, Series
     free(names);
     NCX(st);
     return fs;
+}
+
+/* Sets the cache of two chunks of every variable (per open: nc_open forgets it). */
+static int nc_set_caches(const fbSeriesWriter* w) {
+    int st =
+        nc_set_var_chunk_cache(w->nc, w->time_var, 2 * (size_t)w->chunk * sizeof(double), 7, 1.0f);
+    for (int k = 0; st == NC_NOERR && k < w->var_count; ++k) {
+        /* A cache of two chunks, the written ones evicted first: every chunk is written whole
+         * once, so a larger cache only grows with the record (HDF5 keeps what fits). */
+        size_t bytes = 2 * (size_t)w->chunk * (size_t)w->vars[k].width * sizeof(double);
+        st = nc_set_var_chunk_cache(w->nc, w->vars[k].varid, bytes, 7, 1.0f);
+    }
+    return st;
 }
 
 /* Defines time, the dimensions, one variable per selected quantity and the attributes. */
@@ -535,7 +543,6 @@ static fbStatus nc_create_file(fbSeriesWriter* w, const fbSeriesWriterDef* def, 
     PLAN_NCX(nc_def_dim(w->nc, "time", NC_UNLIMITED, &tdim));
     PLAN_NCX(nc_def_var(w->nc, "time", NC_DOUBLE, 1, &tdim, &w->time_var));
     PLAN_NCX(nc_def_var_chunking(w->nc, w->time_var, NC_CHUNKED, &tchunk));
-    PLAN_NCX(nc_set_var_chunk_cache(w->nc, w->time_var, 2 * tchunk * sizeof(double), 7, 1.0f));
     static const char* const time_atts[][2] = {
         {"units", "s"},
         {"standard_name", "time"},
@@ -585,6 +592,10 @@ static fbStatus nc_create_file(fbSeriesWriter* w, const fbSeriesWriterDef* def, 
         fs = put_text_att(w, NC_GLOBAL, atts[a][0], atts[a][1], msg, msg_size);
     }
     if (fs == FB_OK) {
+        int s_ = nc_set_caches(w);
+        fs = s_ == NC_NOERR ? FB_OK : io_fail(w, msg, msg_size, "write", nc_reason(s_));
+    }
+    if (fs == FB_OK) {
         int s_ = nc_enddef(w->nc);
         fs = s_ == NC_NOERR ? FB_OK : io_fail(w, msg, msg_size, "write", nc_reason(s_));
     }
@@ -598,6 +609,13 @@ static fbStatus nc_create_file(fbSeriesWriter* w, const fbSeriesWriterDef* def, 
     return fs == FB_OK && (!w->tbuf[0] || !w->tbuf[1]) ? FB_ERR_NOMEM : fs;
 }
 
+/* The file is closed and opened again after this many blocks: HDF5 keeps the index nodes of
+ * every chunk written in its metadata cache while the file is open (about 330 bytes a chunk
+ * here, measured with a test program writing 20 variables of 256 x 38 values), so a 12-hour
+ * bridge record grew by 11 MB and took longer the more it held; a reopened file starts with
+ * an empty cache and appends from the index on disk. */
+#define NC_REOPEN_BLOCKS 64
+
 /* Writes block b's `count` rows from row `start` of every variable. */
 static fbStatus nc_put_block(fbSeriesWriter* w, int b, long start_row, int count, char* msg,
                              size_t msg_size) {
@@ -607,6 +625,13 @@ static fbStatus nc_put_block(fbSeriesWriter* w, int b, long start_row, int count
     for (int k = 0; k < w->var_count; ++k) {
         counts[1] = (size_t)w->vars[k].width;
         NCX(nc_put_vara_double(w->nc, w->vars[k].varid, start, counts, w->vars[k].buf[b]));
+    }
+    if (++w->blocks % NC_REOPEN_BLOCKS == 0) {
+        int st = nc_close(w->nc);
+        w->nc = -1;
+        NCX(st);
+        NCX(nc_open(w->path, NC_WRITE, &w->nc));
+        NCX(nc_set_caches(w));
     }
     return FB_OK;
 }
