@@ -626,12 +626,25 @@ static fbStatus nc_put_block(fbSeriesWriter* w, int b, long start_row, int count
         counts[1] = (size_t)w->vars[k].width;
         NCX(nc_put_vara_double(w->nc, w->vars[k].varid, start, counts, w->vars[k].buf[b]));
     }
-    if (++w->blocks % NC_REOPEN_BLOCKS == 0) {
-        int st = nc_close(w->nc);
-        w->nc = -1;
-        NCX(st);
-        NCX(nc_open(w->path, NC_WRITE, &w->nc));
-        NCX(nc_set_caches(w));
+    return FB_OK;
+}
+
+/* Closes the file and opens it again (NC_REOPEN_BLOCKS), in the caller's thread, where the
+ * library silenced HDF5's error reports when it was initialised. */
+static fbStatus nc_reopen(fbSeriesWriter* w, char* msg, size_t msg_size) {
+    int st = nc_close(w->nc);
+    w->nc = -1;
+    NCX(st);
+    NCX(nc_open(w->path, NC_WRITE, &w->nc));
+    NCX(nc_set_caches(w));
+    /* The variables' metadata read here, not lazily at the first write in the writer's
+     * thread (netCDF 4.9.0 probes the quantize attributes with HDF5's error reports on in
+     * any thread but the one that initialised it: Unidata/netcdf-c#2674). */
+    int nvars = 0;
+    NCX(nc_inq_nvars(w->nc, &nvars));
+    for (int k = 0; k < nvars; ++k) {
+        int shuffle, deflate, level;
+        NCX(nc_inq_var_deflate(w->nc, k, &shuffle, &deflate, &level));
     }
     return FB_OK;
 }
@@ -686,10 +699,15 @@ static fbStatus nc_flush(fbSeriesWriter* w, char* msg, size_t msg_size) {
         return FB_OK;
     }
     long start = w->rows - w->buffered;
-    fbStatus st;
-    if (!w->threaded) {
+    fbStatus st = FB_OK;
+    if (w->blocks > 0 && w->blocks % NC_REOPEN_BLOCKS == 0) {
+        st = nc_wait(w, msg, msg_size); /* the background writer idle */
+        st = st == FB_OK ? nc_reopen(w, msg, msg_size) : st;
+    }
+    ++w->blocks;
+    if (st == FB_OK && !w->threaded) {
         st = nc_put_block(w, w->fill, start, w->buffered, msg, msg_size);
-    } else if ((st = nc_wait(w, msg, msg_size)) == FB_OK) {
+    } else if (st == FB_OK && (st = nc_wait(w, msg, msg_size)) == FB_OK) {
         pthread_mutex_lock(&w->lock);
         w->job_block = w->fill;
         w->job_start = start;
@@ -826,7 +844,9 @@ fbStatus fb_series_writer_close(fbSeriesWriter* w, char* msg, size_t msg_size) {
             fbStatus waited = nc_wait(w, msg, msg_size);
             st = st == FB_OK ? waited : st;
         }
-        nc_stop(w);
+    }
+    nc_stop(w); /* also after a failed reopen (no file open) */
+    if (w->nc >= 0) {
         int s_ = nc_close(w->nc);
         if (s_ != NC_NOERR && st == FB_OK) {
             st = io_fail(w, msg, msg_size, "write", nc_reason(s_));

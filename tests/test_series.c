@@ -1,4 +1,5 @@
 /* The time-series writers and reader (series.h) and the 17-digit number text (numtext.h). */
+#define _POSIX_C_SOURCE 200809L
 #include <float.h>
 #include <math.h>
 #include <setjmp.h>
@@ -216,6 +217,47 @@ static void round_trip_both_formats(void** state) {
     fb_series_layout_destroy(l);
 }
 
+/* A record of many blocks (the file closed and opened again every 64 of them, src/series.c)
+ * reads back bit for bit, written in the caller's thread and by the background writer, and
+ * nothing is printed on stderr (netCDF 4.9.0 lets HDF5 report its attribute probes in a
+ * thread it was not initialised in). */
+static void reopened_file_reads_back(void** state) {
+    (void)state;
+    fbSeriesLayout* l = small_layout();
+    char nc[64], bg[64], err[64], msg[256];
+    snprintf(nc, sizeof nc, "reopen_%d.nc", (int)getpid());
+    snprintf(bg, sizeof bg, "reopen_bg_%d.nc", (int)getpid());
+    snprintf(err, sizeof err, "reopen_%d.err", (int)getpid());
+    long rows = 4 * 64 * 3 + 3; /* 193 blocks of 4 rows: three reopens and a part block */
+    fflush(stderr);
+    int saved = dup(STDERR_FILENO);
+    FILE* e = fopen(err, "w");
+    assert_non_null(e);
+    assert_true(saved >= 0 && dup2(fileno(e), STDERR_FILENO) >= 0);
+    write_rows(l, NULL, FB_SERIES_NETCDF, nc, rows, 4, 0);
+    write_rows(l, NULL, FB_SERIES_NETCDF, bg, rows, 4, 1);
+    fflush(stderr);
+    assert_true(dup2(saved, STDERR_FILENO) >= 0);
+    close(saved);
+    assert_int_equal(fseek(e, 0, SEEK_END), 0);
+    long printed = ftell(e);
+    fclose(e);
+    assert_int_equal(printed, 0);
+    const char* paths[2] = {nc, bg};
+    for (int f = 0; f < 2; ++f) {
+        fbSeriesTable t;
+        assert_int_equal(fb_series_read(paths[f], &t, msg, sizeof msg), FB_OK);
+        for (int c = 0; c < 6; ++c) {
+            check_rows(&t, fb_series_layout_channel(l, c)->name, c, rows);
+        }
+        fb_series_table_free(&t);
+    }
+    remove(nc);
+    remove(bg);
+    remove(err);
+    fb_series_layout_destroy(l);
+}
+
 /* A selection writes the union of the selected pontoons for every selected quantity. */
 static void selection_in_netcdf(void** state) {
     (void)state;
@@ -290,10 +332,11 @@ static void full_disk_is_an_error(void** state) {
 
 int main(void) {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(numtext_round_trips),      cmocka_unit_test(numtext_special_values),
-        cmocka_unit_test(layout_refuses_clashes),   cmocka_unit_test(select_by_patterns),
-        cmocka_unit_test(round_trip_both_formats),  cmocka_unit_test(selection_in_netcdf),
-        cmocka_unit_test(csv_errors_name_the_line), cmocka_unit_test(full_disk_is_an_error),
+        cmocka_unit_test(numtext_round_trips),     cmocka_unit_test(numtext_special_values),
+        cmocka_unit_test(layout_refuses_clashes),  cmocka_unit_test(select_by_patterns),
+        cmocka_unit_test(round_trip_both_formats), cmocka_unit_test(reopened_file_reads_back),
+        cmocka_unit_test(selection_in_netcdf),     cmocka_unit_test(csv_errors_name_the_line),
+        cmocka_unit_test(full_disk_is_an_error),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
