@@ -152,8 +152,10 @@ typedef struct Work {
     double* tau;  /* 2 MAX_ORDER: the QR's reflectors */
     double* work; /* lwork */
     int lwork;
-    double* phr; /* nf x MAX_ORDER: the basis, re */
-    double* phi; /* ... im */
+    double* phr;        /* nf x MAX_ORDER: the basis, re */
+    double* phi;        /* ... im */
+    const double* grid; /* the passivity check's PASSIVITY_GRID + nf frequencies (shared) */
+    int threads;        /* of the passivity check */
 } Work;
 
 /* Solves min ||a x - b|| (a: m x n column-major, overwritten; b: m, x in its first n). Columns
@@ -570,15 +572,18 @@ static double hermitian_min(const fbRadiationFit* fit, const int* mask, const do
     return info == 0 ? ev[0] : -INFINITY;
 }
 
-/* The grid's frequency k of PASSIVITY_GRID + the table's. */
-static double grid_w(const fbRadiation* rad, int k) {
+/* The check's grid: PASSIVITY_GRID log-spaced frequencies from a tenth of the table's first to
+ * ten times its last, then the table's; into grid (PASSIVITY_GRID + rad->count values). */
+static void grid_make(const fbRadiation* rad, double* grid) {
     double w_lo = rad->w[0] / 10.0, w_hi = 10.0 * rad->w[rad->count - 1];
-    return k < PASSIVITY_GRID ? w_lo * pow(w_hi / w_lo, (double)k / (PASSIVITY_GRID - 1))
-                              : rad->w[k - PASSIVITY_GRID];
+    for (int k = 0; k < PASSIVITY_GRID + rad->count; ++k) {
+        grid[k] = k < PASSIVITY_GRID ? w_lo * pow(w_hi / w_lo, (double)k / (PASSIVITY_GRID - 1))
+                                     : rad->w[k - PASSIVITY_GRID];
+    }
 }
 
 /* The scale of the check: 1 / sqrt(max Re K^_ii) over the grid (1 where no diagonal is fitted). */
-static void passivity_scale(const fbRadiationFit* fit, const fbRadiation* rad, double s[6]) {
+static void passivity_scale(const fbRadiationFit* fit, const Work* wk, double s[6]) {
     for (int i = 0; i < 6; ++i) {
         s[i] = 1.0;
         for (int p = 0; p < fit->pair_count; ++p) {
@@ -589,7 +594,7 @@ static void passivity_scale(const fbRadiationFit* fit, const fbRadiation* rad, d
             double peak = 0.0;
             for (int k = 0; k < PASSIVITY_GRID; ++k) {
                 double re, im;
-                fb_radiation_pair_eval(pr, grid_w(rad, k), &re, &im);
+                fb_radiation_pair_eval(pr, wk->grid[k], &re, &im);
                 peak = fmax(peak, re);
             }
             s[i] = peak > 0.0 ? 1.0 / sqrt(peak) : 1.0;
@@ -597,20 +602,72 @@ static void passivity_scale(const fbRadiationFit* fit, const fbRadiation* rad, d
     }
 }
 
-/* The smallest eigenvalue of the fitted pairs in `mask` (NULL: all) together over the grid,
- * and where. */
-static double passivity(const fbRadiationFit* fit, const int* mask, const fbRadiation* rad,
-                        const double s[6], double* work, int lwork, double* where) {
-    double lo = INFINITY;
-    *where = 0.0;
-    for (int k = 0; k < PASSIVITY_GRID + rad->count; ++k) {
-        double w = grid_w(rad, k);
-        double e = hermitian_min(fit, mask, s, w, work, lwork);
-        if (e < lo) {
-            lo = e;
-            *where = w;
+/* A part of the passivity check: grid points k0, k0 + step, ... of its grid. */
+typedef struct GridJob {
+    const fbRadiationFit* fit;
+    const int* mask;
+    const double* s;
+    const double* grid;
+    int k0, step, count, lwork;
+    double* work;
+    double lo; /* the smallest eigenvalue in the part */
+    int lo_k;  /* its first grid point, -1 when none */
+} GridJob;
+
+static void* grid_part(void* user) {
+    GridJob* g = user;
+    g->lo = INFINITY;
+    g->lo_k = -1;
+    for (int k = g->k0; k < g->count; k += g->step) {
+        double e = hermitian_min(g->fit, g->mask, g->s, g->grid[k], g->work, g->lwork);
+        if (e < g->lo) {
+            g->lo = e;
+            g->lo_k = k;
         }
     }
+    return NULL;
+}
+
+/* The smallest eigenvalue of the fitted pairs in `mask` (NULL: all) together over the grid,
+ * and where (its first grid point): in wk->threads threads, each taking every threads-th grid
+ * point, so that the result is the same for any number. */
+static double passivity(const fbRadiationFit* fit, const int* mask, const Work* wk,
+                        const double s[6], double* where) {
+    enum { MAX_THREADS = 8 };
+    int count = PASSIVITY_GRID + wk->nf;
+    int threads = wk->threads < 1 ? 1 : wk->threads > MAX_THREADS ? MAX_THREADS : wk->threads;
+    GridJob job[MAX_THREADS];
+    pthread_t id[MAX_THREADS];
+    int started[MAX_THREADS] = {0};
+    for (int t = 0; t < threads; ++t) {
+        job[t] = (GridJob){fit, mask, s, wk->grid, t, threads, count, wk->lwork, NULL, 0.0, -1};
+        job[t].work = t == 0 ? wk->work : malloc((size_t)wk->lwork * sizeof *job[t].work);
+        started[t] = t > 0 && job[t].work && pthread_create(id + t, NULL, grid_part, job + t) == 0;
+    }
+    grid_part(job);
+    for (int t = 1; t < threads; ++t) {
+        if (started[t]) {
+            pthread_join(id[t], NULL);
+        } else {
+            /* A thread that could not start (or had no memory): its part here. */
+            double* own = job[t].work;
+            job[t].work = wk->work;
+            grid_part(job + t);
+            job[t].work = own;
+        }
+    }
+    double lo = INFINITY;
+    int lo_k = -1;
+    for (int t = 0; t < threads; ++t) {
+        if (job[t].lo_k >= 0 && (job[t].lo < lo || (job[t].lo == lo && job[t].lo_k < lo_k))) {
+            lo = job[t].lo;
+            lo_k = job[t].lo_k;
+        }
+        if (t > 0) {
+            free(job[t].work);
+        }
+    }
+    *where = lo_k >= 0 ? wk->grid[lo_k] : 0.0;
     return lo;
 }
 
@@ -825,8 +882,8 @@ static fbStatus block_damp(fbRadiationFit* fit, const fbRadiation* rad, const do
                            Work* wk, char* why, size_t why_size) {
     double lo = -INFINITY, where = 0.0, s[6];
     for (int round = 0; round <= DAMPING_ROUNDS; ++round) {
-        passivity_scale(fit, rad, s);
-        lo = passivity(fit, mask, rad, s, wk->work, wk->lwork, &where);
+        passivity_scale(fit, wk, s);
+        lo = passivity(fit, mask, wk, s, &where);
         if (lo >= -PASSIVITY_TOL || round == DAMPING_ROUNDS) {
             break;
         }
@@ -1078,7 +1135,13 @@ fbStatus fb_radiation_fit_create(const fbRadiation* radiation, const double A_in
     fbRadiationFit* fit = calloc(1, sizeof *fit);
     Work wk;
     double norm[36];
-    st = work_create(&wk, radiation) && fit ? FB_OK : FB_ERR_NOMEM;
+    double* grid = malloc((size_t)(PASSIVITY_GRID + radiation->count) * sizeof *grid);
+    st = work_create(&wk, radiation) && fit && grid ? FB_OK : FB_ERR_NOMEM;
+    if (grid) {
+        grid_make(radiation, grid);
+    }
+    wk.grid = grid;
+    wk.threads = def->threads;
     if (st == FB_OK) {
         memcpy(fit->A_inf, A_inf, sizeof fit->A_inf);
         st = fit_pairs(fit, radiation, dofs, wk.hr, wk.hi, norm);
@@ -1103,14 +1166,14 @@ fbStatus fb_radiation_fit_create(const fbRadiation* radiation, const double A_in
     }
     if (st == FB_OK) {
         double s[6];
-        passivity_scale(fit, radiation, s);
-        fit->passivity_min =
-            passivity(fit, NULL, radiation, s, wk.work, wk.lwork, &fit->passivity_w);
+        passivity_scale(fit, &wk, s);
+        fit->passivity_min = passivity(fit, NULL, &wk, s, &fit->passivity_w);
         fit->passive = fit->passivity_min >= -PASSIVITY_TOL;
         fit->grid_count = PASSIVITY_GRID + radiation->count;
         own_a_inf(fit, radiation);
     }
     work_free(&wk);
+    free(grid);
     if (st != FB_OK) {
         fb_radiation_fit_destroy(fit);
         return st == FB_ERR_NOMEM ? fb_fail(st, msg, msg_size, "out of memory for the fits") : st;

@@ -256,7 +256,8 @@ static void test_pontoon53(void** state) {
     assert_int_equal(fitted, 10);
     assert_int_equal(dropped, 0);
 
-    /* The pairs fitted in 2 and in 3 threads: the same fits, bit for bit. */
+    /* The pairs fitted and the passivity checked in 2 and in 3 threads: the same fits and the
+     * same check, bit for bit. */
     for (int threads = 2; threads <= 3; ++threads) {
         fbRadiationFit* par = fit_wamit(PONTOON53, 27.24, threads, &fitted, &dropped);
         assert_int_equal(par->pair_count, fit->pair_count);
@@ -271,6 +272,7 @@ static void test_pontoon53(void** state) {
                                 2 * (size_t)a->mode_count * sizeof *a->residue);
         }
         assert_true(par->passivity_min == fit->passivity_min);
+        assert_true(par->passivity_w == fit->passivity_w);
         fb_radiation_fit_destroy(par);
     }
     fb_radiation_fit_destroy(fit);
