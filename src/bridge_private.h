@@ -21,4 +21,10 @@ fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef
  * that compare the two (src/bridge_sim.c). */
 void fb_bridge_sim_state_low_rank(fbBridgeSimState* state, int on);
 
+/* Holds the whole structure still (on = 1: every reduced dof's displacement, velocity and
+ * acceleration stay zero, as a single pontoon's held dofs, while the waves and the decks' water
+ * go on) or lets it move (0, the default), for tests that compare a bridge's pontoon with a
+ * single pontoon held at its place (src/bridge_sim.c). Holding puts the state at rest. */
+void fb_bridge_sim_state_hold(const fbBridgeSim* model, fbBridgeSimState* state, int on);
+
 #endif

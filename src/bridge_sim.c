@@ -91,7 +91,10 @@ struct fbBridgeSimState {
     double* ring;
     int *newest, *filled;
     double *hist, *hist_prev, *mem_alpha; /* np x 6 each [N, N m] */
-    fbDeckLoads* deck; /* deck loads at the end of the step (and lagged into the next) */
+    fbDeckLoads* deck;   /* deck loads at the end of the step (and lagged into the next) */
+    fbSimDeckState** ds; /* np: each body's deck model state (the water on a swe deck) */
+    double* body_xa;     /* np x 12: each body's motion and acceleration at t_n (body frame) */
+    int hold;            /* 1: the structure held still (fb_bridge_sim_state_hold) */
     int iterations;
     long unconverged, factorisations;
 };
@@ -104,6 +107,80 @@ fbBridgeSimDef fb_bridge_sim_def_default(void) {
     d.bridge = fb_bridge_def_default();
     d.nu_sea_direction = NAN;
     return d;
+}
+
+fbBridgeDeckModel fb_bridge_deck_model_default(void) {
+    fbBridgeDeckModel d;
+    memset(&d, 0, sizeof d);
+    d.flow = FB_DECK_CELLS;
+    d.swe = fb_deck_model_def_default().swe;
+    return d;
+}
+
+fbStatus fb_bridge_deck_models_check(const fbBridgeSimDef* def, char* field, size_t field_size,
+                                     char* msg, size_t msg_size) {
+    const int np = def->bridge.pontoon_count;
+    if (def->deck_model_count < 0 || def->deck_model_count > FB_BRIDGE_MAX_DECK_MODELS) {
+        snprintf(field, field_size, "deck_models");
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "must list 0 to %d entries, got %d",
+                       FB_BRIDGE_MAX_DECK_MODELS, def->deck_model_count);
+    }
+    /* Which entry names each pontoon, to find one named twice. */
+    int named[FB_BRIDGE_MAX_PONTOONS];
+    for (int p = 0; p < FB_BRIDGE_MAX_PONTOONS; ++p) {
+        named[p] = -1;
+    }
+    for (int i = 0; i < def->deck_model_count; ++i) {
+        const fbBridgeDeckModel* e = def->deck_models + i;
+        if (e->flow != FB_DECK_CELLS && e->flow != FB_DECK_SWE) {
+            snprintf(field, field_size, "deck_models[%d].deck", i);
+            return fb_fail(FB_ERR_INVALID, msg, msg_size, "must be cells or swe, got %d",
+                           (int)e->flow);
+        }
+        snprintf(field, field_size, "deck_models[%d].pontoons", i);
+        if (!e->all && (e->pontoon_count < 1 || e->pontoon_count > FB_BRIDGE_MAX_PONTOONS)) {
+            return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                           "must be all or a list of 1 to %d pontoon numbers, got %d numbers",
+                           FB_BRIDGE_MAX_PONTOONS, e->pontoon_count);
+        }
+        const int count = e->all ? np : e->pontoon_count;
+        for (int k = 0; k < count; ++k) {
+            const int p = e->all ? k : e->pontoons[k];
+            if (p < 0 || p >= np) {
+                return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                               "pontoon %d does not exist: the bridge has pontoons 1 to %d "
+                               "(bridge.pontoons)",
+                               p + 1, np);
+            }
+            if (named[p] >= 0) {
+                return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                               "pontoon %d is named twice (%s deck_models[%d]); a pontoon has "
+                               "one deck model",
+                               p + 1, named[p] == i ? "in this list, as in" : "here and in",
+                               named[p]);
+            }
+            named[p] = i;
+        }
+    }
+    return FB_OK;
+}
+
+fbDeckModelDef fb_bridge_pontoon_deck_model(const fbBridgeSimDef* def, const fbDeckModelDef* model,
+                                            int p) {
+    fbDeckModelDef md = *model;
+    for (int i = 0; i < def->deck_model_count; ++i) {
+        const fbBridgeDeckModel* e = def->deck_models + i;
+        int in = e->all;
+        for (int k = 0; k < e->pontoon_count && !in; ++k) {
+            in = e->pontoons[k] == p;
+        }
+        if (in) {
+            md.flow = e->flow;
+            md.swe = e->swe;
+            break;
+        }
+    }
+    return md;
 }
 
 /* Writes a sentence into msg and returns status. */
@@ -420,9 +497,9 @@ fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef
                                    size_t msg_size) {
     *out = NULL;
     char text[256];
-    if (model->flow == FB_DECK_SWE) {
-        return bs_fail(FB_ERR_INVALID, msg, msg_size,
-                       "model.deck: the bridge solver has the cell model only (not swe)");
+    char field[64];
+    if (fb_bridge_deck_models_check(def, field, sizeof field, text, sizeof text) != FB_OK) {
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "bridge.%s: %s", field, text);
     }
     if (sim->deck != FB_DECK_IMPLICIT && sim->deck != FB_DECK_LAGGED && sim->deck != FB_DECK_OFF) {
         return bs_fail(FB_ERR_INVALID, msg, msg_size, "simulation.deck: unknown coupling");
@@ -492,8 +569,9 @@ fbStatus fb_bridge_sim_create_like(const fbBridgeSimDef* def, const fbPontoonDef
             sd.eta0[i] = 0.0;
             sd.eta_dot0[i] = 0.0;
         }
-        /* nu: table's auto heading relative to this pontoon's own long axis. */
-        fbDeckModelDef md = *model;
+        /* Its deck model (bridge.deck_models, else model.deck); nu: table's auto heading
+         * relative to this pontoon's own long axis. */
+        fbDeckModelDef md = fb_bridge_pontoon_deck_model(def, model, p);
         if (isnan(md.nu_heading) && !isnan(def->nu_sea_direction)) {
             md.nu_heading = def->nu_sea_direction - pt->heading;
         }
@@ -704,6 +782,11 @@ void fb_bridge_sim_state_destroy(fbBridgeSimState* s) {
     free(s->cursor);
     free(s->loads);
     free(s->deck);
+    for (int p = 0; s->ds && s->ds[p]; ++p) {
+        fb_sim_deck_state_destroy(s->ds[p]);
+    }
+    free(s->ds);
+    free(s->body_xa);
     free(s->ring);
     free(s->newest);
     free(s->filled);
@@ -722,10 +805,13 @@ void fb_bridge_sim_state_destroy(fbBridgeSimState* s) {
 /* Every body's loads at global state (x, v, a) with the elevations `zeta` and channels `ch`,
  * summed into the reduced load vector F; each body's loads kept in s->loads, and with `blocks`
  * non-NULL the symmetric deck block of the iteration matrix (body frame, heave..pitch, dm and
- * dx the integrator's scales). */
+ * dx the integrator's scales). `in_step`: (x, v, a) is a step's trial state at the alpha point,
+ * whose deck loads each body's deck model gives (fb_sim_deck_step_loads); else a state as it
+ * is (the cell model's loads, as the single pontoon's initial acceleration takes them). */
 static void body_loads(const fbBridgeSim* m, fbBridgeSimState* s, const double* zeta,
                        const double* ch, const double* x, const double* v, const double* a,
-                       double* F, double* blocks, double dm, double dx) {
+                       double* F, double* blocks, double dm, double dx, int in_step) {
+    const int implicit = m->run.deck == FB_DECK_IMPLICIT;
     memset(F, 0, (size_t)m->n * sizeof F[0]);
     for (int p = 0; p < m->np; ++p) {
         const double* R = m->R + 9 * p;
@@ -735,7 +821,19 @@ static void body_loads(const fbBridgeSim* m, fbBridgeSimState* s, const double* 
         pontoon_motion(m, p, a, ab);
         fbBodyLoads* L = s->loads + p;
         fb_sim_body_loads(m->body[p], zeta + m->zoff[p], ch + NCH * p, xb, vb, ab,
-                          m->run.deck == FB_DECK_IMPLICIT, L);
+                          implicit && !in_step, L);
+        double mass_scale = dm;
+        if (implicit && in_step) {
+            /* The body's deck model at the alpha point, from the step's start. */
+            const double* xa = s->body_xa + 12 * p;
+            fbDeckLoads* D = &L->deck;
+            mass_scale = fb_sim_deck_step_loads(m->body[p], s->ds[p], zeta + m->zoff[p],
+                                                s->zeta_now + m->zoff[p], xa, xa + 6, s->deck + p,
+                                                xb, ab, dm, D);
+            L->F[2] += D->Fz + D->dFz;
+            L->F[3] += D->Mx + D->dMx;
+            L->F[4] += D->My + D->dMy;
+        }
         if (m->run.deck == FB_DECK_LAGGED) {
             /* The previous step's deck loads, as an applied load. */
             const fbDeckLoads* D = s->deck + p;
@@ -767,23 +865,36 @@ static void body_loads(const fbBridgeSim* m, fbBridgeSimState* s, const double* 
                 for (int j = 0; j < 3; ++j) {
                     double kij = D->tangent[i][j] + D->corr_tangent[i][j];
                     double kji = D->tangent[j][i] + D->corr_tangent[j][i];
-                    b[3 * i + j] =
-                        dm * 0.5 * (D->inertia[i][j] + D->inertia[j][i]) - dx * 0.5 * (kij + kji);
+                    b[3 * i + j] = mass_scale * 0.5 * (D->inertia[i][j] + D->inertia[j][i]) -
+                                   dx * 0.5 * (kij + kji);
                 }
             }
         }
     }
 }
 
-/* Each body's deck loads at the state's end-of-step motion (what is written out). */
-static void end_deck_loads(const fbBridgeSim* m, fbBridgeSimState* s) {
+/* Each body's deck loads at the state's motion (what is written out): at the end of a step
+ * (`step_end`: the decks' water moves on with it; FB_ERR_NUMERIC naming the pontoon when a
+ * shallow-water deck fails), or of the state as it is. */
+static fbStatus end_deck_loads(const fbBridgeSim* m, fbBridgeSimState* s, int step_end, char* msg,
+                               size_t msg_size) {
     for (int p = 0; p < m->np; ++p) {
         double xb[6], ab[6];
         pontoon_motion(m, p, s->x, xb);
         pontoon_motion(m, p, s->a, ab);
-        fbDeckInput in = {s->zeta_now + m->zoff[p], {xb[2], xb[3], xb[4]}, {ab[2], ab[3], ab[4]}};
-        fb_deck_loads(fb_sim_deck(m->body[p]), &in, s->deck + p, NULL, NULL);
+        const double* zeta = s->zeta_now + m->zoff[p];
+        if (!step_end) {
+            fb_sim_deck_loads_now(m->body[p], s->ds[p], zeta, xb, ab, s->deck + p);
+            continue;
+        }
+        char text[256];
+        fbStatus st = fb_sim_deck_step_end(m->body[p], s->ds[p], zeta, xb, ab, s->t, s->deck + p,
+                                           text, sizeof text);
+        if (st != FB_OK) {
+            return fb_fail(st, msg, msg_size, "pontoon %d (p%02d): %s", p + 1, p + 1, text);
+        }
     }
+    return FB_OK;
 }
 
 fbStatus fb_bridge_sim_state_create(const fbBridgeSim* m, fbBridgeSimState** out) {
@@ -811,6 +922,8 @@ fbStatus fb_bridge_sim_state_create(const fbBridgeSim* m, fbBridgeSimState** out
     s->cursor = calloc(np + 1, sizeof *s->cursor);
     s->loads = calloc(np, sizeof *s->loads);
     s->deck = calloc(np, sizeof *s->deck);
+    s->ds = calloc(np + 1, sizeof *s->ds);
+    s->body_xa = calloc(np * 12, sizeof(double));
     s->ring = calloc(m->mem_off[m->np] > 0 ? m->mem_off[m->np] : 1, sizeof(double));
     s->newest = calloc(np, sizeof *s->newest);
     s->filled = calloc(np, sizeof *s->filled);
@@ -822,14 +935,15 @@ fbStatus fb_bridge_sim_state_create(const fbBridgeSim* m, fbBridgeSimState** out
     s->cap_R = calloc(qc * qc, sizeof(double));
     s->cap_T = calloc(qc * qc, sizeof(double));
     s->cap_w = calloc(2 * qc, sizeof(double));
-    ok = ok && s->wet && s->cap_R && s->cap_T && s->cap_w;
+    ok = ok && s->wet && s->cap_R && s->cap_T && s->cap_w && s->ds && s->body_xa;
     ok = ok && s->ring && s->newest && s->filled && s->hist && s->hist_prev && s->mem_alpha;
     ok = ok && s->jw_blocks && s->cur_blocks && s->zeta_now && s->zeta_prev && s->zeta_alpha &&
          s->ch_now && s->ch_prev && s->ch_alpha && s->cursor && s->loads && s->deck &&
          fb_beam_band_create(m->bridge->beam, &s->Jw) == FB_OK &&
          fb_beam_band_ldl_create(m->J0f, &s->Jwl) == FB_OK;
     for (int p = 0; ok && p < m->np; ++p) {
-        ok = fb_forcing_cursor_create(fb_sim_forcing(m->body[p]), s->cursor + p) == FB_OK;
+        ok = fb_forcing_cursor_create(fb_sim_forcing(m->body[p]), s->cursor + p) == FB_OK &&
+             fb_sim_deck_state_create(m->body[p], s->ds + p) == FB_OK;
     }
     if (!ok) {
         fb_bridge_sim_state_destroy(s);
@@ -885,7 +999,7 @@ void fb_bridge_sim_state_set(const fbBridgeSim* m, fbBridgeSimState* s, const do
 
     /* M a = F(x, v, 0) - C v - K x; the deck's water inertia is left out. */
     if (m->Mf) {
-        body_loads(m, s, s->zeta_now, s->ch_now, s->x, s->v, s->a, s->F, NULL, 0.0, 0.0);
+        body_loads(m, s, s->zeta_now, s->ch_now, s->x, s->v, s->a, s->F, NULL, 0.0, 0.0, 0);
         fb_beam_band_multiply(m->C, s->v, s->tmp);
         for (int i = 0; i < m->n; ++i) {
             s->a[i] = s->F[i] - s->tmp[i];
@@ -897,7 +1011,7 @@ void fb_bridge_sim_state_set(const fbBridgeSim* m, fbBridgeSimState* s, const do
         fb_beam_band_solve(m->Mf, s->a, 1);
     }
     memcpy(s->a_prev, s->a, bytes);
-    end_deck_loads(m, s);
+    end_deck_loads(m, s, 0, NULL, 0);
 }
 
 /* Cholesky factor of a symmetric positive definite m x m matrix (row-major, leading dimension
@@ -1170,6 +1284,13 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
         }
     }
 
+    /* Each body's deck model starts the step from its motion at t_n. */
+    for (int p = 0; p < m->np; ++p) {
+        pontoon_motion(m, p, s->x, s->body_xa + 12 * p);
+        pontoon_motion(m, p, s->a, s->body_xa + 12 * p + 6);
+        fb_sim_deck_step_begin(s->ds[p]);
+    }
+
     /* Newton iterations on the new acceleration, predicted from the last two. */
     fb_galpha_predict(n, s->step, s->a, s->a_prev, s->a1);
     double dm, dv, dx;
@@ -1186,7 +1307,14 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
          * with the slopes of J0, so later iterations add J0 da, one product for three
          * (docs/theory.md, "The bridge's step, fast"). */
         body_loads(m, s, s->zeta_alpha, s->ch_alpha, s->xf, s->vf, s->amid, s->F,
-                   implicit ? s->cur_blocks : NULL, dm, dx);
+                   implicit ? s->cur_blocks : NULL, dm, dx, 1);
+        if (s->hold) {
+            /* The structure held still: a_{n+1} = 0, the loads evaluated (the decks' water
+             * advanced) at rest. */
+            memset(s->a1, 0, (size_t)n * sizeof s->a1[0]);
+            converged = 1;
+            break;
+        }
         if (it == 1) {
             fb_beam_band_diag_multiply(m->Md, s->amid, s->lin);
             fb_beam_band_diag_multiply(m->Cd, s->vf, s->tmp);
@@ -1245,7 +1373,10 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
     s->iterations = it > m->run.max_iterations ? m->run.max_iterations : it;
     s->step += 1;
     s->t = (s->step - m->first_output) * dt;
-    end_deck_loads(m, s);
+    fbStatus st = end_deck_loads(m, s, 1, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
+    }
 
     /* Non-finite or runaway states end the run with the time named. */
     for (int i = 0; i < n; ++i) {
@@ -1314,6 +1445,27 @@ long fb_bridge_sim_low_rank_updates(const fbBridgeSimState* s) {
 void fb_bridge_sim_state_low_rank(fbBridgeSimState* s, int on) {
     s->low_rank_off = !on;
     s->jw_valid = 0;
+}
+
+void fb_bridge_sim_state_hold(const fbBridgeSim* m, fbBridgeSimState* s, int on) {
+    s->hold = on;
+    if (on) {
+        const size_t bytes = (size_t)m->n * sizeof(double);
+        memset(s->x, 0, bytes);
+        memset(s->v, 0, bytes);
+        memset(s->a, 0, bytes);
+        memset(s->a_prev, 0, bytes);
+        end_deck_loads(m, s, 0, NULL, 0);
+    }
+}
+
+int fb_bridge_sim_deck_flow(const fbBridgeSim* m, const fbBridgeSimState* s, int p, double* water,
+                            double* inflow, double* outflow) {
+    return fb_sim_deck_state_flow(m->body[p], s->ds[p], water, inflow, outflow);
+}
+
+int fb_bridge_sim_flow_depth(const fbBridgeSim* m, const fbBridgeSimState* s, int p, double* h) {
+    return fb_sim_deck_state_depth(m->body[p], s->ds[p], h);
 }
 
 double fb_bridge_sim_energy(const fbBridgeSim* m, const fbBridgeSimState* s) {

@@ -97,6 +97,55 @@ int fb_sim_probe_count(const fbSim* sim);
 void fb_sim_body_loads(const fbSim* sim, const double* zeta, const double* ch, const double x[6],
                        const double v[6], const double a[6], int with_deck, fbBodyLoads* out);
 
+/* ---- A body's deck model in the steps of a solver (the pontoon's, sim.c; the bridge's) ----
+ * Every body has one, whichever its deck model (model.deck: the cell model has no state of its
+ * own, the shallow-water model the water on deck), so a solver steps every body the same way:
+ * begin a step, take the loads at the alpha point in each Newton iteration (with the scale of
+ * their water mass in the iteration matrix), end the step with the loads of the accepted
+ * motion. */
+typedef struct fbSimDeckState fbSimDeckState;
+
+/* A deck state for a model at the start of a run (a dry deck). FB_ERR_NOMEM. */
+fbStatus fb_sim_deck_state_create(const fbSim* sim, fbSimDeckState** out);
+
+/* Frees a deck state. NULL is allowed. */
+void fb_sim_deck_state_destroy(fbSimDeckState* state);
+
+/* A new step begins: a flowing deck has not been advanced over it yet. */
+void fb_sim_deck_step_begin(fbSimDeckState* state);
+
+/* The deck loads and restoring correction at the alpha point of a step of implicit coupling
+ * (simulation.deck: implicit), for the trial motion x, a (body frame, at the alpha point) with
+ * the body's elevation rows `zeta_alpha` (at the alpha point) and `zeta_end` (at t_{n+1}), the
+ * step's start x_n, a_n and its deck loads end_n. `out` also gets the matrices whose block
+ * scale * inertia - dx * (tangent + corr_tangent) is -dF/da_{n+1} of the heave, roll and pitch
+ * loads (dx the integrator's slope of x_f); returns that scale: dm (the slope of a_m) for the
+ * cell model, 1 - alpha_f for the shallow-water model (its loads are those at t_{n+1} weighted
+ * at the alpha point; the flow is advanced over the step once, in the first call, and later
+ * calls correct its loads linearly). Never allocates. */
+double fb_sim_deck_step_loads(const fbSim* sim, fbSimDeckState* state, const double* zeta_alpha,
+                              const double* zeta_end, const double x_n[6], const double a_n[6],
+                              const fbDeckLoads* end_n, const double x[6], const double a[6],
+                              double dm, fbDeckLoads* out);
+
+/* Ends a step at time t [s] with the accepted motion x, a (body frame, at t_{n+1}) and the
+ * elevation rows `zeta_end`: the deck loads there into `out` (the shallow-water model's water
+ * moves on to the step's end; with lagged coupling it is advanced here). FB_ERR_NUMERIC with
+ * the time in msg when the shallow-water model failed. */
+fbStatus fb_sim_deck_step_end(const fbSim* sim, fbSimDeckState* state, const double* zeta_end,
+                              const double x[6], const double a[6], double t, fbDeckLoads* out,
+                              char* msg, size_t msg_size);
+
+/* The deck loads of the state as it is (the water now on a flowing deck) at motion x, a. */
+void fb_sim_deck_loads_now(const fbSim* sim, const fbSimDeckState* state, const double* zeta,
+                           const double x[6], const double a[6], fbDeckLoads* out);
+
+/* A flowing deck's water balance (fb_sim_deck_flow) and depth per flow cell (fb_sim_flow_depth);
+ * 0 with the cell model. */
+int fb_sim_deck_state_flow(const fbSim* sim, const fbSimDeckState* state, double* water,
+                           double* inflow, double* outflow);
+int fb_sim_deck_state_depth(const fbSim* sim, const fbSimDeckState* state, double* h);
+
 /* The radiation memory of a model (docs/theory.md section 8), for a solver that keeps the ring
  * of body-frame velocities itself (the bridge: one ring per pontoon). The ring's rows (0 without
  * the memory; the ring is dof-major, ring[j * count + row], as fbSimState's). */

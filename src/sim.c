@@ -127,17 +127,23 @@ struct fbSimState {
     fbDeckLoads lagged; /* previous step's deck loads, for FB_DECK_LAGGED */
     double* history;    /* radiation memory: ring of velocities, memory->count rows of 6 */
     int newest, filled;
-    double mem_prev[6];          /* memory force at t_n [N, N m] */
-    fbSweState* swe_now;         /* the water on deck at t_n (model.deck: swe) */
-    fbSweState* swe_trial;       /* scratch: the trial step's end */
-    int swe_failed;              /* the last trial advance failed */
-    int swe_have_trial;          /* the flow has been advanced in this step */
-    fbDeckLoads swe_pred;        /* its loads with the first iteration's motion */
-    double swe_x1[6], swe_a1[6]; /* that motion */
-    fbDeckLoads swe_trial_loads; /* the deck loads at the trial step's end */
-    double mem_hist[6];          /* the part of the force at t_{n+1} from earlier velocities */
+    double mem_prev[6]; /* memory force at t_n [N, N m] */
+    fbSimDeckState* ds; /* the deck model's own state (the water on a swe deck) */
+    double mem_hist[6]; /* the part of the force at t_{n+1} from earlier velocities */
 };
 typedef struct fbSimState SimState;
+
+/* The deck model's state in the steps of a run (forcing.h): nothing for the cell model; the
+ * water on deck for the shallow-water model (model.deck: swe). */
+struct fbSimDeckState {
+    fbSweState* now;         /* the water on deck at t_n */
+    fbSweState* trial;       /* scratch: the trial step's end */
+    int failed;              /* the last trial advance failed */
+    int have_trial;          /* the flow has been advanced in this step */
+    fbDeckLoads pred;        /* its loads with the first iteration's motion */
+    double x1[6], a1[6];     /* that motion */
+    fbDeckLoads trial_loads; /* the deck loads at the trial step's end */
+};
 
 /* Writes "key: sentence" into msg and returns FB_ERR_INVALID. */
 static fbStatus sim_invalid(char* msg, size_t msg_size, const char* key, const char* text) {
@@ -860,10 +866,9 @@ double fb_sim_dt(const fbSim* sim) {
 
 int fb_sim_deck_flow(const fbSim* sim, const fbSimState* state, double* water, double* inflow,
                      double* outflow) {
-    if (!sim->swe || !state->swe_now) {
+    if (!fb_sim_deck_state_flow(sim, state->ds, water, inflow, outflow)) {
         return 0;
     }
-    fb_swe_state_mass(sim->swe, state->swe_now, water, inflow, outflow);
     return 1;
 }
 
@@ -872,10 +877,9 @@ const fbCells* fb_sim_flow_cells(const fbSim* sim) {
 }
 
 int fb_sim_flow_depth(const fbSim* sim, const fbSimState* state, double* h) {
-    if (!sim->swe || !state->swe_now) {
+    if (!fb_sim_deck_state_depth(sim, state->ds, h)) {
         return 0;
     }
-    fb_swe_state_get(sim->swe, state->swe_now, h, NULL, NULL);
     return 1;
 }
 
@@ -1012,6 +1016,167 @@ static void deck_loads6(const fbSim* s, const double* zeta, const double x[6], c
     fb_deck_loads(s->deck, &in, L, NULL, NULL);
 }
 
+/* ---- The deck model in the steps (forcing.h): one code for the pontoon and the bridge ---- */
+
+fbStatus fb_sim_deck_state_create(const fbSim* s, fbSimDeckState** out) {
+    *out = NULL;
+    fbSimDeckState* d = calloc(1, sizeof *d);
+    if (!d) {
+        return FB_ERR_NOMEM;
+    }
+    if (s->swe) {
+        d->now = fb_swe_state_create(s->swe);
+        d->trial = fb_swe_state_create(s->swe);
+        if (!d->now || !d->trial) {
+            fb_sim_deck_state_destroy(d);
+            return FB_ERR_NOMEM;
+        }
+    }
+    *out = d;
+    return FB_OK;
+}
+
+void fb_sim_deck_state_destroy(fbSimDeckState* d) {
+    if (!d) {
+        return;
+    }
+    fb_swe_state_destroy(d->now);
+    fb_swe_state_destroy(d->trial);
+    free(d);
+}
+
+void fb_sim_deck_step_begin(fbSimDeckState* d) {
+    d->have_trial = 0;
+}
+
+/* The shallow-water deck in a step: the flow is advanced over the step to the trial end state
+ * (x_{n+1}, a_{n+1}, zeta_{n+1}) once, with the first iteration's motion; later iterations
+ * correct its loads linearly (the water's inertia and the tangent), which is what resolves the
+ * acceleration term in the step. Its loads are taken at the alpha point between t_n (L0) and
+ * t_{n+1}; `deck` gets the end loads' matrices. */
+static void flow_step_loads(const fbSim* s, fbSimDeckState* d, const double* zeta_end,
+                            const double x_n[6], const double a_n[6], const fbDeckLoads* L0,
+                            const double x[6], const double a[6], fbDeckLoads* deck) {
+    const int nc = fb_deck_cells(s->deck)->count;
+    double x1[6], a1[6];
+    for (int i = 0; i < 6; ++i) {
+        x1[i] = s->ga.af < 1.0 ? (x[i] - s->ga.af * x_n[i]) / (1.0 - s->ga.af) : x[i];
+        a1[i] = s->ga.am < 1.0 ? (a[i] - s->ga.am * a_n[i]) / (1.0 - s->ga.am) : a[i];
+    }
+    fbDeckLoads* L1 = &d->trial_loads;
+    if (!d->have_trial) {
+        fbDeckInput in = {zeta_end + nc + 1, {x1[2], x1[3], x1[4]}, {a1[2], a1[3], a1[4]}};
+        fbSweInput extra = {a1[0], a1[1]};
+        if (fb_swe_advance_ex(s->swe, d->now, s->def.dt, &in, &extra, &d->pred, d->trial) !=
+            FB_OK) {
+            d->failed = 1;
+        }
+        memcpy(d->x1, x1, sizeof x1);
+        memcpy(d->a1, a1, sizeof a1);
+        d->have_trial = 1;
+    }
+    *L1 = d->pred;
+    double dxv[3], dav[3];
+    for (int k = 0; k < 3; ++k) {
+        dxv[k] = x1[2 + k] - d->x1[2 + k];
+        dav[k] = a1[2 + k] - d->a1[2 + k];
+    }
+    double corr[3];
+    for (int i = 0; i < 3; ++i) {
+        corr[i] = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            corr[i] += -d->pred.inertia[i][k] * dav[k] + d->pred.tangent[i][k] * dxv[k];
+        }
+    }
+    L1->Fz += corr[0];
+    L1->Mx += corr[1];
+    L1->My += corr[2];
+    const double w1 = 1.0 - s->ga.af, w0 = s->ga.af;
+    deck->Fz = w1 * L1->Fz + w0 * L0->Fz;
+    deck->Mx = w1 * L1->Mx + w0 * L0->Mx;
+    deck->My = w1 * L1->My + w0 * L0->My;
+    deck->dFz = w1 * L1->dFz + w0 * L0->dFz;
+    deck->dMx = w1 * L1->dMx + w0 * L0->dMx;
+    deck->dMy = w1 * L1->dMy + w0 * L0->dMy;
+    memcpy(deck->inertia, L1->inertia, sizeof deck->inertia);
+    memcpy(deck->tangent, L1->tangent, sizeof deck->tangent);
+    memcpy(deck->corr_tangent, L1->corr_tangent, sizeof deck->corr_tangent);
+}
+
+double fb_sim_deck_step_loads(const fbSim* s, fbSimDeckState* d, const double* zeta_alpha,
+                              const double* zeta_end, const double x_n[6], const double a_n[6],
+                              const fbDeckLoads* end_n, const double x[6], const double a[6],
+                              double dm, fbDeckLoads* out) {
+    if (s->swe) {
+        flow_step_loads(s, d, zeta_end, x_n, a_n, end_n, x, a, out);
+        return 1.0 - s->ga.af;
+    }
+    fbDeckInput in = {zeta_alpha, {x[2], x[3], x[4]}, {a[2], a[3], a[4]}};
+    fb_deck_loads(s->deck, &in, out, NULL, NULL);
+    return dm;
+}
+
+fbStatus fb_sim_deck_step_end(const fbSim* s, fbSimDeckState* d, const double* zeta_end,
+                              const double x[6], const double a[6], double t, fbDeckLoads* out,
+                              char* msg, size_t msg_size) {
+    if (!s->swe || s->def.deck == FB_DECK_OFF) {
+        fbDeckInput in = {zeta_end, {x[2], x[3], x[4]}, {a[2], a[3], a[4]}};
+        fb_deck_loads(s->deck, &in, out, NULL, NULL);
+        return FB_OK;
+    }
+    if (s->def.deck == FB_DECK_LAGGED) {
+        /* The flow advanced with the accepted motion, for the next step. */
+        const int nc = fb_deck_cells(s->deck)->count;
+        fbDeckInput in = {zeta_end + nc + 1, {x[2], x[3], x[4]}, {a[2], a[3], a[4]}};
+        fbSweInput extra = {a[0], a[1]};
+        d->failed = fb_swe_advance_ex(s->swe, d->now, s->def.dt, &in, &extra, &d->trial_loads,
+                                      d->trial) != FB_OK;
+    }
+    if (d->failed) {
+        if (msg && msg_size) {
+            snprintf(msg, msg_size,
+                     "t = %.6g s: the shallow-water deck model failed (too many sub-steps or "
+                     "a non-finite value); try a larger model.swe.dx or a smaller dt",
+                     t);
+        }
+        return FB_ERR_NUMERIC;
+    }
+    fbSweState* tmp = d->now;
+    d->now = d->trial;
+    d->trial = tmp;
+    *out = d->trial_loads;
+    return FB_OK;
+}
+
+void fb_sim_deck_loads_now(const fbSim* s, const fbSimDeckState* d, const double* zeta,
+                           const double x[6], const double a[6], fbDeckLoads* out) {
+    const int nc = fb_deck_cells(s->deck)->count;
+    fbDeckInput in = {zeta, {x[2], x[3], x[4]}, {a[2], a[3], a[4]}};
+    fb_deck_loads(s->deck, &in, out, NULL, NULL);
+    if (s->swe && s->def.deck != FB_DECK_OFF) {
+        /* The flow model's loads of the water on deck now. */
+        in.zeta = zeta + nc + 1;
+        fb_swe_loads(s->swe, d->now, &in, out);
+    }
+}
+
+int fb_sim_deck_state_flow(const fbSim* s, const fbSimDeckState* d, double* water, double* inflow,
+                           double* outflow) {
+    if (!s->swe || !d || !d->now) {
+        return 0;
+    }
+    fb_swe_state_mass(s->swe, d->now, water, inflow, outflow);
+    return 1;
+}
+
+int fb_sim_deck_state_depth(const fbSim* s, const fbSimDeckState* d, double* h) {
+    if (!s->swe || !d || !d->now) {
+        return 0;
+    }
+    fb_swe_state_get(s->swe, d->now, h, NULL, NULL);
+    return 1;
+}
+
 /* All loads on the right-hand side except the linear terms, at state (x, v, a) with elevations
  * `zeta` and channels `ch`. Writes the total into F and the parts into the state. With `J`
  * non-NULL adds to it the derivatives of -F: dv_da, dx_da scale v and x by the integrator. */
@@ -1052,63 +1217,19 @@ static void rhs_loads(const fbSim* s, SimState* st, const double* zeta, const do
     }
     memcpy(st->visc, visc, sizeof visc);
 
-    /* Water on deck and the restoring correction, by coupling. */
+    /* Water on deck and the restoring correction, by coupling; a flowing deck's water mass
+     * and tangent enter the iteration matrix before the drag's (the order of the sums). */
     memset(deck, 0, sizeof *deck);
     int flow = s->swe && s->def.deck == FB_DECK_IMPLICIT && J;
     if (flow) {
-        /* The flow on deck is advanced over the step to the trial end state (x_{n+1}, a_{n+1},
-         * zeta_{n+1}) and its loads are taken at the alpha point between t_n and t_{n+1}. */
-        const int nc = fb_deck_cells(s->deck)->count;
-        double x1[6], a1[6];
-        for (int i = 0; i < 6; ++i) {
-            x1[i] = s->ga.af < 1.0 ? (x[i] - s->ga.af * st->x[i]) / (1.0 - s->ga.af) : x[i];
-            a1[i] = s->ga.am < 1.0 ? (a[i] - s->ga.am * st->a[i]) / (1.0 - s->ga.am) : a[i];
-        }
-        /* The flow is advanced once per step, with the first iteration's motion; later
-         * iterations correct its loads linearly (the water's inertia and the tangent), which is
-         * what resolves the acceleration term in the step. */
-        fbDeckLoads* L1 = &st->swe_trial_loads;
-        if (!st->swe_have_trial) {
-            fbDeckInput in = {st->zeta_now + nc + 1, {x1[2], x1[3], x1[4]}, {a1[2], a1[3], a1[4]}};
-            fbSweInput extra = {a1[0], a1[1]};
-            if (fb_swe_advance_ex(s->swe, st->swe_now, s->def.dt, &in, &extra, &st->swe_pred,
-                                  st->swe_trial) != FB_OK) {
-                st->swe_failed = 1;
-            }
-            memcpy(st->swe_x1, x1, sizeof x1);
-            memcpy(st->swe_a1, a1, sizeof a1);
-            st->swe_have_trial = 1;
-        }
-        *L1 = st->swe_pred;
-        double dxv[3], dav[3];
-        for (int k = 0; k < 3; ++k) {
-            dxv[k] = x1[2 + k] - st->swe_x1[2 + k];
-            dav[k] = a1[2 + k] - st->swe_a1[2 + k];
-        }
-        double corr[3];
-        for (int i = 0; i < 3; ++i) {
-            corr[i] = 0.0;
-            for (int k = 0; k < 3; ++k) {
-                corr[i] +=
-                    -st->swe_pred.inertia[i][k] * dav[k] + st->swe_pred.tangent[i][k] * dxv[k];
-            }
-        }
-        L1->Fz += corr[0];
-        L1->Mx += corr[1];
-        L1->My += corr[2];
-        const fbDeckLoads* L0 = &st->deck;
-        const double w1 = 1.0 - s->ga.af, w0 = s->ga.af;
-        deck->Fz = w1 * L1->Fz + w0 * L0->Fz;
-        deck->Mx = w1 * L1->Mx + w0 * L0->Mx;
-        deck->My = w1 * L1->My + w0 * L0->My;
-        deck->dFz = w1 * L1->dFz + w0 * L0->dFz;
-        deck->dMx = w1 * L1->dMx + w0 * L0->dMx;
-        deck->dMy = w1 * L1->dMy + w0 * L0->dMy;
+        double w1 = fb_sim_deck_step_loads(s, st->ds, zeta, st->zeta_now, st->x, st->a, &st->deck,
+                                           x, a, da_mass, deck);
         /* d a_{n+1}: the inertia enters with (1 - af), the stiffness through x_{n+1}. */
         for (int i = 0; i < 3; ++i) {
             for (int j = 0; j < 3; ++j) {
-                J[6 * (2 + i) + 2 + j] += w1 * L1->inertia[i][j] -
-                                          da_stiff * (L1->tangent[i][j] + L1->corr_tangent[i][j]);
+                J[6 * (2 + i) + 2 + j] +=
+                    w1 * deck->inertia[i][j] -
+                    da_stiff * (deck->tangent[i][j] + deck->corr_tangent[i][j]);
             }
         }
     } else if (s->def.deck == FB_DECK_IMPLICIT) {
@@ -1155,12 +1276,8 @@ fbStatus fb_sim_state_create(const fbSim* sim, fbSimState** out) {
     st->channels_now = calloc((size_t)nch, sizeof *st->channels_now);
     st->channels_prev = calloc((size_t)nch, sizeof *st->channels_prev);
     fbStatus status = fb_forcing_cursor_create(sim->forcing, &st->cursor);
-    if (sim->swe) {
-        st->swe_now = fb_swe_state_create(sim->swe);
-        st->swe_trial = fb_swe_state_create(sim->swe);
-        if (!st->swe_now || !st->swe_trial) {
-            status = FB_ERR_NOMEM;
-        }
+    if (status == FB_OK) {
+        status = fb_sim_deck_state_create(sim, &st->ds);
     }
     if (sim->memory) {
         /* dof-major ring: history[j * count + row] */
@@ -1235,14 +1352,8 @@ fbStatus fb_sim_state_create(const fbSim* sim, fbSimState** out) {
             break;
         }
     }
-    deck_loads6(sim, st->zeta_now, st->x, st->a, &st->deck);
-    if (sim->swe && sim->def.deck != FB_DECK_OFF) {
-        /* A dry deck at the start: the flow model's loads (the correction only). */
-        const int nc = fb_deck_cells(sim->deck)->count;
-        fbDeckInput in = {
-            st->zeta_now + nc + 1, {st->x[2], st->x[3], st->x[4]}, {st->a[2], st->a[3], st->a[4]}};
-        fb_swe_loads(sim->swe, st->swe_now, &in, &st->deck);
-    }
+    /* The deck's loads at the start (a flowing deck is dry: the correction only). */
+    fb_sim_deck_loads_now(sim, st->ds, st->zeta_now, st->x, st->a, &st->deck);
     st->lagged = st->deck;
     *out = st;
     return FB_OK;
@@ -1254,8 +1365,7 @@ void fb_sim_state_destroy(fbSimState* state) {
         return;
     }
     fb_forcing_cursor_destroy(st->cursor);
-    fb_swe_state_destroy(st->swe_now);
-    fb_swe_state_destroy(st->swe_trial);
+    fb_sim_deck_state_destroy(st->ds);
     free(st->history);
     free(st->zeta_now);
     free(st->zeta_prev);
@@ -1295,7 +1405,7 @@ fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_si
     fb_galpha_at_alpha(af, nch, st->channels_now, st->channels_prev, ch_alpha);
     fb_galpha_at_alpha(af, ncell + 1, st->zeta_now, st->zeta_prev, st->zeta_alpha);
 
-    st->swe_have_trial = 0;
+    fb_sim_deck_step_begin(st->ds);
 
     /* Radiation memory: the part of the force at t_{n+1} from the velocities before it. */
     if (st->history) {
@@ -1405,32 +1515,10 @@ fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_si
     st->t = (st->step - s->first_output) * dt;
 
     /* The deck at the end of the step: what is written out (and lagged into the next step). */
-    if (s->swe && s->def.deck != FB_DECK_OFF) {
-        if (s->def.deck == FB_DECK_LAGGED) {
-            /* The flow advanced with the accepted motion, for the next step. */
-            const int nc = fb_deck_cells(s->deck)->count;
-            fbDeckInput in = {st->zeta_now + nc + 1,
-                              {st->x[2], st->x[3], st->x[4]},
-                              {st->a[2], st->a[3], st->a[4]}};
-            fbSweInput extra = {st->a[0], st->a[1]};
-            st->swe_failed = fb_swe_advance_ex(s->swe, st->swe_now, dt, &in, &extra,
-                                               &st->swe_trial_loads, st->swe_trial) != FB_OK;
-        }
-        if (st->swe_failed) {
-            if (msg && msg_size) {
-                snprintf(msg, msg_size,
-                         "t = %.6g s: the shallow-water deck model failed (too many sub-steps or "
-                         "a non-finite value); try a larger model.swe.dx or a smaller dt",
-                         st->t);
-            }
-            return FB_ERR_NUMERIC;
-        }
-        fbSweState* tmp = st->swe_now;
-        st->swe_now = st->swe_trial;
-        st->swe_trial = tmp;
-        st->deck = st->swe_trial_loads;
-    } else {
-        deck_loads6(s, st->zeta_now, st->x, st->a, &st->deck);
+    fbStatus ds = fb_sim_deck_step_end(s, st->ds, st->zeta_now, st->x, st->a, st->t, &st->deck, msg,
+                                       msg_size);
+    if (ds != FB_OK) {
+        return ds;
     }
     st->cut_steps += st->deck.cut_cells;
 

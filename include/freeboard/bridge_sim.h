@@ -46,6 +46,21 @@ typedef struct fbBridgeMooring {
 /** Most girder stations for section forces (bridge.force_stations). */
 #define FB_BRIDGE_MAX_STATIONS 256
 
+/** Most entries of bridge.deck_models. */
+#define FB_BRIDGE_MAX_DECK_MODELS 8
+
+/** A deck model for chosen pontoons (`bridge.deck_models`): the pontoons it names take its deck
+ * model, the others keep `model.deck` (docs/theory.md, "Shallow-water decks in a bridge"). */
+typedef struct fbBridgeDeckModel {
+    int all;           /* 1: every pontoon (`pontoons: all`); default 0 */
+    int pontoon_count; /* pontoons listed (0 with all), [1, FB_BRIDGE_MAX_PONTOONS] otherwise */
+    int pontoons[FB_BRIDGE_MAX_PONTOONS]; /* their indices, 0 .. bridge.pontoon_count - 1 (0 is
+                                             p01), each named once over all entries */
+    fbDeckFlow flow;                      /* `deck`: FB_DECK_CELLS or FB_DECK_SWE */
+    fbDeckFlowDef swe; /* `swe`: the shallow-water model's grid (flow swe); default those of
+                          fb_deck_model_def_default (dx 0.5 m) */
+} fbBridgeDeckModel;
+
 /** The bridge model's definition besides the pontoon type (which is given as for one pontoon). */
 typedef struct fbBridgeSimDef {
     fbBridgeDef bridge; /* girder, pontoon stations and headings, columns, ends */
@@ -63,10 +78,29 @@ typedef struct fbBridgeSimDef {
                                 0 (default): one at each pontoon's girder node */
     double force_stations[FB_BRIDGE_MAX_STATIONS]; /* their arc lengths from the girder's start
                                                       [m], each in [0, length] */
+    int deck_model_count; /* entries of deck_models in use, [0, FB_BRIDGE_MAX_DECK_MODELS];
+                             default 0: every pontoon has `model.deck` */
+    fbBridgeDeckModel deck_models[FB_BRIDGE_MAX_DECK_MODELS]; /* per pontoon deck models */
 } fbBridgeSimDef;
 
 /** The default: fb_bridge_def_default(), no structural damping. */
 FB_API fbBridgeSimDef fb_bridge_sim_def_default(void);
+
+/** The defaults of a deck_models entry: no pontoons, the cell model, the default grid. */
+FB_API fbBridgeDeckModel fb_bridge_deck_model_default(void);
+
+/** Checks def->deck_models against def->bridge.pontoon_count: a count in range, every entry
+ * naming at least one pontoon (or all), every number in range, no pontoon named twice (an `all`
+ * with another entry names them all twice), a known deck model. Returns FB_ERR_INVALID with the
+ * entry's field ("deck_models[1].pontoons", relative to bridge) in `field` and a sentence in
+ * msg. */
+FB_API fbStatus fb_bridge_deck_models_check(const fbBridgeSimDef* def, char* field,
+                                            size_t field_size, char* msg, size_t msg_size);
+
+/** Pontoon p's deck model (0-based): `model` with the flow and grid of the deck_models entry
+ * that names it, if any. */
+FB_API fbDeckModelDef fb_bridge_pontoon_deck_model(const fbBridgeSimDef* def,
+                                                   const fbDeckModelDef* model, int p);
 
 /** A bridge simulation model. */
 typedef struct fbBridgeSim fbBridgeSim;
@@ -80,7 +114,9 @@ typedef struct fbBridgeSim fbBridgeSim;
  * fb_bridge_sim_state_set). waves (may be NULL) must outlive the model. With WAMIT data and
  * body->radiation_memory each pontoon carries A_inf in its mass and Cummins' convolution over
  * its own body-frame velocities (a ring of memory_time / dt + 1 rows of 6 in the state, as for one
- * pontoon). Not supported: the shallow-water deck model (FB_ERR_INVALID with a sentence). A mooring
+ * pontoon). Each pontoon has its own deck model (fb_bridge_pontoon_deck_model: model.deck, or a
+ * def->deck_models entry's), its loads, water mass and tangent in the step as for one pontoon
+ * (fb_bridge_deck_models_check's errors are FB_ERR_INVALID naming bridge.deck_models). A mooring
  * at a pontoon that does not exist, or with a non-finite or non-symmetric stiffness, is
  * FB_ERR_INVALID naming it. With body->mass 0 (and no WAMIT .mmx mass) each pontoon's mass is its
  * displaced mass less its share of the girder's and columns' (fb_bridge_girder_shares), and that
@@ -168,6 +204,16 @@ FB_API const double* fb_bridge_sim_acceleration(const fbBridgeSimState* state);
  * viscous loads; iterations are the bridge's Newton iterations of the last step). */
 FB_API void fb_bridge_sim_sample(const fbBridgeSim* model, const fbBridgeSimState* state, int p,
                                  fbSimSample* sample);
+
+/** Pontoon p's shallow-water deck (model.deck or its deck_models entry: swe): the water on it
+ * now and the totals that flowed in and out since the start [kg], and the depth on each of its
+ * grid cells (fb_sim_flow_cells(fb_bridge_sim_pontoon(model, p))->count values) [m]. Both return
+ * 0 (and write nothing) for a pontoon with the cell model. Any pointer of the balance may be
+ * NULL. */
+FB_API int fb_bridge_sim_deck_flow(const fbBridgeSim* model, const fbBridgeSimState* state, int p,
+                                   double* water, double* inflow, double* outflow);
+FB_API int fb_bridge_sim_flow_depth(const fbBridgeSim* model, const fbBridgeSimState* state, int p,
+                                    double* h);
 
 /** Counters of a run: steps whose Newton iterations hit the limit, factorisations of the
  * iteration matrix in the steps (not counting the model's one). */
