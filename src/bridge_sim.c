@@ -152,12 +152,14 @@ fbStatus fb_bridge_deck_models_check(const fbBridgeSimDef* def, char* field, siz
                                "(bridge.pontoons)",
                                p + 1, np);
             }
+            if (named[p] == i) {
+                return fb_fail(FB_ERR_INVALID, msg, msg_size, "pontoon %d is listed twice", p + 1);
+            }
             if (named[p] >= 0) {
                 return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                               "pontoon %d is named twice (%s deck_models[%d]); a pontoon has "
-                               "one deck model",
-                               p + 1, named[p] == i ? "in this list, as in" : "here and in",
-                               named[p]);
+                               "pontoon %d is named twice (here and in deck_models[%d]); a "
+                               "pontoon has one deck model",
+                               p + 1, named[p]);
             }
             named[p] = i;
         }

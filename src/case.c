@@ -2235,6 +2235,123 @@ static const fbKeySpec mooring_keys[] = {
 };
 static const fbKeyTable mooring_table = {NULL, mooring_keys, 2, NULL, NULL};
 
+/* bridge.deck_models[i].pontoons: `all`, or a list of pontoon numbers 1, 2, ... (as the channels
+ * p01, p02), stored as indices from 0; a number listed twice is refused here, one out of range
+ * or named by two entries by the bridge's rules (fb_bridge_deck_models_check). */
+static fbStatus deck_pontoons_read(fbCaseReader* reader, const fbKeySpec* spec,
+                                   const fbYamlNode* key, const fbYamlNode* value, void* base,
+                                   const char* path) {
+    fbBridgeDeckModel* e = base;
+    const char* word = fb_yaml_string(value);
+    char got[80];
+    (void)spec;
+    if (word != NULL && strcmp(word, "all") == 0) {
+        e->all = 1;
+        e->pontoon_count = 0;
+        return FB_OK;
+    }
+    if (value->kind != FB_YAML_SEQUENCE || value->count < 1 ||
+        value->count > FB_BRIDGE_MAX_PONTOONS) {
+        return report(reader, FB_ERR_PARSE, key->line, key->column, path,
+                      "must be all or a list of 1 to %d pontoon numbers (1 for p01), got %s",
+                      FB_BRIDGE_MAX_PONTOONS, got_text(value, got, sizeof got));
+    }
+    int list[FB_BRIDGE_MAX_PONTOONS];
+    for (size_t i = 0; i < value->count; i++) {
+        const fbYamlNode* item = fb_yaml_item(value, i);
+        int n;
+        if (fb_yaml_int(item, &n) != FB_OK || n < 1) {
+            return report(reader, fb_yaml_int(item, &n) != FB_OK ? FB_ERR_PARSE : FB_ERR_INVALID,
+                          item->line, item->column, path,
+                          "item %zu must be a pontoon number (1 for p01, 2 for p02, ...), got %s",
+                          i + 1, got_text(item, got, sizeof got));
+        }
+        for (size_t k = 0; k < i; k++) {
+            if (list[k] == n - 1) {
+                return report(reader, FB_ERR_INVALID, item->line, item->column, path,
+                              "pontoon %d is listed twice (items %zu and %zu)", n, k + 1, i + 1);
+            }
+        }
+        list[i] = n - 1;
+    }
+    e->all = 0;
+    e->pontoon_count = (int)value->count;
+    memcpy(e->pontoons, list, value->count * sizeof list[0]);
+    return FB_OK;
+}
+
+static int deck_pontoons_format(const fbKeySpec* spec, const void* base, char* buf, size_t size) {
+    const fbBridgeDeckModel* e = base;
+    (void)spec;
+    if (e->all) {
+        snprintf(buf, size, "all");
+        return 1;
+    }
+    size_t n = (size_t)snprintf(buf, size, "[");
+    for (int i = 0; i < e->pontoon_count && n < size; i++) {
+        n += (size_t)snprintf(buf + n, size - n, "%s%d", i ? ", " : "", e->pontoons[i] + 1);
+    }
+    if (n < size) {
+        snprintf(buf + n, size - n, "]");
+    }
+    return 1;
+}
+
+static fbStatus deck_pontoons_check(const fbKeySpec* spec, const void* base, char* msg,
+                                    size_t msg_size, char* field, size_t field_size) {
+    const fbBridgeDeckModel* e = base;
+    set_field(field, field_size, spec->name);
+    if (!e->all && (e->pontoon_count < 1 || e->pontoon_count > FB_BRIDGE_MAX_PONTOONS)) {
+        snprintf(msg, msg_size, "must be all or a list of 1 to %d pontoon numbers, got %d numbers",
+                 FB_BRIDGE_MAX_PONTOONS, e->pontoon_count);
+        return FB_ERR_INVALID;
+    }
+    for (int i = 0; !e->all && i < e->pontoon_count; i++) {
+        if (e->pontoons[i] < 0) {
+            snprintf(msg, msg_size, "item %d must be a pontoon number of at least 1, got %d", i + 1,
+                     e->pontoons[i] + 1);
+            return FB_ERR_INVALID;
+        }
+    }
+    return FB_OK;
+}
+
+static const fbKeySpecial deck_pontoons_special = {
+    deck_pontoons_read, deck_pontoons_format, deck_pontoons_check,
+    "all, or a list of pontoon numbers from 1 to bridge.pontoons"};
+
+static int deck_model_is_swe(const void* base) {
+    return ((const fbBridgeDeckModel*)base)->flow == FB_DECK_SWE;
+}
+
+/* A new entry: no pontoons, the cell model, the default grid. */
+static void deck_model_init(void* item) {
+    *(fbBridgeDeckModel*)item = fb_bridge_deck_model_default();
+}
+
+/* bridge.deck_models[i]: a deck model for chosen pontoons. */
+static const fbKeySpec deck_model_keys[] = {
+    {.name = "pontoons",
+     .kind = FB_KEY_SPECIAL,
+     .required = 1,
+     .help = "the pontoons' numbers (1 for p01), or all",
+     .special = &deck_pontoons_special},
+    {.name = "deck",
+     .kind = FB_KEY_CHOICE,
+     .offset = offsetof(fbBridgeDeckModel, flow),
+     .required = 1,
+     .help = "their deck-load model: cells or swe (as model.deck)",
+     .choices = flow_names,
+     .choice_count = 2},
+    {.name = "swe",
+     .kind = FB_KEY_TABLE,
+     .offset = offsetof(fbBridgeDeckModel, swe),
+     .table = &swe_table,
+     .applies = deck_model_is_swe,
+     .applies_text = "deck: swe"},
+};
+static const fbKeyTable deck_model_table = {NULL, deck_model_keys, 3, NULL, NULL};
+
 /* bridge: the rules across its keys. */
 static fbStatus bridge_cross(const void* base, char* msg, size_t msg_size, char* field,
                              size_t field_size) {
@@ -2299,7 +2416,9 @@ static fbStatus bridge_cross(const void* base, char* msg, size_t msg_size, char*
             return FB_ERR_INVALID;
         }
     }
-    return FB_OK;
+
+    /* Deck models: pontoons of the bridge, each named once. */
+    return fb_bridge_deck_models_check(b, field, field_size, msg, msg_size);
 }
 
 #define BRIDGE_KEY .applies = bridge_given, .applies_text = "bridge.pontoons > 0"
@@ -2563,6 +2682,20 @@ static const fbKeySpec bridge_keys[] = {
      .help = "girder stations for section forces (channels sNN_N, sNN_T, sNN_My, sNN_Mz):\n"
              "arc lengths from the start, or pontoons (one at each pontoon)",
      .special = &force_stations_special,
+     BRIDGE_KEY},
+    {.name = "deck_models",
+     .kind = FB_KEY_LIST,
+     .offset = offsetof(fbBridgeSimDef, deck_models),
+     .help = "Deck-load models for chosen pontoons, at most 8 entries (the others keep\n"
+             "model.deck; a pontoon in one entry only): the pontoons' numbers (1 for p01) or all,\n"
+             "the model (cells or swe) and with swe its grid (the keys of model.swe, their\n"
+             "defaults as there):\n"
+             "  - {pontoons: [10, 11, 12], deck: swe, swe: {dx: 0.5}}",
+     .table = &deck_model_table,
+     .count_offset = offsetof(fbBridgeSimDef, deck_model_count),
+     .stride = sizeof(fbBridgeDeckModel),
+     .max_count = FB_BRIDGE_MAX_DECK_MODELS,
+     .item_init = deck_model_init,
      BRIDGE_KEY},
 };
 #undef BRIDGE_KEY

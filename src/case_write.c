@@ -97,7 +97,27 @@ static int format_value(const fbKeySpec* spec, const void* base, char* buf, size
             return 1;
         case FB_KEY_SPECIAL:
             return spec->special->format(spec, base, buf, size);
-        case FB_KEY_TABLE:
+        case FB_KEY_TABLE: {
+            /* A table inside a list's item (bridge.deck_models[i].swe): a flow mapping of its
+             * keys that apply. */
+            char item[512];
+            size_t n = (size_t)snprintf(buf, size, "{");
+            int first = 1;
+            for (int j = 0; j < spec->table->key_count && n < size; j++) {
+                const fbKeySpec* s = &spec->table->keys[j];
+                if ((s->applies != NULL && !s->applies(field)) ||
+                    !format_value(s, field, item, sizeof item)) {
+                    continue;
+                }
+                n += (size_t)snprintf(buf + n, size - n, "%s%s: %s", first ? "" : ", ", s->name,
+                                      item);
+                first = 0;
+            }
+            if (n < size) {
+                snprintf(buf + n, size - n, "}");
+            }
+            return 1;
+        }
         case FB_KEY_LIST:
             break;
     }
