@@ -21,6 +21,7 @@ struct fbBridgeRun {
     fbBridgeSim* beside; /* the baseline's model built beside the other (fb_bridge_run_prepare) */
     int pontoon_count, station_count;
     double* pontoon_s;         /* arc length of each pontoon [m] */
+    unsigned char* pontoon_swe; /* 1 for each pontoon with the shallow-water deck model */
     fbBridgeStation* stations; /* station_count */
     fbRunFiles files;          /* hydro.coefficients and hydro.wamit */
 };
@@ -52,6 +53,7 @@ void fb_bridge_run_destroy(fbBridgeRun* run) {
     fb_bridge_sim_destroy(run->beside);
     fb_bridge_sim_destroy(run->model);
     free(run->pontoon_s);
+    free(run->pontoon_swe);
     fb_waves_destroy(run->waves);
     fb_wave_tables_destroy(run->tables);
     free(run->stations);
@@ -186,11 +188,14 @@ fbStatus fb_bridge_run_create(const fbCaseDef* def, const char* case_path, fbBri
         const fbBridge* bridge = fb_bridge_sim_bridge(r->model);
         r->pontoon_count = fb_bridge_sim_pontoon_count(r->model);
         r->pontoon_s = malloc((size_t)r->pontoon_count * sizeof *r->pontoon_s);
-        st = r->pontoon_s
+        r->pontoon_swe = malloc((size_t)r->pontoon_count);
+        st = r->pontoon_s && r->pontoon_swe
                  ? FB_OK
                  : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the bridge run");
         for (int p = 0; st == FB_OK && p < r->pontoon_count; ++p) {
             r->pontoon_s[p] = bridge->pontoons[p].station;
+            r->pontoon_swe[p] =
+                fb_bridge_pontoon_deck_model(&d->bridge, &d->model, p).flow == FB_DECK_SWE;
         }
     }
     if (st == FB_OK) {
@@ -214,6 +219,10 @@ const fbBridgeSim* fb_bridge_run_sim(const fbBridgeRun* run) {
 
 double fb_bridge_run_pontoon_station(const fbBridgeRun* run, int p) {
     return run->pontoon_s[p];
+}
+
+fbDeckFlow fb_bridge_run_pontoon_deck(const fbBridgeRun* run, int p) {
+    return run->pontoon_swe[p] ? FB_DECK_SWE : FB_DECK_CELLS;
 }
 
 int fb_bridge_run_pontoon_count(const fbBridgeRun* run) {
@@ -321,6 +330,7 @@ void fb_bridge_run_stats_destroy(fbBridgeRunStats* s) {
     free(s->Fz_min_t);
     free(s->eta);
     free(s->station_max);
+    free(s->deck_flow);
     free(s);
 }
 
@@ -340,12 +350,14 @@ fbStatus fb_bridge_run_stats_create(const fbBridgeRun* run, fbBridgeRunStats** o
     s->Fz_min_t = calloc((size_t)n, sizeof(double));
     s->eta = calloc((size_t)n * 6, sizeof *s->eta);
     s->station_max = calloc((size_t)ns * FB_BRIDGE_STATION_CHANNELS, sizeof(double));
+    s->deck_flow = malloc((size_t)n * 3 * sizeof(double));
     if (!s->exceedance || !s->H_max || !s->H_max_t || !s->Fz_min || !s->Fz_min_t || !s->eta ||
-        !s->station_max) {
+        !s->station_max || !s->deck_flow) {
         fb_bridge_run_stats_destroy(s);
         return FB_ERR_NOMEM;
     }
     for (int p = 0; p < n; ++p) {
+        s->deck_flow[3 * p] = s->deck_flow[3 * p + 1] = s->deck_flow[3 * p + 2] = NAN;
         s->exceedance[p] = fb_events_init();
         for (int k = 0; k < 6; ++k) {
             s->eta[6 * p + k].min = INFINITY;
@@ -484,6 +496,11 @@ fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s
             fb_events_finish(&s->exceedance[p]);
         }
         s->unconverged = fb_bridge_sim_unconverged_steps(st);
+        /* The shallow-water decks' water balance (their water moves with the deck loads). */
+        for (int p = 0; p < s->pontoon_count && !baseline; ++p) {
+            double* f = s->deck_flow + 3 * p;
+            fb_bridge_sim_deck_flow(model, st, p, f, f + 1, f + 2);
+        }
     }
     if (stopped) {
         *stopped = stop;
@@ -501,6 +518,20 @@ static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunSta
     for (int p = 0; p < s->pontoon_count; ++p) {
         fprintf(f, "%s  {\"pontoon\": %d, \"s\": ", indent, p + 1);
         fb_json_number(f, run->pontoon_s[p]);
+        fprintf(f, ", \"deck\": \"%s\"", run->pontoon_swe[p] ? "swe" : "cells");
+        const double* flow = s->deck_flow + 3 * p;
+        if (!isnan(flow[0])) {
+            /* The shallow-water deck's balance: inflow - outflow - water on deck at the end. */
+            fprintf(f, ", \"deck_flow\": {\"water\": ");
+            fb_json_number(f, flow[0]);
+            fprintf(f, ", \"inflow\": ");
+            fb_json_number(f, flow[1]);
+            fprintf(f, ", \"outflow\": ");
+            fb_json_number(f, flow[2]);
+            fprintf(f, ", \"balance\": ");
+            fb_json_number(f, flow[1] - flow[2] - flow[0]);
+            fprintf(f, "}");
+        }
         fprintf(f, ", \"exceedance\": {\"count\": %d, \"duration\": ", s->exceedance[p].count);
         fb_json_number(f, s->exceedance[p].duration);
         fprintf(f, ", \"H_max\": ");

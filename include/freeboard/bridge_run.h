@@ -96,6 +96,9 @@ FB_API fbStatus fb_bridge_run_layout(const fbBridgeRun* run, fbSeriesLayout** ou
 /** Arc length of pontoon p from the girder's start [m]. */
 FB_API double fb_bridge_run_pontoon_station(const fbBridgeRun* run, int p);
 
+/** Pontoon p's deck model (0-based): model.deck, or that of its bridge.deck_models entry. */
+FB_API fbDeckFlow fb_bridge_run_pontoon_deck(const fbBridgeRun* run, int p);
+
 /** Girder station i (0-based; its channels are named s<i+1>_*). */
 FB_API const fbBridgeStation* fb_bridge_run_station(const fbBridgeRun* run, int i);
 
@@ -114,6 +117,8 @@ typedef struct fbBridgeRunStats {
     fbChannelStats* eta; /* 6 per pontoon: eta[6 p + k] */
     double* station_max; /* 4 per station: max |N|, |T|, |My|, |Mz| [N, N m] */
     long unconverged;    /* steps whose Newton iterations hit the limit (at the end) */
+    double* deck_flow;   /* 3 per pontoon: with a shallow-water deck (and deck loads) the water
+                            on it at the end, the total inflow and outflow [kg]; NaN otherwise */
 } fbBridgeRunStats;
 
 /** Allocates empty statistics for a run's pontoons and stations. Returns FB_ERR_NOMEM. */
