@@ -20,10 +20,10 @@ struct fbBridgeRun {
     int variant;         /* of the model in memory; -1: none */
     fbBridgeSim* beside; /* the baseline's model built beside the other (fb_bridge_run_prepare) */
     int pontoon_count, station_count;
-    double* pontoon_s;         /* arc length of each pontoon [m] */
+    double* pontoon_s;          /* arc length of each pontoon [m] */
     unsigned char* pontoon_swe; /* 1 for each pontoon with the shallow-water deck model */
-    fbBridgeStation* stations; /* station_count */
-    fbRunFiles files;          /* hydro.coefficients and hydro.wamit */
+    fbBridgeStation* stations;  /* station_count */
+    fbRunFiles files;           /* hydro.coefficients and hydro.wamit */
 };
 
 static const char* const pontoon_channels[FB_BRIDGE_PONTOON_CHANNELS] = {

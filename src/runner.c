@@ -115,6 +115,27 @@ int fb_runner_flow_depth(const fbRunner* r, const fbRunnerRow* row, double* h) {
     return fb_sim_flow_depth(fb_run_sim(r->run), row->sim, h);
 }
 
+const fbCells* fb_runner_deck_flow_cells(const fbRunner* r, int p) {
+    if (r->run) {
+        return p == 0 ? fb_runner_flow_cells(r) : NULL;
+    }
+    const fbBridgeSim* m = fb_bridge_run_sim(r->bridge);
+    return m && p >= 0 && p < fb_bridge_sim_pontoon_count(m)
+               ? fb_sim_flow_cells(fb_bridge_sim_pontoon(m, p))
+               : NULL;
+}
+
+int fb_runner_deck_flow_depth(const fbRunner* r, const fbRunnerRow* row, int p, double* h) {
+    if (r->run) {
+        return p == 0 ? fb_runner_flow_depth(r, row, h) : 0;
+    }
+    const fbBridgeSim* m = fb_bridge_run_sim(r->bridge);
+    if (!m || !row->bridge || p < 0 || p >= fb_bridge_sim_pontoon_count(m)) {
+        return 0;
+    }
+    return fb_bridge_sim_flow_depth(m, row->bridge, p, h);
+}
+
 /* ---- Statistics ------------------------------------------------------------------------- */
 
 fbStatus fb_runner_stats_create(const fbRunner* r, fbRunnerStats** out) {
@@ -187,7 +208,7 @@ static int pontoon_sample(void* user, const fbSimSample* s, const fbSimState* st
     if (!l->on_row) {
         return 0;
     }
-    fbRunnerRow row = {s->t, NULL, step, steps, state};
+    fbRunnerRow row = {s->t, NULL, step, steps, state, NULL};
     if (recorded) {
         fb_run_row(l->sim, s, state, l->runner->cells, l->runner->all, l->row);
         row.values = l->row;
@@ -198,11 +219,10 @@ static int pontoon_sample(void* user, const fbSimSample* s, const fbSimState* st
 static int bridge_sample(void* user, double t, const double* values, const fbBridgeSimState* state,
                          long step, long steps) {
     RowLoop* l = user;
-    (void)state;
     if (!l->on_row) {
         return 0;
     }
-    fbRunnerRow row = {t, values, step, steps, NULL};
+    fbRunnerRow row = {t, values, step, steps, NULL, state};
     return l->on_row(l->user, &row);
 }
 

@@ -144,7 +144,6 @@ typedef struct MainLoop {
     int *wet_cols, wet_count; /* the H_max channels */
     int *dry_cols, dry_count; /* clearance_min (keyed by -value) or eta3 (by |value|) */
     int dry_clearance;
-    int fz_col; /* Fz_deck, for the depth field */
     int progress;
     const char* label;
     long next_bar;
@@ -192,10 +191,13 @@ static int main_row(void* user, const fbRunnerRow* row) {
     SimulateEvents* ev = ml->events;
     row_window_add(&ev->wet, row->t, v, H);
     row_window_add(&ev->dry, row->t, v, dry);
-    if (ev->depth && v[ml->fz_col] < ev->depth_Fz) {
-        ev->depth_Fz = v[ml->fz_col];
-        ev->depth_t = row->t;
-        fb_runner_flow_depth(ml->runner, row, ev->depth);
+    for (int p = 0; ev->depth && p < ev->pontoons; ++p) {
+        DeckDepth* d = ev->depth + p;
+        if (d->h && v[d->fz_col] < d->Fz) {
+            d->Fz = v[d->fz_col];
+            d->t = row->t;
+            fb_runner_deck_flow_depth(ml->runner, row, p, d->h);
+        }
     }
     return 0;
 }
@@ -291,14 +293,29 @@ static int main_loop_init(MainLoop* ml, const fbRunner* runner, const fbSeriesLa
     if (!ml->dry_clearance) {
         ml->dry_count = quantity_columns(layout, "eta3", ml->dry_cols);
     }
-    const fbCells* flow = fb_runner_flow_cells(runner);
-    ml->fz_col = fb_series_layout_find(layout, "Fz_deck");
-    if (flow && ml->fz_col >= 0) {
-        ev->depth = calloc((size_t)flow->count, sizeof *ev->depth);
-        if (!ev->depth) {
-            return -1;
+    /* Each shallow-water deck's depth field, at its pontoon's Fz_deck channel (in pontoon
+     * order). */
+    const int np = fb_runner_pontoon_count(runner);
+    int* fz_cols = malloc((size_t)width * sizeof *fz_cols);
+    ev->pontoons = np;
+    ev->depth = calloc((size_t)np, sizeof *ev->depth);
+    if (!fz_cols || !ev->depth) {
+        free(fz_cols);
+        return -1;
+    }
+    int fz_count = quantity_columns(layout, "Fz_deck", fz_cols);
+    for (int p = 0; p < np && p < fz_count; ++p) {
+        const fbCells* flow = fb_runner_deck_flow_cells(runner, p);
+        ev->depth[p].fz_col = fz_cols[p];
+        if (flow) {
+            ev->depth[p].h = calloc((size_t)flow->count, sizeof *ev->depth[p].h);
+            if (!ev->depth[p].h) {
+                free(fz_cols);
+                return -1;
+            }
         }
     }
+    free(fz_cols);
     return 0;
 }
 
@@ -449,6 +466,9 @@ done:
     }
     row_window_free(&ev.wet);
     row_window_free(&ev.dry);
+    for (int p = 0; ev.depth && p < ev.pontoons; ++p) {
+        free(ev.depth[p].h);
+    }
     free(ev.depth);
     free(ml.wet_cols);
     free(ml.dry_cols);

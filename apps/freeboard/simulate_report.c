@@ -94,30 +94,75 @@ static void print_model_notes(const fbSim* sim) {
     }
 }
 
-/* deck_depth.csv and its figure: the depth over the deck at the largest event (shallow-water
- * model). Returns 0, or -1 with the reason in msg when the file cannot be written whole. */
-static int write_deck_depth(const ResultSet* rs, const fbCells* flow, const SimulateEvents* ml,
+/* The name of pontoon p's depth files: deck_depth for a single pontoon, deck_depth_pNN on a
+ * bridge. */
+static const char* deck_depth_name(const fbRunner* runner, int p, char* buf, size_t size) {
+    if (fb_runner_bridge_run(runner)) {
+        snprintf(buf, size, "deck_depth_p%02d", p + 1);
+    } else {
+        snprintf(buf, size, "deck_depth");
+    }
+    return buf;
+}
+
+/* deck_depth.csv (a bridge: deck_depth_pNN.csv per shallow-water pontoon) and its figure: the
+ * depth over the deck at the pontoon's largest event (shallow-water model). Returns 0, or -1
+ * with the reason in msg when the file cannot be written whole. */
+static int write_deck_depth(const ResultSet* rs, const fbRunner* runner, int p, const DeckDepth* d,
                             char* msg, size_t msg_size) {
-    char path[1200];
-    FILE* f =
-        runout_create(result_set_path(rs, "deck_depth.csv", path, sizeof path), msg, msg_size);
+    const fbCells* flow = fb_runner_deck_flow_cells(runner, p);
+    char name[32], csv[40], path[1200];
+    deck_depth_name(runner, p, name, sizeof name);
+    snprintf(csv, sizeof csv, "%s.csv", name);
+    FILE* f = runout_create(result_set_path(rs, csv, path, sizeof path), msg, msg_size);
     if (!f) {
         return -1;
     }
     fprintf(f, "t,x,y,h\n");
     for (int i = 0; i < flow->count; ++i) {
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", ml->depth_t, flow->x[i], flow->y[i], ml->depth[i]);
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", d->t, flow->x[i], flow->y[i], d->h[i]);
     }
     if (runout_close(f, path, msg, msg_size) != 0) {
         return -1;
     }
-    char title[160];
-    snprintf(title, sizeof title, "water on deck at t = %.2f s (largest Fz %.4g kN)", ml->depth_t,
-             ml->depth_Fz / 1e3);
+    char title[160], who[32] = "";
+    if (fb_runner_bridge_run(runner)) {
+        snprintf(who, sizeof who, "pontoon %d: ", p + 1);
+    }
+    snprintf(title, sizeof title, "%swater on deck at t = %.2f s (largest Fz %.4g kN)", who, d->t,
+             d->Fz / 1e3);
     if (plot_available()) {
-        plot_deck_depth(rs->tmp, "deck_depth", "deck_depth.csv", title);
+        plot_deck_depth(rs->tmp, name, csv, title);
     }
     return 0;
+}
+
+/* Every shallow-water deck's depth file (those with water on deck). */
+static int write_deck_depths(const ResultSet* rs, const fbRunner* runner, const SimulateEvents* ev,
+                             char* msg, size_t msg_size) {
+    for (int p = 0; ev->depth && p < ev->pontoons; ++p) {
+        const DeckDepth* d = ev->depth + p;
+        if (d->h && d->Fz < 0.0 && write_deck_depth(rs, runner, p, d, msg, msg_size) != 0) {
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* The lines naming the depth files. */
+static void print_deck_depths(const fbRunner* runner, const SimulateEvents* ev, const char* dir) {
+    for (int p = 0; ev->depth && p < ev->pontoons; ++p) {
+        const DeckDepth* d = ev->depth + p;
+        char name[32], who[32] = "";
+        if (!d->h || !(d->Fz < 0.0)) {
+            continue;
+        }
+        if (fb_runner_bridge_run(runner)) {
+            snprintf(who, sizeof who, " of pontoon %d", p + 1);
+        }
+        printf("  deck depth at the largest event%s (t = %.2f s): %s/%s.csv\n", who, d->t, dir,
+               deck_depth_name(runner, p, name, sizeof name));
+    }
 }
 
 /* The time window around the largest exceedance (or the lowest clearance) from the rows kept
@@ -226,10 +271,22 @@ static int plot_along(const fbBridgeRun* run, const fbBridgeRunStats* with,
     }
     static const char* const pl[3] = {"exceedance events", "largest H [m]",
                                       "largest -Fz deck [kN]"};
-    int drawn = plot_bridge_bars(dir, "bridge_pontoons",
-                                 "Along the bridge: freeboard exceedance per pontoon", "pontoon", n,
-                                 sp, 3, pl, (const double* const*)w,
-                                 without ? (const double* const*)o : NULL) == 0;
+    /* The title names the pontoons with the shallow-water deck model (the others: cells). */
+    char title[512] = "Along the bridge: freeboard exceedance per pontoon";
+    size_t len = strlen(title);
+    int swe = 0;
+    for (int p = 0; p < n && len < sizeof title; ++p) {
+        if (fb_bridge_run_pontoon_deck(run, p) == FB_DECK_SWE) {
+            len += (size_t)snprintf(title + len, sizeof title - len, "%s%d",
+                                    swe++ ? ", " : " (shallow-water decks: ", p + 1);
+        }
+    }
+    if (swe && len < sizeof title) {
+        snprintf(title + len, sizeof title - len, "; cells elsewhere)");
+    }
+    int drawn =
+        plot_bridge_bars(dir, "bridge_pontoons", title, "pontoon", n, sp, 3, pl,
+                         (const double* const*)w, without ? (const double* const*)o : NULL) == 0;
     double *ss = buf + 7 * n, *gw[2] = {ss + ns, ss + 2 * ns}, *go[2] = {ss + 3 * ns, ss + 4 * ns};
     for (int i = 0; i < ns; ++i) {
         ss[i] = fb_bridge_run_station(run, i)->s;
@@ -300,8 +357,10 @@ static int plot_window(const fbBridgeRun* run, const fbBridgeRunStats* with, con
     plot_bridge_window_columns(1, 0, at_pontoons, cols);
     char title[256];
     snprintf(title, sizeof title,
-             "%s: pontoon %d, the largest freeboard exceedance H = %.3f m at t = %.2f s", def->name,
-             best + 1, with->exceedance[best].count ? with->H_max[best] : 0.0, t);
+             "%s: pontoon %d%s, the largest freeboard exceedance H = %.3f m at t = %.2f s",
+             def->name, best + 1,
+             fb_bridge_run_pontoon_deck(run, best) == FB_DECK_SWE ? " (shallow-water deck)" : "",
+             with->exceedance[best].count ? with->H_max[best] : 0.0, t);
     /* 30 s either side, inside the record. */
     double t0 = fmax(0.0, t - 30.0), t1 = fmin(def->sim.duration, t + 30.0);
     return plot_bridge_window(dir, "window", "window.csv", 0.5 * (t0 + t1), 0.5 * (t1 - t0), title,
@@ -324,11 +383,7 @@ int simulate_figures(const ResultSet* rs, const fbRunner* runner, const fbRunner
         if (*drawn < 0) {
             return -1;
         }
-        if (ev->depth && ev->depth_Fz < 0.0 &&
-            write_deck_depth(rs, fb_runner_flow_cells(runner), ev, msg, msg_size) != 0) {
-            return -1;
-        }
-        return 0;
+        return write_deck_depths(rs, runner, ev, msg, msg_size);
     }
 
     /* A bridge: the bars along it and the window, their gnuplot processes shared over the
@@ -340,7 +395,7 @@ int simulate_figures(const ResultSet* rs, const fbRunner* runner, const fbRunner
         *along = plot_along(bridge, w, wo, rs->tmp);
     }
     *drawn = plot_window(bridge, w, &ev->wet, &ev->dry, rs->tmp, msg, msg_size);
-    if (*drawn < 0) {
+    if (*drawn < 0 || write_deck_depths(rs, runner, ev, msg, msg_size) != 0) {
         return -1;
     }
     if (plot_available() && plot_batch_end() != 0) {
@@ -355,6 +410,17 @@ void simulate_print(const fbRunner* runner, const fbRunnerStats* with, const fbR
     if (bridge) {
         print_bridge_table(bridge, fb_runner_stats_bridge(with),
                            without ? fb_runner_stats_bridge(without) : NULL, dir, formats);
+        /* The shallow-water decks (bridge.deck_models, model.deck): their water balance. */
+        const fbBridgeRunStats* w = fb_runner_stats_bridge(with);
+        for (int p = 0; p < w->pontoon_count; ++p) {
+            const double* f = w->deck_flow + 3 * p;
+            if (fb_bridge_run_pontoon_deck(bridge, p) == FB_DECK_SWE && !isnan(f[0])) {
+                printf("  pontoon %d, shallow-water deck: inflow %.6g kg, outflow %.6g kg, on "
+                       "deck at the end %.6g kg (balance %.2g kg)\n",
+                       p + 1, f[1], f[2], f[0], f[1] - f[2] - f[0]);
+            }
+        }
+        print_deck_depths(runner, ev, dir);
         if (along) {
             printf(
                 "  plot: %s/bridge_pontoons.svg, bridge_girder.svg (.png; scripts beside them)\n",
@@ -377,10 +443,7 @@ void simulate_print(const fbRunner* runner, const fbRunnerStats* with, const fbR
                "(balance %.2g kg)\n",
                r->flow_in, r->flow_out, r->flow_water, r->flow_in - r->flow_out - r->flow_water);
     }
-    if (ev->depth && ev->depth_Fz < 0.0) {
-        printf("  deck depth at the largest event (t = %.2f s): %s/deck_depth.csv\n", ev->depth_t,
-               dir);
-    }
+    print_deck_depths(runner, ev, dir);
     printf("\n  wrote %s/{case.resolved.yml,%s,summary.json,window.csv,log.txt}\n", dir,
            series_out_names(formats));
     if (drawn) {

@@ -9,14 +9,21 @@
 
 #include "runout.h"
 
+/* A shallow-water deck's depth field at its pontoon's largest event. */
+typedef struct DeckDepth {
+    double* h;  /* the depth on each flow cell at the most negative Fz, or NULL (cell model) */
+    double Fz;  /* that Fz [N] (0: none yet) */
+    double t;   /* its time [s] */
+    int fz_col; /* the pontoon's Fz_deck channel in a row */
+} DeckDepth;
+
 /* What the run with deck loads keeps for the figures as it goes. */
 typedef struct SimulateEvents {
-    RowWindow wet;   /* the rows around the largest freeboard exceedance of any pontoon */
-    RowWindow dry;   /* around the lowest deck clearance (a pontoon), the largest heave (a
-                        bridge) */
-    double* depth;   /* the shallow-water depth field at the most negative Fz, or NULL */
-    double depth_Fz; /* that Fz [N] */
-    double depth_t;  /* its time [s] */
+    RowWindow wet;    /* the rows around the largest freeboard exceedance of any pontoon */
+    RowWindow dry;    /* around the lowest deck clearance (a pontoon), the largest heave (a
+                         bridge) */
+    int pontoons;     /* entries of depth */
+    DeckDepth* depth; /* per pontoon (a single pontoon: one), or NULL */
 } SimulateEvents;
 
 /* Draws the figures into the set being written (window.csv beside them). Sets *drawn (the

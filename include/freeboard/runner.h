@@ -90,10 +90,11 @@ FB_API int fb_runner_stats_exceedances(const fbRunnerStats* stats);
 
 /** A step as the time loop hands it to the caller. */
 typedef struct fbRunnerRow {
-    double t;              /* [s] */
-    const double* values;  /* the layout's row on the output grid at t >= 0, else NULL */
-    long step, steps;      /* from 0 to steps */
-    const fbSimState* sim; /* a single pontoon's state (NULL on a bridge) */
+    double t;                       /* [s] */
+    const double* values;           /* the layout's row on the output grid at t >= 0, else NULL */
+    long step, steps;               /* from 0 to steps */
+    const fbSimState* sim;          /* a single pontoon's state (NULL on a bridge) */
+    const fbBridgeSimState* bridge; /* a bridge's state (NULL for a single pontoon) */
 } fbRunnerRow;
 
 /** Called by fb_runner_model after every step. Return non-zero to stop the run. */
@@ -114,6 +115,14 @@ FB_API fbStatus fb_runner_model(fbRunner* runner, int baseline, fbRunnerStats* s
  * fb_runner_flow_depth returns 0 without a flow model. */
 FB_API const fbCells* fb_runner_flow_cells(const fbRunner* runner);
 FB_API int fb_runner_flow_depth(const fbRunner* runner, const fbRunnerRow* row, double* h);
+
+/** The same for pontoon p (0-based; a single pontoon is pontoon 0) of either kind of case: the
+ * grid of its shallow-water deck (model.deck or its bridge.deck_models entry: swe; NULL with the
+ * cell model), and the depth on it in a row of the run with deck loads [m]
+ * (fb_runner_deck_flow_cells(runner, p)->count values; returns 0 with the cell model). */
+FB_API const fbCells* fb_runner_deck_flow_cells(const fbRunner* runner, int p);
+FB_API int fb_runner_deck_flow_depth(const fbRunner* runner, const fbRunnerRow* row, int p,
+                                     double* h);
 
 /** Writes summary.json for a run and its baseline (`baseline` may be NULL): the keys of
  * docs/cli.md for a pontoon ({"case", "duration", "channels", "exceedance", ...}) or a bridge
