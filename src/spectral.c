@@ -1299,6 +1299,14 @@ fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBrid
     *out = NULL;
     const fbBridge* br = fb_bridge_sim_bridge(model);
     const int np = fb_bridge_sim_pontoon_count(model);
+    for (int p = 0; p < np; ++p) {
+        if (fb_sim_flow_cells(fb_bridge_sim_pontoon(model, p))) {
+            return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                           "model.deck, bridge.deck_models: the frequency domain has the cell "
+                           "model only (pontoon %d has swe)",
+                           p + 1);
+        }
+    }
     Ctx c;
     BridgeWork k;
     memset(&k, 0, sizeof k);

@@ -350,12 +350,31 @@ static void test_case_keys(void** state) {
     assert_string_equal(field, "deck_models[0].pontoons");
 }
 
+/* The frequency domain has the cell model only: a bridge with a swe pontoon is refused, naming
+ * it (not run on a model it cannot hold). */
+static void test_spectral_refused(void** state) {
+    (void)state;
+    const int p = 2;
+    fbCaseDef def = tiny_case(1, &p, 1.0, 20.0);
+    fbWaves* waves = tiny_waves(&def);
+    fbBridgeSim* m = tiny_bridge(&def, waves);
+    fbSpectralDef sd = fb_spectral_def_default();
+    fbSpectralResult* out = NULL;
+    char msg[512] = "";
+    assert_int_equal(fb_spectral_bridge(m, def.model.alpha, NULL, 0, &sd, &out, msg, sizeof msg),
+                     FB_ERR_INVALID);
+    assert_null(out);
+    assert_string_equal(msg, "model.deck, bridge.deck_models: the frequency domain has the cell "
+                             "model only (pontoon 3 has swe)");
+    fb_bridge_sim_destroy(m);
+    fb_waves_destroy(waves);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_held_swe_matches_single),
-        cmocka_unit_test(test_held_cells_unchanged),
-        cmocka_unit_test(test_free_run_balance),
-        cmocka_unit_test(test_case_keys),
+        cmocka_unit_test(test_held_swe_matches_single), cmocka_unit_test(test_held_cells_unchanged),
+        cmocka_unit_test(test_free_run_balance),        cmocka_unit_test(test_case_keys),
+        cmocka_unit_test(test_spectral_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
