@@ -168,7 +168,8 @@ class RunnerDef(ctypes.Structure):
 class RunnerRow(ctypes.Structure):
     """fbRunnerRow (runner.h): a step as the runner's time loop hands it on."""
     _fields_ = [("t", ctypes.c_double), ("values", c_double_p), ("step", ctypes.c_long),
-                ("steps", ctypes.c_long), ("sim", ctypes.c_void_p)]
+                ("steps", ctypes.c_long), ("sim", ctypes.c_void_p),
+                ("bridge", ctypes.c_void_p)]
 
 
 class SeriesChannel(ctypes.Structure):
