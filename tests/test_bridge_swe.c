@@ -111,10 +111,10 @@ static Decks run_bridge(const fbBridgeSim* m, int hold) {
  * deck loads Fz, Mx, My and the restoring correction agree to 1e-6 of each channel's largest
  * value over the run, step by step (observed: bit for bit, the same model on the same inputs;
  * peak Fz 51 kN). */
-static void test_held_swe_matches_single(void** state) {
-    (void)state;
+static void held_compare(fbDeckCoupling coupling) {
     const int p = 1;
     fbCaseDef def = tiny_case(1, &p, 0.5, 120.0);
+    def.sim.deck = coupling;
     fbWaves* waves = tiny_waves(&def);
     fbBridgeSim* m = tiny_bridge(&def, waves);
     Decks b = run_bridge(m, 1);
@@ -176,15 +176,27 @@ static void test_held_swe_matches_single(void** state) {
             }
         }
     }
-    print_message("held swe pontoon vs single: largest difference %.3g of the channel's peak "
-                  "(peak Fz %.4g kN)\n",
-                  worst, scale[0] / 1e3);
+    print_message("held swe pontoon vs single (%s coupling): largest difference %.3g of the "
+                  "channel's peak (peak Fz %.4g kN)\n",
+                  coupling == FB_DECK_IMPLICIT ? "implicit" : "lagged", worst, scale[0] / 1e3);
     free(one);
     free(b.d);
     fb_sim_state_destroy(ss);
     fb_sim_destroy(sim);
     fb_bridge_sim_destroy(m);
     fb_waves_destroy(waves);
+}
+
+static void test_held_swe_matches_single(void** state) {
+    (void)state;
+    held_compare(FB_DECK_IMPLICIT);
+}
+
+/* The same with the deck loads lagged a step (simulation.deck_coupling: lagged): the flow is
+ * advanced at the end of each step with the accepted motion, in the bridge as for one pontoon. */
+static void test_held_swe_matches_single_lagged(void** state) {
+    (void)state;
+    held_compare(FB_DECK_LAGGED);
 }
 
 /* Held still, pontoons 1 and 3 (cells) have bit for bit the same deck loads with pontoon 2 on
@@ -372,8 +384,11 @@ static void test_spectral_refused(void** state) {
 
 int main(void) {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_held_swe_matches_single), cmocka_unit_test(test_held_cells_unchanged),
-        cmocka_unit_test(test_free_run_balance),        cmocka_unit_test(test_case_keys),
+        cmocka_unit_test(test_held_swe_matches_single),
+        cmocka_unit_test(test_held_swe_matches_single_lagged),
+        cmocka_unit_test(test_held_cells_unchanged),
+        cmocka_unit_test(test_free_run_balance),
+        cmocka_unit_test(test_case_keys),
         cmocka_unit_test(test_spectral_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
