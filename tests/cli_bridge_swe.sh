@@ -25,6 +25,10 @@ check "the table gives the swe deck's balance" grep -q '^  pontoon 2, shallow-wa
 check "deck_depth_p02.csv is written" [ -s OUT/deck_depth_p02.csv ]
 check "  ... with its header" [ "$(head -n 1 OUT/deck_depth_p02.csv)" = "t,x,y,h" ]
 check "  ... and no file for the cell pontoons" [ ! -e OUT/deck_depth_p01.csv ] && [ ! -e OUT/deck_depth.csv ]
+if command -v ncdump > /dev/null 2>&1; then
+    ncdump -h OUT/timeseries.nc > header.txt
+    check "timeseries.nc's title names the swe pontoon" grep -q "shallow-water decks on pontoons 2; cells on the others" header.txt
+fi
 check "case.resolved.yml keeps the key" grep -q '^    - {pontoons: \[2\], deck: swe, swe: {dx: 1.0,' OUT/case.resolved.yml
 "$fb" simulate OUT/case.resolved.yml --out BACK > /dev/null 2>&1
 check "the resolved case runs" [ $? -eq 0 ]

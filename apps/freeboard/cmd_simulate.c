@@ -104,7 +104,18 @@ void cli_simulate_attributes(const CliArgs* args, const fbCaseDef* def, const ch
                              size_t title_size, char* history, size_t history_size) {
     (void)args;
     *attrs = fb_series_writer_def_default();
-    snprintf(title, title_size, "freeboard simulate: case '%s'", def->name);
+    size_t n = (size_t)snprintf(title, title_size, "freeboard simulate: case '%s'", def->name);
+    /* A bridge's shallow-water pontoons (bridge.deck_models, model.deck), named in the title. */
+    int swe = 0;
+    for (int p = 0; p < def->bridge.bridge.pontoon_count && n < title_size; ++p) {
+        if (fb_bridge_pontoon_deck_model(&def->bridge, &def->model, p).flow == FB_DECK_SWE) {
+            n += (size_t)snprintf(title + n, title_size - n, "%s%d",
+                                  swe++ ? ", " : " (shallow-water decks on pontoons ", p + 1);
+        }
+    }
+    if (swe && n < title_size) {
+        snprintf(title + n, title_size - n, "; cells on the others)");
+    }
     time_t now = time(NULL);
     struct tm tm;
     char date[64];
@@ -375,7 +386,7 @@ static int write_run(const CliArgs* args, fbRunner* runner, const char* case_pat
     memset(&ev, 0, sizeof ev);
     memset(&ml, 0, sizeof ml);
     char* case_text = cli_case_text(resolved);
-    char title[256], history[1400];
+    char title[640], history[1400];
     fbSeriesWriterDef attrs;
     cli_simulate_attributes(args, resolved, case_path, case_text, &attrs, title, sizeof title,
                             history, sizeof history);
