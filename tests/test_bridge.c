@@ -1,5 +1,6 @@
 /* The coupled bridge (bridge_sim.h): one pontoon on a massless girder against the single-pontoon
- * solver (with constant coefficients and with the radiation memory of the WAMIT hemisphere), the
+ * solver (with constant coefficients, with the shallow-water deck model, and with the radiation
+ * memory of the WAMIT hemisphere), the
  * phase of a long-crested wave along a straight bridge, a two-pontoon static case by hand, the
  * energy of undamped free vibration, and its loss to radiation damping. */
 #include <setjmp.h>
@@ -260,6 +261,40 @@ static void test_one_pontoon(void** state) {
     for (int i = 0; i < 7; ++i) {
         if (i == 5) {
             /* No yaw excitation (built-in loads): yaw stays at round-off in both. */
+            assert_true(vmax[i] < 1e-15 && dmax[i] < 1e-15);
+            continue;
+        }
+        assert_true(vmax[i] > 0.0);
+        assert_true(dmax[i] <= 1e-6 * vmax[i]);
+    }
+    fb_waves_destroy(waves);
+}
+
+/* The same with the shallow-water deck model on the pontoon (model.deck: swe, dx 1 m): its flow,
+ * sub-steps, water mass and tangent go into the bridge's step as into the single pontoon's, so
+ * the two runs agree while the pontoon moves: 1e-6 of each motion's largest value and of the
+ * largest deck Fz, as with cells. */
+static void test_one_pontoon_swe(void** state) {
+    (void)state;
+    Case c = make_case();
+    straight(&c, 1, 125.0);
+    fbBeamSection* z = &c.bridge.bridge.zones[0];
+    z->EA *= 10.0, z->EIy *= 10.0, z->EIz *= 10.0, z->GJ *= 10.0;
+    z->mass = 0.0;
+    z->polar = 0.0;
+    c.model.flow = FB_DECK_SWE;
+    c.model.swe.dx = 1.0;
+    c.sim.duration = 60.0;
+    c.sim.ramp = 10.0;
+    c.sim.dt = 0.05;
+    c.sim.output_interval = 0.05;
+    fbWaves* waves = regular(&c, 8.0, 9.0, 30.0);
+    double dmax[7], vmax[7];
+    int wet = 0;
+    one_pontoon_compare(&c, waves, dmax, vmax, &wet);
+    assert_true(wet > 0);
+    for (int i = 0; i < 7; ++i) {
+        if (i == 5) {
             assert_true(vmax[i] < 1e-15 && dmax[i] < 1e-15);
             continue;
         }
@@ -1182,6 +1217,7 @@ static void test_nu_heading_per_pontoon(void** state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_one_pontoon),
+        cmocka_unit_test(test_one_pontoon_swe),
         cmocka_unit_test(test_low_rank_update),
         cmocka_unit_test(test_one_pontoon_memory),
         cmocka_unit_test(test_phase),
