@@ -182,7 +182,7 @@ FB_API void fb_bridge_sim_state_destroy(fbBridgeSimState* state);
 /** Sets the displacement u and velocity v (reduced vectors; v may be NULL: at rest) of a state at
  * its current time, and its acceleration from M a = F - C v - K u (the deck's water inertia left
  * out; zero when M is singular, e.g. a massless girder). The radiation memory starts afresh:
- * velocities before this time count as zero. */
+ * velocities before this time count as zero. The water on shallow-water decks stays as it is. */
 FB_API void fb_bridge_sim_state_set(const fbBridgeSim* model, fbBridgeSimState* state,
                                     const double* u, const double* v);
 
