@@ -146,7 +146,7 @@ fbStatus fb_bridge_deck_models_check(const fbBridgeSimDef* def, char* field, siz
         const int count = e->all ? np : e->pontoon_count;
         for (int k = 0; k < count; ++k) {
             const int p = e->all ? k : e->pontoons[k];
-            if (p < 0 || p >= np) {
+            if (p < 0 || p >= np || p >= FB_BRIDGE_MAX_PONTOONS) {
                 return fb_fail(FB_ERR_INVALID, msg, msg_size,
                                "pontoon %d does not exist: the bridge has pontoons 1 to %d "
                                "(bridge.pontoons)",
