@@ -324,16 +324,16 @@ static void test_case_keys(void** state) {
     free(text);
 
     /* Set by its dotted path, as a sweep sets it. */
-    assert_int_equal(fb_case_set(&def, "bridge.deck_models", "[{pontoons: all, deck: swe}]", msg,
-                                 sizeof msg),
-                     FB_OK);
+    assert_int_equal(
+        fb_case_set(&def, "bridge.deck_models", "[{pontoons: all, deck: swe}]", msg, sizeof msg),
+        FB_OK);
     assert_int_equal(def.bridge.deck_model_count, 1);
     assert_int_equal(def.bridge.deck_models[0].all, 1);
     assert_int_equal(fb_bridge_pontoon_deck_model(&def.bridge, &def.model, 2).flow, FB_DECK_SWE);
     assert_true(fb_bridge_pontoon_deck_model(&def.bridge, &def.model, 2).swe.dx == 0.5);
-    assert_int_not_equal(fb_case_set(&def, "bridge.deck_models", "[{pontoons: [9], deck: swe}]",
-                                     msg, sizeof msg),
-                         FB_OK);
+    assert_int_not_equal(
+        fb_case_set(&def, "bridge.deck_models", "[{pontoons: [9], deck: swe}]", msg, sizeof msg),
+        FB_OK);
     assert_string_equal(msg, "bridge.deck_models[0].pontoons: pontoon 9 does not exist: the "
                              "bridge has pontoons 1 to 4 (bridge.pontoons)");
     assert_int_equal(def.bridge.deck_models[0].all, 1); /* unchanged on failure */
