@@ -97,6 +97,7 @@ set(FB_SOURCES
   src/bridge_run.c
   src/bridge_balance.c
   src/runner.c
+  src/timeloop.c
   src/numtext.c
   src/series.c
   src/series_read.c

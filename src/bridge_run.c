@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "bridge_private.h"
+#include "timeloop.h"
 #include "yamltree.h"
 
 struct fbBridgeRun {
@@ -424,12 +425,75 @@ static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const f
     }
 }
 
-fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s,
-                             fbBridgeRunSampleFn on_sample, void* user, int* stopped, char* msg,
-                             size_t msg_size) {
-    if (stopped) {
-        *stopped = 0;
+/* The bridge's adapter of the time loop (timeloop.h): a state of the variant's model stepping,
+ * a row of channels made at each recorded step and fed to the statistics. */
+typedef struct BridgeLoop {
+    const fbBridgeRun* run;
+    const fbBridgeSim* model;
+    fbBridgeRunStats* stats;
+    fbBridgeSimState* state;
+    double* row;
+} BridgeLoop;
+
+static fbStatus bridge_step(void* self, char* msg, size_t msg_size) {
+    BridgeLoop* l = self;
+    return fb_bridge_sim_step(l->model, l->state, msg, msg_size);
+}
+
+static double bridge_sample(void* self) {
+    return fb_bridge_sim_time(((BridgeLoop*)self)->state);
+}
+
+/* The motion is checked on the output grid (build-up included), every pontoon. */
+static fbStatus bridge_check(void* self, int on_grid, char* msg, size_t msg_size) {
+    BridgeLoop* l = self;
+    return on_grid ? check_pontoons(l->run, l->model, l->state, msg, msg_size) : FB_OK;
+}
+
+static void bridge_record(void* self, long m, int recorded) {
+    BridgeLoop* l = self;
+    (void)m;
+    if (recorded) {
+        sample_row(l->run, l->model, l->state, l->stats, l->row);
     }
+}
+
+static const double* bridge_row(void* self) {
+    return ((BridgeLoop*)self)->row;
+}
+
+static const fbSimState* bridge_pontoon_state(void* self) {
+    (void)self;
+    return NULL;
+}
+
+static void bridge_finish(void* self, int complete) {
+    BridgeLoop* l = self;
+    fbBridgeRunStats* s = l->stats;
+    if (complete) {
+        for (int p = 0; p < s->pontoon_count; ++p) {
+            fb_events_finish(&s->exceedance[p]);
+        }
+        s->unconverged = fb_bridge_sim_unconverged_steps(l->state);
+    }
+}
+
+static void bridge_destroy(void* self) {
+    BridgeLoop* l = self;
+    if (l) {
+        fb_bridge_sim_state_destroy(l->state);
+        free(l->row);
+        free(l);
+    }
+}
+
+static const fbTimeLoopOps bridge_ops = {bridge_step,   bridge_sample, bridge_check,
+                                         bridge_record, bridge_row,    bridge_pontoon_state,
+                                         bridge_finish, bridge_destroy};
+
+fbStatus fb_bridge_run_loop_open(fbBridgeRun* run, int baseline, fbBridgeRunStats* s,
+                                 fbTimeLoopModel* out, char* msg, size_t msg_size) {
+    memset(out, 0, sizeof *out);
     /* The variant's model: the one prepared beside the other, or built in place of the other
      * when that is the one in memory. */
     int variant = baseline ? 1 : 0;
@@ -440,57 +504,54 @@ fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s
         }
     }
     const fbBridgeSim* model = baseline && run->beside ? run->beside : run->model;
-    fbBridgeSimState* st = NULL;
-    double* row = malloc((size_t)fb_bridge_run_channel_count(run) * sizeof *row);
-    if (!row || fb_bridge_sim_state_create(model, &st) != FB_OK) {
-        free(row);
+    BridgeLoop* l = calloc(1, sizeof *l);
+    if (l) {
+        l->row = malloc((size_t)fb_bridge_run_channel_count(run) * sizeof *l->row);
+    }
+    if (!l || !l->row || fb_bridge_sim_state_create(model, &l->state) != FB_OK) {
+        bridge_destroy(l);
         return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the bridge state");
     }
-    long steps = fb_bridge_sim_step_count(model);
-    int stride = fb_bridge_sim_output_stride(model);
-    double dt = fb_bridge_sim_dt(model);
-    fbStatus status = FB_OK;
-    int stop = 0;
-    for (long k = 0; k <= steps && !stop; ++k) {
-        /* One step (the initial state is sample 0). */
-        if (k > 0) {
-            status = fb_bridge_sim_step(model, st, msg, msg_size);
-            if (status != FB_OK) {
-                break;
-            }
-        }
+    l->run = run;
+    l->model = model;
+    l->stats = s;
+    out->ops = &bridge_ops;
+    out->self = l;
+    out->steps = fb_bridge_sim_step_count(model);
+    out->stride = fb_bridge_sim_output_stride(model);
+    out->dt = fb_bridge_sim_dt(model);
+    return FB_OK;
+}
 
-        /* Recorded: t >= 0 on the output grid (the build-up is not recorded). */
-        double t = fb_bridge_sim_time(st);
-        long m = lround(t / dt);
-        int recorded = m >= 0 && m % stride == 0;
-        if (m % stride == 0) {
-            status = check_pontoons(run, model, st, msg, msg_size);
-            if (status != FB_OK) {
-                break;
-            }
-        }
-        if (recorded) {
-            sample_row(run, model, st, s, row);
-        }
-        if (on_sample && on_sample(user, t, recorded ? row : NULL, st, k, steps)) {
-            stop = 1;
-        }
-    }
+const fbBridgeSimState* fb_bridge_run_loop_state(const fbTimeLoopModel* model) {
+    return ((const BridgeLoop*)model->self)->state;
+}
 
-    /* Closed statistics only for a complete run. */
-    if (status == FB_OK && !stop) {
-        for (int p = 0; p < s->pontoon_count; ++p) {
-            fb_events_finish(&s->exceedance[p]);
-        }
-        s->unconverged = fb_bridge_sim_unconverged_steps(st);
-    }
+/* fb_bridge_run_model's callback through the loop's. */
+typedef struct SampleCall {
+    fbBridgeRunSampleFn on_sample;
+    void* user;
+} SampleCall;
+
+static int call_sample(void* user, const fbTimeLoopModel* model, const fbTimeLoopStep* s) {
+    const SampleCall* c = user;
+    return c->on_sample(c->user, s->t, s->recorded ? bridge_row(model->self) : NULL,
+                        fb_bridge_run_loop_state(model), s->step, s->steps);
+}
+
+fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s,
+                             fbBridgeRunSampleFn on_sample, void* user, int* stopped, char* msg,
+                             size_t msg_size) {
     if (stopped) {
-        *stopped = stop;
+        *stopped = 0;
     }
-    fb_bridge_sim_state_destroy(st);
-    free(row);
-    return status;
+    fbTimeLoopModel model;
+    fbStatus st = fb_bridge_run_loop_open(run, baseline, s, &model, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
+    }
+    SampleCall call = {on_sample, user};
+    return fb_timeloop_run(&model, on_sample ? call_sample : NULL, &call, stopped, msg, msg_size);
 }
 
 /* ---- summary.json ----------------------------------------------------------------------- */

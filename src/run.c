@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "forcing.h"
+#include "timeloop.h"
 #include "yamltree.h"
 
 struct fbRun {
@@ -539,63 +540,141 @@ fbStatus fb_run_check_balance(const fbSim* sim, double draft, double freeboard, 
     return FB_ERR_INVALID; /* its message is written above */
 }
 
+/* The single pontoon's adapter of the time loop (timeloop.h): a state of `sim` stepping, its
+ * sample read after each step and fed to the statistics. */
+typedef struct PontoonLoop {
+    const fbSim* sim;
+    fbRunStats* stats;
+    fbSimState* state;
+    fbSimSample sample;      /* of the current step */
+    int cells, all;          /* the row's layout (fb_run_layout) */
+    double* row;             /* the row, or NULL when opened without rows */
+    double draft, freeboard; /* the motion's range of validity [m] */
+} PontoonLoop;
+
+static fbStatus pontoon_step(void* self, char* msg, size_t msg_size) {
+    PontoonLoop* l = self;
+    return fb_sim_step(l->sim, l->state, msg, msg_size);
+}
+
+static double pontoon_sample(void* self) {
+    PontoonLoop* l = self;
+    fb_sim_sample(l->sim, l->state, &l->sample);
+    return l->sample.t;
+}
+
+/* Every step's motion is checked (the single pontoon's step is cheap beside it). */
+static fbStatus pontoon_check(void* self, int on_grid, char* msg, size_t msg_size) {
+    PontoonLoop* l = self;
+    (void)on_grid;
+    return fb_run_check_motion(&l->sample, l->draft, l->freeboard, "", msg, msg_size);
+}
+
+static void pontoon_record(void* self, long m, int recorded) {
+    PontoonLoop* l = self;
+    if (recorded) {
+        fb_run_stats_add(l->stats, &l->sample);
+    }
+    if (m >= 0 && l->stats->upcross_cells > 0) {
+        count_upcrossings(l->stats, l->sim, l->state, &l->sample); /* every step of the record */
+    }
+}
+
+static const double* pontoon_row(void* self) {
+    PontoonLoop* l = self;
+    if (l->row) {
+        fb_run_row(l->sim, &l->sample, l->state, l->cells, l->all, l->row);
+    }
+    return l->row;
+}
+
+static const fbSimState* pontoon_state(void* self) {
+    return ((PontoonLoop*)self)->state;
+}
+
+static void pontoon_finish(void* self, int complete) {
+    PontoonLoop* l = self;
+    fbRunStats* r = l->stats;
+    r->sim = l->sim;
+    if (complete) {
+        fb_run_stats_finish(r, l->state);
+        r->has_flow = fb_sim_deck_flow(l->sim, l->state, &r->flow_water, &r->flow_in, &r->flow_out);
+    }
+}
+
+static void pontoon_destroy(void* self) {
+    PontoonLoop* l = self;
+    if (l) {
+        fb_sim_state_destroy(l->state);
+        free(l->row);
+        free(l);
+    }
+}
+
+static const fbTimeLoopOps pontoon_ops = {pontoon_step,   pontoon_sample, pontoon_check,
+                                          pontoon_record, pontoon_row,    pontoon_state,
+                                          pontoon_finish, pontoon_destroy};
+
+fbStatus fb_run_loop_open(const fbSim* sim, fbRunStats* stats, int row, int cells, int all,
+                          fbTimeLoopModel* out, char* msg, size_t msg_size) {
+    memset(out, 0, sizeof *out);
+    PontoonLoop* l = calloc(1, sizeof *l);
+    if (!l || fb_sim_state_create(sim, &l->state) != FB_OK) {
+        pontoon_destroy(l);
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the simulation state");
+    }
+    if (row) {
+        int width = (all ? FB_RUN_CHANNELS : FB_RUN_WRITTEN) +
+                    (cells ? fb_deck_cells(fb_sim_deck(sim))->count : 0);
+        l->row = malloc((size_t)width * sizeof *l->row);
+        if (!l->row) {
+            pontoon_destroy(l);
+            return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for a row of the run");
+        }
+    }
+    const fbDeck* deck = fb_sim_deck(sim);
+    l->sim = sim;
+    l->stats = stats;
+    l->cells = cells;
+    l->all = all;
+    l->draft = fb_deck_draft(deck);
+    l->freeboard = fb_deck_freeboard(deck);
+    out->ops = &pontoon_ops;
+    out->self = l;
+    out->steps = fb_sim_step_count(sim);
+    out->stride = fb_sim_output_stride(sim);
+    out->dt = fb_sim_dt(sim);
+    return FB_OK;
+}
+
+const fbSimSample* fb_run_loop_sample(const fbTimeLoopModel* model) {
+    return &((const PontoonLoop*)model->self)->sample;
+}
+
+/* fb_run_model's callback through the loop's. */
+typedef struct SampleCall {
+    fbRunSampleFn on_sample;
+    void* user;
+} SampleCall;
+
+static int call_sample(void* user, const fbTimeLoopModel* model, const fbTimeLoopStep* s) {
+    const SampleCall* c = user;
+    return c->on_sample(c->user, fb_run_loop_sample(model), pontoon_state(model->self), s->recorded,
+                        s->step, s->steps);
+}
+
 fbStatus fb_run_model(const fbSim* sim, fbRunStats* r, fbRunSampleFn on_sample, void* user,
                       int* stopped, char* msg, size_t msg_size) {
     if (stopped) {
         *stopped = 0;
     }
-    fbSimState* st = NULL;
-    if (fb_sim_state_create(sim, &st) != FB_OK) {
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the simulation state");
+    fbTimeLoopModel model;
+    fbStatus st = fb_run_loop_open(sim, r, 0, 0, 0, &model, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
     }
-    long steps = fb_sim_step_count(sim);
-    int stride = fb_sim_output_stride(sim);
-    double dt = fb_sim_dt(sim);
-    fbStatus status = FB_OK;
-    int stop = 0;
-    for (long k = 0; k <= steps && !stop; ++k) {
-        /* One step (the initial state is sample 0). */
-        if (k > 0) {
-            status = fb_sim_step(sim, st, msg, msg_size);
-            if (status != FB_OK) {
-                break;
-            }
-        }
-        fbSimSample s;
-        fb_sim_sample(sim, st, &s);
-        const fbDeck* deck = fb_sim_deck(sim);
-        status = fb_run_check_motion(&s, fb_deck_draft(deck), fb_deck_freeboard(deck), "", msg,
-                                     msg_size);
-        if (status != FB_OK) {
-            break;
-        }
-
-        /* Recorded: t >= 0 on the output grid (the build-up is not recorded). */
-        long m = lround(s.t / dt);
-        int recorded = m >= 0 && m % stride == 0;
-        if (recorded) {
-            fb_run_stats_add(r, &s);
-        }
-        if (m >= 0 && r->upcross_cells > 0) {
-            count_upcrossings(r, sim, st, &s); /* every solver step of the record */
-        }
-        if (on_sample && on_sample(user, &s, st, recorded, k, steps)) {
-            stop = 1;
-        }
-    }
-
-    r->sim = sim;
-
-    /* Closed statistics only for a complete run. */
-    if (status == FB_OK && !stop) {
-        fb_run_stats_finish(r, st);
-        r->has_flow = fb_sim_deck_flow(sim, st, &r->flow_water, &r->flow_in, &r->flow_out);
-    }
-    if (stopped) {
-        *stopped = stop;
-    }
-    fb_sim_state_destroy(st);
-    return status;
+    SampleCall call = {on_sample, user};
+    return fb_timeloop_run(&model, on_sample ? call_sample : NULL, &call, stopped, msg, msg_size);
 }
 
 /* ---- summary.json --------------------------------------------------------------------- */

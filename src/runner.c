@@ -7,18 +7,28 @@
 #include <string.h>
 
 #include "internal.h"
+#include "timeloop.h"
 #include <freeboard/runner.h>
 
 struct fbRunner {
     fbRun* run;          /* a single pontoon's, or NULL */
     fbBridgeRun* bridge; /* a bridge's, or NULL */
     int cells, all;      /* a single pontoon's row: the cell elevations, every channel */
+    /* Opens the structure's model for the one time loop (open_pontoon, open_bridge); `rows`
+     * 1: the caller takes rows. */
+    fbStatus (*open)(struct fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
+                     fbTimeLoopModel* out, char* msg, size_t msg_size);
 };
 
 struct fbRunnerStats {
     fbRunStats* pontoon;      /* a single pontoon's, or NULL */
     fbBridgeRunStats* bridge; /* a bridge's, or NULL */
 };
+
+static fbStatus open_pontoon(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
+                             fbTimeLoopModel* out, char* msg, size_t msg_size);
+static fbStatus open_bridge(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
+                            fbTimeLoopModel* out, char* msg, size_t msg_size);
 
 fbRunnerDef fb_runner_def_default(void) {
     fbRunnerDef d;
@@ -41,6 +51,7 @@ fbStatus fb_runner_create(const fbRunnerDef* def, fbRunner** out, char* msg, siz
     r->all = def->all_channels;
     fbStatus st;
     if (def->def->bridge.bridge.pontoon_count > 0) {
+        r->open = open_bridge;
         /* A bridge: the coupled model; the baseline's beside it when both go at once. */
         st = fb_bridge_run_create(def->def, def->case_path, &r->bridge, msg, msg_size, warnings,
                                   warnings_size);
@@ -48,6 +59,7 @@ fbStatus fb_runner_create(const fbRunnerDef* def, fbRunner** out, char* msg, siz
             st = fb_bridge_run_prepare(r->bridge, msg, msg_size);
         }
     } else {
+        r->open = open_pontoon;
         st = fb_run_create(def->def, def->case_path, def->baseline, &r->run, msg, msg_size,
                            warnings, warnings_size);
     }
@@ -172,60 +184,50 @@ int fb_runner_stats_exceedances(const fbRunnerStats* s) {
 
 /* ---- The time loop ---------------------------------------------------------------------- */
 
-/* What the structure's time loop hands on to the caller's row callback. */
-typedef struct RowLoop {
-    const fbRunner* runner;
-    const fbSim* sim; /* a single pontoon's model run */
-    double* row;      /* a single pontoon's row */
-    fbRunnerRowFn on_row;
-    void* user;
-} RowLoop;
-
-static int pontoon_sample(void* user, const fbSimSample* s, const fbSimState* state, int recorded,
-                          long step, long steps) {
-    RowLoop* l = user;
-    if (!l->on_row) {
-        return 0;
+/* The structure's model of a run opened for the one time loop (timeloop.h). */
+static fbStatus open_pontoon(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
+                             fbTimeLoopModel* out, char* msg, size_t msg_size) {
+    const fbSim* sim = baseline ? fb_run_baseline(r->run) : fb_run_sim(r->run);
+    if (!sim) {
+        return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                       "the run was prepared without its baseline (fbRunnerDef.baseline 0)");
     }
-    fbRunnerRow row = {s->t, NULL, step, steps, state};
-    if (recorded) {
-        fb_run_row(l->sim, s, state, l->runner->cells, l->runner->all, l->row);
-        row.values = l->row;
-    }
-    return l->on_row(l->user, &row);
+    return fb_run_loop_open(sim, stats->pontoon, rows, r->cells, r->all, out, msg, msg_size);
 }
 
-static int bridge_sample(void* user, double t, const double* values, const fbBridgeSimState* state,
-                         long step, long steps) {
-    RowLoop* l = user;
-    (void)state;
-    if (!l->on_row) {
-        return 0;
-    }
-    fbRunnerRow row = {t, values, step, steps, NULL};
-    return l->on_row(l->user, &row);
+static fbStatus open_bridge(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
+                            fbTimeLoopModel* out, char* msg, size_t msg_size) {
+    (void)rows; /* a bridge's statistics are made from its rows */
+    return fb_bridge_run_loop_open(r->bridge, baseline, stats->bridge, out, msg, msg_size);
+}
+
+/* The caller's row callback through the loop's. */
+typedef struct RowCall {
+    fbRunnerRowFn on_row;
+    void* user;
+} RowCall;
+
+static int call_row(void* user, const fbTimeLoopModel* model, const fbTimeLoopStep* s) {
+    const RowCall* c = user;
+    const fbTimeLoopOps* ops = model->ops;
+    fbRunnerRow row = {s->t, s->recorded ? ops->row(model->self) : NULL, s->step, s->steps,
+                       ops->pontoon_state(model->self)};
+    return c->on_row(c->user, &row);
 }
 
 fbStatus fb_runner_model(fbRunner* r, int baseline, fbRunnerStats* stats, fbRunnerRowFn on_row,
                          void* user, int* stopped, char* msg, size_t msg_size) {
     assert(r && stats);
-    RowLoop l = {r, NULL, NULL, on_row, user};
-    if (r->bridge) {
-        return fb_bridge_run_model(r->bridge, baseline, stats->bridge, bridge_sample, &l, stopped,
-                                   msg, msg_size);
+    if (stopped) {
+        *stopped = 0;
     }
-    l.sim = baseline ? fb_run_baseline(r->run) : fb_run_sim(r->run);
-    if (!l.sim) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "the run was prepared without its baseline (fbRunnerDef.baseline 0)");
+    fbTimeLoopModel model;
+    fbStatus st = r->open(r, baseline, stats, on_row != NULL, &model, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
     }
-    l.row = malloc((size_t)fb_runner_width(r) * sizeof *l.row);
-    if (!l.row) {
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for a row of the run");
-    }
-    fbStatus st = fb_run_model(l.sim, stats->pontoon, pontoon_sample, &l, stopped, msg, msg_size);
-    free(l.row);
-    return st;
+    RowCall call = {on_row, user};
+    return fb_timeloop_run(&model, on_row ? call_row : NULL, &call, stopped, msg, msg_size);
 }
 
 /* ---- summary.json ----------------------------------------------------------------------- */
