@@ -69,6 +69,7 @@ set(FB_SOURCES
   src/sweep.c
   src/sim.c
   src/run.c
+  src/runstats.c
   src/forcing.c
   src/numeric.c
   src/case.c

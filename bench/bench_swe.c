@@ -103,7 +103,7 @@ static int coupled(double duration, double target) {
            c.wet_cell_steps > 0 ? 1e9 * used / c.wet_cell_steps : 0.0);
     printf("  %d exceedance events, largest Fz %.1f kN at t = %.1f s, water balance %.2e kg of "
            "%.6g kg inflow\n",
-           stats.exceedance.count, stats.Fz_min / 1e3, stats.Fz_min_t,
+           stats.deck.exceedance.count, stats.deck.Fz_min / 1e3, stats.deck.Fz_min_t,
            stats.flow_water - stats.flow_in + stats.flow_out, stats.flow_in);
     fb_run_destroy(run);
     return per3h <= target ? 0 : 2;

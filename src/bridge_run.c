@@ -315,11 +315,7 @@ void fb_bridge_run_stats_destroy(fbBridgeRunStats* s) {
     if (!s) {
         return;
     }
-    free(s->exceedance);
-    free(s->H_max);
-    free(s->H_max_t);
-    free(s->Fz_min);
-    free(s->Fz_min_t);
+    free(s->deck);
     free(s->eta);
     free(s->station_max);
     free(s);
@@ -334,25 +330,17 @@ fbStatus fb_bridge_run_stats_create(const fbBridgeRun* run, fbBridgeRunStats** o
     }
     s->pontoon_count = n;
     s->station_count = ns;
-    s->exceedance = calloc((size_t)n, sizeof *s->exceedance);
-    s->H_max = calloc((size_t)n, sizeof(double));
-    s->H_max_t = calloc((size_t)n, sizeof(double));
-    s->Fz_min = calloc((size_t)n, sizeof(double));
-    s->Fz_min_t = calloc((size_t)n, sizeof(double));
+    s->deck = calloc((size_t)n, sizeof *s->deck);
     s->eta = calloc((size_t)n * 6, sizeof *s->eta);
     s->station_max = calloc((size_t)ns * FB_BRIDGE_STATION_CHANNELS, sizeof(double));
-    if (!s->exceedance || !s->H_max || !s->H_max_t || !s->Fz_min || !s->Fz_min_t || !s->eta ||
-        !s->station_max) {
+    if (!s->deck || !s->eta || !s->station_max) {
         fb_bridge_run_stats_destroy(s);
         return FB_ERR_NOMEM;
     }
     for (int p = 0; p < n; ++p) {
-        s->exceedance[p] = fb_events_init();
-        for (int k = 0; k < 6; ++k) {
-            s->eta[6 * p + k].min = INFINITY;
-            s->eta[6 * p + k].max = -INFINITY;
-        }
+        fb_deck_stats_init(&s->deck[p]);
     }
+    fb_channels_init(s->eta, 6 * n);
     *out = s;
     return FB_OK;
 }
@@ -398,18 +386,8 @@ static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const f
         v[FB_BRIDGE_P_FZ_DECK] = smp.deck.Fz;
         v[FB_BRIDGE_P_MX_DECK] = smp.deck.Mx;
         v[FB_BRIDGE_P_MY_DECK] = smp.deck.My;
-        fb_events_update(&s->exceedance[p], t, smp.deck.exceedance);
-        if (smp.deck.H_max > s->H_max[p]) {
-            s->H_max[p] = smp.deck.H_max;
-            s->H_max_t[p] = t;
-        }
-        if (smp.deck.Fz < s->Fz_min[p]) {
-            s->Fz_min[p] = smp.deck.Fz;
-            s->Fz_min_t[p] = t;
-        }
-        for (int d = 0; d < 6; ++d) {
-            fb_channel_add(&s->eta[6 * p + d], smp.eta[d]);
-        }
+        fb_deck_stats_add(&s->deck[p], t, &smp.deck);
+        fb_channels_add(&s->eta[6 * p], 6, smp.eta);
     }
 
     /* The girder's section forces at the stations. */
@@ -472,7 +450,7 @@ static void bridge_finish(void* self, int complete) {
     fbBridgeRunStats* s = l->stats;
     if (complete) {
         for (int p = 0; p < s->pontoon_count; ++p) {
-            fb_events_finish(&s->exceedance[p]);
+            fb_deck_stats_finish(&s->deck[p]);
         }
         s->unconverged = fb_bridge_sim_unconverged_steps(l->state);
     }
@@ -562,16 +540,16 @@ static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunSta
     for (int p = 0; p < s->pontoon_count; ++p) {
         fprintf(f, "%s  {\"pontoon\": %d, \"s\": ", indent, p + 1);
         fb_json_number(f, run->pontoon_s[p]);
-        fprintf(f, ", \"exceedance\": {\"count\": %d, \"duration\": ", s->exceedance[p].count);
-        fb_json_number(f, s->exceedance[p].duration);
+        fprintf(f, ", \"exceedance\": {\"count\": %d, \"duration\": ", s->deck[p].exceedance.count);
+        fb_json_number(f, s->deck[p].exceedance.duration);
         fprintf(f, ", \"H_max\": ");
-        fb_json_number(f, s->H_max[p]);
+        fb_json_number(f, s->deck[p].H_max);
         fprintf(f, ", \"H_max_t\": ");
-        fb_json_number(f, s->exceedance[p].count ? s->H_max_t[p] : NAN);
+        fb_json_number(f, s->deck[p].exceedance.count ? s->deck[p].H_max_t : NAN);
         fprintf(f, ", \"Fz_min\": ");
-        fb_json_number(f, s->Fz_min[p]);
+        fb_json_number(f, s->deck[p].Fz_min);
         fprintf(f, ", \"Fz_min_t\": ");
-        fb_json_number(f, s->exceedance[p].count ? s->Fz_min_t[p] : NAN);
+        fb_json_number(f, s->deck[p].exceedance.count ? s->deck[p].Fz_min_t : NAN);
         fprintf(f, "}, \"channels\": {");
         for (int d = 0; d < 6; ++d) {
             const fbChannelStats* c = &s->eta[6 * p + d];

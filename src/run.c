@@ -381,48 +381,15 @@ void fb_run_channel_values(const fbSimSample* s, double v[FB_RUN_CHANNELS]) {
 
 void fb_run_stats_init(fbRunStats* r) {
     memset(r, 0, sizeof *r);
-    for (int i = 0; i < FB_RUN_CHANNELS; ++i) {
-        r->ch[i].min = INFINITY;
-        r->ch[i].max = -INFINITY;
-    }
-    r->exceedance = fb_events_init();
-    r->submerged = fb_events_init();
-    r->clearance_min = INFINITY;
-}
-
-void fb_channel_add(fbChannelStats* c, double v) {
-    c->n++;
-    c->min = v < c->min ? v : c->min;
-    c->max = v > c->max ? v : c->max;
-    double d = v - c->mean;
-    c->mean += d / c->n;
-    c->m2 += d * (v - c->mean);
-}
-
-double fb_channel_std(const fbChannelStats* c) {
-    return c->n > 1 ? sqrt(c->m2 / (c->n - 1)) : 0.0;
+    fb_channels_init(r->ch, FB_RUN_CHANNELS);
+    fb_deck_stats_init(&r->deck);
 }
 
 void fb_run_stats_add(fbRunStats* r, const fbSimSample* s) {
     double v[FB_RUN_CHANNELS];
     fb_run_channel_values(s, v);
-    for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
-        fb_channel_add(&r->ch[c], v[c]);
-    }
-    fb_events_update(&r->exceedance, s->t, s->deck.exceedance);
-    if (s->deck.H_max > r->H_max) {
-        r->H_max = s->deck.H_max;
-        r->H_max_t = s->t;
-    }
-    if (s->deck.Fz < r->Fz_min) {
-        r->Fz_min = s->deck.Fz;
-        r->Fz_min_t = s->t;
-    }
-    fb_events_update(&r->submerged, s->t, -s->deck.clearance_min);
-    if (s->deck.clearance_min < r->clearance_min) {
-        r->clearance_min = s->deck.clearance_min;
-        r->clearance_min_t = s->t;
-    }
+    fb_channels_add(r->ch, FB_RUN_CHANNELS, v);
+    fb_deck_stats_add(&r->deck, s->t, &s->deck);
 }
 
 fbStatus fb_run_stats_upcrossings(fbRunStats* r, const fbSim* sim) {
@@ -469,8 +436,7 @@ static void count_upcrossings(fbRunStats* r, const fbSim* sim, const fbSimState*
 }
 
 void fb_run_stats_finish(fbRunStats* r, const fbSimState* state) {
-    fb_events_finish(&r->exceedance);
-    fb_events_finish(&r->submerged);
+    fb_deck_stats_finish(&r->deck);
     if (state) {
         r->unconverged = fb_sim_unconverged_steps(state);
         r->cut_steps = fb_sim_cut_cell_steps(state);
@@ -774,22 +740,22 @@ fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r
     fb_json_number(f, def->sim.duration);
     fprintf(f, ",\n  \"channels\": ");
     json_channels(f, r, "  ");
-    fprintf(f, ",\n  \"exceedance\": {\"count\": %d, \"duration\": ", r->exceedance.count);
-    fb_json_number(f, r->exceedance.duration);
+    fprintf(f, ",\n  \"exceedance\": {\"count\": %d, \"duration\": ", r->deck.exceedance.count);
+    fb_json_number(f, r->deck.exceedance.duration);
     fprintf(f, ", \"H_max\": ");
-    fb_json_number(f, r->H_max);
+    fb_json_number(f, r->deck.H_max);
     fprintf(f, ", \"H_max_t\": ");
-    fb_json_number(f, r->exceedance.count ? r->H_max_t : NAN);
+    fb_json_number(f, r->deck.exceedance.count ? r->deck.H_max_t : NAN);
     fprintf(f, ", \"Fz_min\": ");
-    fb_json_number(f, r->Fz_min);
+    fb_json_number(f, r->deck.Fz_min);
     fprintf(f, ", \"Fz_min_t\": ");
-    fb_json_number(f, r->exceedance.count ? r->Fz_min_t : NAN);
-    fprintf(f, "},\n  \"deck_submerged\": {\"count\": %d, \"duration\": ", r->submerged.count);
-    fb_json_number(f, r->submerged.duration);
+    fb_json_number(f, r->deck.exceedance.count ? r->deck.Fz_min_t : NAN);
+    fprintf(f, "},\n  \"deck_submerged\": {\"count\": %d, \"duration\": ", r->deck.submerged.count);
+    fb_json_number(f, r->deck.submerged.duration);
     fprintf(f, ", \"clearance_min\": ");
-    fb_json_number(f, r->clearance_min);
+    fb_json_number(f, r->deck.clearance_min);
     fprintf(f, ", \"clearance_min_t\": ");
-    fb_json_number(f, r->clearance_min_t);
+    fb_json_number(f, r->deck.clearance_min_t);
     fprintf(f, "},\n  \"solver\": {\"unconverged_steps\": %ld, \"cut_cell_steps\": %ld}",
             r->unconverged, r->cut_steps);
     if (r->has_flow) {

@@ -173,11 +173,11 @@ const fbBridgeRunStats* fb_runner_stats_bridge(const fbRunnerStats* s) {
 
 int fb_runner_stats_exceedances(const fbRunnerStats* s) {
     if (s->pontoon) {
-        return s->pontoon->exceedance.count;
+        return s->pontoon->deck.exceedance.count;
     }
     int n = 0;
     for (int p = 0; p < s->bridge->pontoon_count; ++p) {
-        n += s->bridge->exceedance[p].count;
+        n += s->bridge->deck[p].exceedance.count;
     }
     return n;
 }

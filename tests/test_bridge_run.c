@@ -206,8 +206,9 @@ static void test_summary_round_trip(void** state) {
     assert_int_equal(fb_bridge_run_model(run, 0, again, NULL, NULL, NULL, msg, sizeof msg), FB_OK);
     assert_non_null(fb_bridge_run_sim(run));
     for (int p = 0; p < 3; ++p) {
-        assert_true(again->H_max[p] == w->H_max[p] && again->Fz_min[p] == w->Fz_min[p]);
-        assert_int_equal(again->exceedance[p].count, w->exceedance[p].count);
+        assert_true(again->deck[p].H_max == w->deck[p].H_max &&
+                    again->deck[p].Fz_min == w->deck[p].Fz_min);
+        assert_int_equal(again->deck[p].exceedance.count, w->deck[p].exceedance.count);
         assert_memory_equal(&again->eta[6 * p], &w->eta[6 * p], 6 * sizeof *w->eta);
     }
     assert_memory_equal(again->station_max, w->station_max, 8 * sizeof *w->station_max);
@@ -227,14 +228,14 @@ static void test_summary_round_trip(void** state) {
     assert_int_equal(s->has_baseline, 1);
     assert_true(s->duration == 20.0);
     for (int p = 0; p < 3; ++p) {
-        assert_int_equal(s->pontoons[p].exceedance_count, w->exceedance[p].count);
-        assert_true(s->pontoons[p].H_max == w->H_max[p]);
-        assert_true(s->pontoons[p].Fz_min == w->Fz_min[p]);
-        assert_true(s->baseline_pontoons[p].Fz_min == o->Fz_min[p]);
+        assert_int_equal(s->pontoons[p].exceedance_count, w->deck[p].exceedance.count);
+        assert_true(s->pontoons[p].H_max == w->deck[p].H_max);
+        assert_true(s->pontoons[p].Fz_min == w->deck[p].Fz_min);
+        assert_true(s->baseline_pontoons[p].Fz_min == o->deck[p].Fz_min);
         assert_true(s->pontoons[p].max[2] == w->eta[6 * p + 2].max);
         assert_true(s->pontoons[p].s == 125.0 * (p + 1));
     }
-    assert_true(w->exceedance[0].count > 0);
+    assert_true(w->deck[0].exceedance.count > 0);
     for (int i = 0; i < 2; ++i) {
         for (int c = 0; c < 4; ++c) {
             assert_true(s->stations[i].absmax[c] == w->station_max[4 * i + c]);

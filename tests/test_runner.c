@@ -140,7 +140,7 @@ static void test_pontoon(void** state) {
     assert_true(a.count > 100);
     assert_memory_equal(a.v, b.v, (size_t)a.count * (size_t)(width + 1) * sizeof(double));
     assert_memory_equal(fb_runner_stats_pontoon(with)->ch, own.ch, sizeof own.ch);
-    assert_int_equal(fb_runner_stats_exceedances(with), own.exceedance.count);
+    assert_int_equal(fb_runner_stats_exceedances(with), own.deck.exceedance.count);
 
     /* summary.json as the pontoon's writer gives it, read back exactly by the one reader. */
     size_t length = 0;
@@ -230,7 +230,7 @@ static void test_bridge(void** state) {
     assert_int_equal(s->has_baseline, 1);
     assert_non_null(s->baseline_pontoons);
     for (int p = 0; p < 3; ++p) {
-        assert_int_equal(s->pontoons[p].exceedance_count, bs->exceedance[p].count);
+        assert_int_equal(s->pontoons[p].exceedance_count, bs->deck[p].exceedance.count);
         assert_true(s->pontoons[p].max[2] == bs->eta[6 * p + 2].max);
     }
     for (int i = 0; i < s->station_count; ++i) {

@@ -36,14 +36,14 @@ static void print_pontoon_table(const fbCaseDef* def, const fbRunStats* r, const
         }
         printf("\n");
     }
-    printf("\n  freeboard exceedance: %d events, %.2f s in all", r->exceedance.count,
-           r->exceedance.duration);
-    if (r->exceedance.count) {
-        printf(", largest H %.3f m at t = %.2f s, largest Fz %.4g kN at t = %.2f s", r->H_max,
-               r->H_max_t, r->Fz_min / 1e3, r->Fz_min_t);
+    printf("\n  freeboard exceedance: %d events, %.2f s in all", r->deck.exceedance.count,
+           r->deck.exceedance.duration);
+    if (r->deck.exceedance.count) {
+        printf(", largest H %.3f m at t = %.2f s, largest Fz %.4g kN at t = %.2f s", r->deck.H_max,
+               r->deck.H_max_t, r->deck.Fz_min / 1e3, r->deck.Fz_min_t);
     }
     printf("\n  deck below still water: %d events, lowest clearance %.3f m at t = %.2f s\n",
-           r->submerged.count, r->clearance_min, r->clearance_min_t);
+           r->deck.submerged.count, r->deck.clearance_min, r->deck.clearance_min_t);
     if (r->unconverged > 0) {
         printf("  warning: %ld steps did not converge within simulation.max_iterations\n",
                r->unconverged);
@@ -141,9 +141,9 @@ static int write_window(const ResultSet* rs, const fbCaseDef* def, const fbRunSt
         return 0;
     }
     char title[512];
-    double t = r->exceedance.count ? r->H_max_t : r->clearance_min_t;
+    double t = r->deck.exceedance.count ? r->deck.H_max_t : r->deck.clearance_min_t;
     snprintf(title, sizeof title, "%s: the largest freeboard exceedance, H = %.3f m at t = %.2f s",
-             def->name, r->H_max, t);
+             def->name, r->deck.H_max, t);
     return plot_time_window(rs->tmp, "window", "window.csv", t, 30.0, title,
                             def->pontoon.freeboard) == 0;
 }
@@ -174,8 +174,8 @@ static void print_bridge_table(const fbBridgeRun* run, const fbBridgeRunStats* w
     printf("\n");
     for (int p = 0; p < n; ++p) {
         const fbChannelStats* e3 = &with->eta[6 * p + 2];
-        printf("  %7d %7d %10.3f %12.4g %12.4f", p + 1, with->exceedance[p].count, with->H_max[p],
-               with->Fz_min[p] / 1e3, fmax(fabs(e3->min), fabs(e3->max)));
+        printf("  %7d %7d %10.3f %12.4g %12.4f", p + 1, with->deck[p].exceedance.count,
+               with->deck[p].H_max, with->deck[p].Fz_min / 1e3, fmax(fabs(e3->min), fabs(e3->max)));
         if (at_pontoons) {
             printf(" %12.4g", with->station_max[FB_BRIDGE_STATION_CHANNELS * p + 2] / 1e6);
         }
@@ -217,12 +217,12 @@ static int plot_along(const fbBridgeRun* run, const fbBridgeRunStats* with,
     double* o[3] = {buf + 4 * n, buf + 5 * n, buf + 6 * n};
     for (int p = 0; p < n; ++p) {
         sp[p] = fb_bridge_run_pontoon_station(run, p);
-        w[0][p] = with->exceedance[p].count;
-        w[1][p] = with->H_max[p];
-        w[2][p] = -with->Fz_min[p] / 1e3;
-        o[0][p] = without ? without->exceedance[p].count : NAN;
-        o[1][p] = without ? without->H_max[p] : NAN;
-        o[2][p] = without ? -without->Fz_min[p] / 1e3 : NAN;
+        w[0][p] = with->deck[p].exceedance.count;
+        w[1][p] = with->deck[p].H_max;
+        w[2][p] = -with->deck[p].Fz_min / 1e3;
+        o[0][p] = without ? without->deck[p].exceedance.count : NAN;
+        o[1][p] = without ? without->deck[p].H_max : NAN;
+        o[2][p] = without ? -without->deck[p].Fz_min / 1e3 : NAN;
     }
     static const char* const pl[3] = {"exceedance events", "largest H [m]",
                                       "largest -Fz deck [kN]"};
@@ -255,8 +255,8 @@ static int plot_window(const fbBridgeRun* run, const fbBridgeRunStats* with, con
     int n = fb_bridge_run_pontoon_count(run), best = 0;
     double score = -INFINITY;
     for (int p = 0; p < n; ++p) {
-        if (with->exceedance[p].count > 0 && with->H_max[p] > score) {
-            score = with->H_max[p];
+        if (with->deck[p].exceedance.count > 0 && with->deck[p].H_max > score) {
+            score = with->deck[p].H_max;
             best = p;
         }
     }
@@ -301,7 +301,7 @@ static int plot_window(const fbBridgeRun* run, const fbBridgeRunStats* with, con
     char title[256];
     snprintf(title, sizeof title,
              "%s: pontoon %d, the largest freeboard exceedance H = %.3f m at t = %.2f s", def->name,
-             best + 1, with->exceedance[best].count ? with->H_max[best] : 0.0, t);
+             best + 1, with->deck[best].exceedance.count ? with->deck[best].H_max : 0.0, t);
     /* 30 s either side, inside the record. */
     double t0 = fmax(0.0, t - 30.0), t1 = fmin(def->sim.duration, t + 30.0);
     return plot_bridge_window(dir, "window", "window.csv", 0.5 * (t0 + t1), 0.5 * (t1 - t0), title,
@@ -319,8 +319,9 @@ int simulate_figures(const ResultSet* rs, const fbRunner* runner, const fbRunner
     if (!bridge) {
         /* A pontoon: the window around its largest event, the deck's depth at it. */
         const fbRunStats* r = fb_runner_stats_pontoon(with);
-        *drawn = write_window(rs, fb_runner_case(runner), r,
-                              r->exceedance.count ? &ev->wet : &ev->dry, layout, msg, msg_size);
+        *drawn =
+            write_window(rs, fb_runner_case(runner), r,
+                         r->deck.exceedance.count ? &ev->wet : &ev->dry, layout, msg, msg_size);
         if (*drawn < 0) {
             return -1;
         }

@@ -103,14 +103,13 @@ FB_API const fbBridgeStation* fb_bridge_run_station(const fbBridgeRun* run, int 
 FB_API const char* fb_bridge_run_channel_name(const fbBridgeRun* run, int channel, char* buf,
                                               size_t size);
 
-/** Running statistics of one run: per pontoon the exceedance events (H_max > 0), the largest H
- * and the most negative deck force Fz with their times, eta1..eta6; per station the largest
+/** Running statistics of one run, with the accumulator of a single pontoon's (run.h): per
+ * pontoon its deck (the exceedance events, H_max > 0, the largest H and the most negative deck
+ * force Fz with their times, the deck below still water) and eta1..eta6; per station the largest
  * |N|, |T|, |My|, |Mz|; the solver's counters. Arrays are owned. */
 typedef struct fbBridgeRunStats {
     int pontoon_count, station_count;
-    fbEvents* exceedance;    /* per pontoon */
-    double *H_max, *H_max_t; /* [m], [s] */
-    double *Fz_min, *Fz_min_t;
+    fbDeckStats* deck;   /* per pontoon */
     fbChannelStats* eta; /* 6 per pontoon: eta[6 p + k] */
     double* station_max; /* 4 per station: max |N|, |T|, |My|, |Mz| [N, N m] */
     long unconverged;    /* steps whose Newton iterations hit the limit (at the end) */

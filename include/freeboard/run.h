@@ -109,20 +109,46 @@ FB_API void fb_run_row(const fbSim* sim, const fbSimSample* sample, const fbSimS
 FB_API const char* fb_run_channel_name(int channel);
 FB_API void fb_run_channel_values(const fbSimSample* sample, double values[FB_RUN_CHANNELS]);
 
+/* ---- The one statistics accumulator of a run, a single pontoon's or a bridge's ---------- */
+
 /** Running statistics of one channel (Welford). */
 typedef struct fbChannelStats {
     long n;
     double min, max, mean, m2;
 } fbChannelStats;
 
-/** Statistics of a run's recorded samples. */
+/** `count` empty channels (min +inf, max -inf, the rest 0). */
+FB_API void fb_channels_init(fbChannelStats* channels, int count);
+
+/** Adds values[c] to channel c for c = 0..count-1 (fb_channel_add). */
+FB_API void fb_channels_add(fbChannelStats* channels, int count, const double* values);
+
+/** Running statistics of one pontoon's deck over the recorded samples, the same for a single
+ * pontoon and for each pontoon of a bridge. */
+typedef struct fbDeckStats {
+    fbEvents exceedance;     /* deck.exceedance > 0: water outside above the freeboard */
+    double H_max, H_max_t;   /* largest H_max [m] (the shallow-water model: depth) and its time;
+                                0 while none */
+    double Fz_min, Fz_min_t; /* most negative deck force [N] and its time; 0 while none */
+    fbEvents submerged;      /* lowest deck clearance < 0 */
+    double clearance_min, clearance_min_t; /* lowest deck clearance [m] (+inf while none) */
+} fbDeckStats;
+
+/** An empty set. */
+FB_API void fb_deck_stats_init(fbDeckStats* deck);
+
+/** Adds a recorded sample's deck loads at time t [s]. */
+FB_API void fb_deck_stats_add(fbDeckStats* deck, double t, const fbDeckLoads* loads);
+
+/** Closes the events still open at the last sample. */
+FB_API void fb_deck_stats_finish(fbDeckStats* deck);
+
+/** Statistics of a single pontoon's run: its channels and its deck (the accumulator above, as
+ * each pontoon of a bridge has it, fbBridgeRunStats), the upcrossings per cell, the solver's
+ * counters and the shallow-water model's water balance. */
 typedef struct fbRunStats {
     fbChannelStats ch[FB_RUN_CHANNELS];
-    fbEvents exceedance;     /* deck.exceedance > 0: water outside above the freeboard */
-    double H_max, H_max_t;   /* largest H_max [m] (the shallow-water model: depth) and its time */
-    double Fz_min, Fz_min_t; /* most negative deck force [N] and its time */
-    fbEvents submerged;      /* lowest deck clearance < 0 */
-    double clearance_min, clearance_min_t;
+    fbDeckStats deck;            /* the deck's events and extremes */
     long unconverged, cut_steps; /* from the state, at the end */
     int has_flow;                /* 1 with the shallow-water deck model: its water balance [kg] */
     double flow_water, flow_in, flow_out; /* on deck at the end, total inflow and outflow */
@@ -141,7 +167,7 @@ typedef struct fbRunStats {
 /** An empty set of statistics. */
 FB_API void fb_run_stats_init(fbRunStats* stats);
 
-/** Adds a recorded sample. */
+/** Adds a recorded sample (its channels, fb_run_channel_values, and its deck). */
 FB_API void fb_run_stats_add(fbRunStats* stats, const fbSimSample* sample);
 
 /** Makes `stats` (initialised) count the upcrossings of s0 per deck cell of `sim`'s deck (the
