@@ -70,6 +70,7 @@ set(FB_SOURCES
   src/sim.c
   src/run.c
   src/runstats.c
+  src/summary_json.c
   src/forcing.c
   src/numeric.c
   src/case.c

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "bridge_private.h"
+#include "summary_json.h"
 #include "timeloop.h"
 #include "yamltree.h"
 
@@ -540,28 +541,12 @@ static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunSta
     for (int p = 0; p < s->pontoon_count; ++p) {
         fprintf(f, "%s  {\"pontoon\": %d, \"s\": ", indent, p + 1);
         fb_json_number(f, run->pontoon_s[p]);
-        fprintf(f, ", \"exceedance\": {\"count\": %d, \"duration\": ", s->deck[p].exceedance.count);
-        fb_json_number(f, s->deck[p].exceedance.duration);
-        fprintf(f, ", \"H_max\": ");
-        fb_json_number(f, s->deck[p].H_max);
-        fprintf(f, ", \"H_max_t\": ");
-        fb_json_number(f, s->deck[p].exceedance.count ? s->deck[p].H_max_t : NAN);
-        fprintf(f, ", \"Fz_min\": ");
-        fb_json_number(f, s->deck[p].Fz_min);
-        fprintf(f, ", \"Fz_min_t\": ");
-        fb_json_number(f, s->deck[p].exceedance.count ? s->deck[p].Fz_min_t : NAN);
-        fprintf(f, "}, \"channels\": {");
+        fprintf(f, ", \"exceedance\": ");
+        fb_summary_write_exceedance(f, &s->deck[p]);
+        fprintf(f, ", \"channels\": {");
         for (int d = 0; d < 6; ++d) {
-            const fbChannelStats* c = &s->eta[6 * p + d];
-            fprintf(f, "%s\"eta%d\": {\"min\": ", d ? ", " : "", d + 1);
-            fb_json_number(f, c->min);
-            fprintf(f, ", \"max\": ");
-            fb_json_number(f, c->max);
-            fprintf(f, ", \"mean\": ");
-            fb_json_number(f, c->mean);
-            fprintf(f, ", \"std\": ");
-            fb_json_number(f, fb_channel_std(c));
-            fprintf(f, "}");
+            fprintf(f, "%s", d ? ", " : "");
+            fb_summary_write_channel(f, pontoon_channels[FB_BRIDGE_P_ETA1 + d], &s->eta[6 * p + d]);
         }
         fprintf(f, "}}%s\n", p + 1 < s->pontoon_count ? "," : "");
     }
@@ -586,10 +571,7 @@ static void write_girder(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats
 
 fbStatus fb_bridge_run_write_summary(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,
                                      const fbBridgeRunStats* base) {
-    fprintf(f, "{\n  \"case\": ");
-    fb_json_string(f, run->def.name);
-    fprintf(f, ",\n  \"duration\": ");
-    fb_json_number(f, run->def.sim.duration);
+    fb_summary_write_head(f, &run->def);
     fprintf(f, ",\n  \"pontoons\": ");
     write_pontoons(f, run, s, "  ");
     fprintf(f, ",\n  \"girder\": ");
@@ -620,27 +602,18 @@ static fbStatus read_pontoons(const fbYamlNode* seq, fbBridgeSummaryPontoon* out
     *count = (int)seq->count;
     for (size_t i = 0; i < seq->count; ++i) {
         const fbYamlNode* p = fb_yaml_item(seq, i);
-        const fbYamlNode* ex = fb_yaml_find(p, "exceedance", NULL);
         const fbYamlNode* ch = fb_yaml_find(p, "channels", NULL);
         fbBridgeSummaryPontoon* o = &out[i];
-        double n;
-        if (fb_yaml_number(p, "s", &o->s) != FB_OK || fb_yaml_number(ex, "count", &n) != FB_OK ||
-            fb_yaml_number(ex, "duration", &o->exceedance_duration) != FB_OK ||
-            fb_yaml_number(ex, "H_max", &o->H_max) != FB_OK ||
-            fb_yaml_number(ex, "H_max_t", &o->H_max_t) != FB_OK ||
-            fb_yaml_number(ex, "Fz_min", &o->Fz_min) != FB_OK ||
-            fb_yaml_number(ex, "Fz_min_t", &o->Fz_min_t) != FB_OK || !ch) {
+        if (fb_yaml_number(p, "s", &o->s) != FB_OK ||
+            fb_summary_read_exceedance(fb_yaml_find(p, "exceedance", NULL), &o->exceedance_count,
+                                       &o->exceedance_duration, &o->H_max, &o->H_max_t, &o->Fz_min,
+                                       &o->Fz_min_t) != FB_OK ||
+            !ch) {
             return FB_ERR_PARSE;
         }
-        o->exceedance_count = (int)n;
         for (int d = 0; d < 6; ++d) {
-            char key[8];
-            snprintf(key, sizeof key, "eta%d", d + 1);
-            const fbYamlNode* e = fb_yaml_find(ch, key, NULL);
-            if (fb_yaml_number(e, "min", &o->min[d]) != FB_OK ||
-                fb_yaml_number(e, "max", &o->max[d]) != FB_OK ||
-                fb_yaml_number(e, "mean", &o->mean[d]) != FB_OK ||
-                fb_yaml_number(e, "std", &o->std[d]) != FB_OK) {
+            if (fb_summary_read_channel(ch, pontoon_channels[FB_BRIDGE_P_ETA1 + d], &o->min[d],
+                                        &o->max[d], &o->mean[d], &o->std[d]) != FB_OK) {
                 return FB_ERR_PARSE;
             }
         }
@@ -685,30 +658,17 @@ int fb_bridge_run_is_summary(const char* text, size_t length) {
 fbStatus fb_bridge_run_read_summary(const char* text, size_t length, const char* name,
                                     fbBridgeRunSummary* out, char* msg, size_t msg_size) {
     fbYamlNode* root = NULL;
-    fbStatus st = fb_yaml_parse(text, length, name, &root, msg, msg_size);
-    if (st == FB_OK) {
-        st = fb_yaml_unique_keys(root, name, msg, msg_size); /* a key twice: refused */
-    }
+    fbStatus st = fb_summary_parse(text, length, name, &root, msg, msg_size);
     if (st != FB_OK) {
-        fb_yaml_free(root);
         return st;
     }
     memset(out, 0, sizeof *out);
     const char* bad = "case";
-    const fbYamlNode *node, *base;
+    const fbYamlNode* base;
     int n = 0;
     double v;
     st = FB_ERR_PARSE; /* until read through; the message names `bad` at the end */
-    if (!root || root->kind != FB_YAML_MAPPING) {
-        goto done;
-    }
-    node = fb_yaml_find(root, "case", NULL);
-    if (!node || !fb_yaml_string(node)) {
-        goto done;
-    }
-    snprintf(out->name, sizeof out->name, "%s", fb_yaml_string(node));
-    bad = "duration";
-    if (fb_yaml_number(root, "duration", &out->duration) != FB_OK) {
+    if (fb_summary_read_head(root, out->name, sizeof out->name, &out->duration, &bad) != FB_OK) {
         goto done;
     }
     bad = "pontoons";
@@ -744,9 +704,7 @@ fbStatus fb_bridge_run_read_summary(const char* text, size_t length, const char*
 
 done:
     if (st != FB_OK) {
-        snprintf(msg, msg_size,
-                 "%s:%d:%d: not a freeboard bridge summary: '%s' is missing or mistyped", name,
-                 root ? root->line : 1, root ? root->column : 1, bad);
+        fb_summary_fail(msg, msg_size, name, root, "bridge summary", bad);
     }
     fb_yaml_free(root);
     return st;

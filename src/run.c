@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "forcing.h"
+#include "summary_json.h"
 #include "timeloop.h"
 #include "yamltree.h"
 
@@ -648,16 +649,9 @@ fbStatus fb_run_model(const fbSim* sim, fbRunStats* r, fbRunSampleFn on_sample, 
 static void json_channels(FILE* f, const fbRunStats* r, const char* indent) {
     fprintf(f, "{\n");
     for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
-        const fbChannelStats* s = &r->ch[c];
-        fprintf(f, "%s  \"%s\": {\"min\": ", indent, channel_names[c]);
-        fb_json_number(f, s->min);
-        fprintf(f, ", \"max\": ");
-        fb_json_number(f, s->max);
-        fprintf(f, ", \"mean\": ");
-        fb_json_number(f, s->mean);
-        fprintf(f, ", \"std\": ");
-        fb_json_number(f, fb_channel_std(s));
-        fprintf(f, "}%s\n", c + 1 < FB_RUN_CHANNELS ? "," : "");
+        fprintf(f, "%s  ", indent);
+        fb_summary_write_channel(f, channel_names[c], &r->ch[c]);
+        fprintf(f, "%s\n", c + 1 < FB_RUN_CHANNELS ? "," : "");
     }
     fprintf(f, "%s}", indent);
 }
@@ -734,23 +728,12 @@ static void json_upcrossings(FILE* f, const fbRunStats* r, const char* indent) {
 
 fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r,
                               const fbRunStats* base) {
-    fprintf(f, "{\n  \"case\": ");
-    fb_json_string(f, def->name);
-    fprintf(f, ",\n  \"duration\": ");
-    fb_json_number(f, def->sim.duration);
+    fb_summary_write_head(f, def);
     fprintf(f, ",\n  \"channels\": ");
     json_channels(f, r, "  ");
-    fprintf(f, ",\n  \"exceedance\": {\"count\": %d, \"duration\": ", r->deck.exceedance.count);
-    fb_json_number(f, r->deck.exceedance.duration);
-    fprintf(f, ", \"H_max\": ");
-    fb_json_number(f, r->deck.H_max);
-    fprintf(f, ", \"H_max_t\": ");
-    fb_json_number(f, r->deck.exceedance.count ? r->deck.H_max_t : NAN);
-    fprintf(f, ", \"Fz_min\": ");
-    fb_json_number(f, r->deck.Fz_min);
-    fprintf(f, ", \"Fz_min_t\": ");
-    fb_json_number(f, r->deck.exceedance.count ? r->deck.Fz_min_t : NAN);
-    fprintf(f, "},\n  \"deck_submerged\": {\"count\": %d, \"duration\": ", r->deck.submerged.count);
+    fprintf(f, ",\n  \"exceedance\": ");
+    fb_summary_write_exceedance(f, &r->deck);
+    fprintf(f, ",\n  \"deck_submerged\": {\"count\": %d, \"duration\": ", r->deck.submerged.count);
     fb_json_number(f, r->deck.submerged.duration);
     fprintf(f, ", \"clearance_min\": ");
     fb_json_number(f, r->deck.clearance_min);
@@ -786,12 +769,9 @@ fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r
 static fbStatus summary_channels(const fbYamlNode* map, double* mn, double* mx, double* mean,
                                  double* sd, const char** bad) {
     for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
-        const fbYamlNode* ch = fb_yaml_find(map, channel_names[c], NULL);
         *bad = channel_names[c];
-        if (!ch || fb_yaml_number(ch, "min", &mn[c]) != FB_OK ||
-            fb_yaml_number(ch, "max", &mx[c]) != FB_OK ||
-            fb_yaml_number(ch, "mean", &mean[c]) != FB_OK ||
-            fb_yaml_number(ch, "std", &sd[c]) != FB_OK) {
+        if (fb_summary_read_channel(map, channel_names[c], &mn[c], &mx[c], &mean[c], &sd[c]) !=
+            FB_OK) {
             return FB_ERR_PARSE;
         }
     }
@@ -835,31 +815,18 @@ static fbStatus summary_upcrossings(const fbYamlNode* map, int* cells, double* s
 fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, fbRunSummary* out,
                              char* msg, size_t msg_size) {
     fbYamlNode* root = NULL;
-    fbStatus st = fb_yaml_parse(text, length, name, &root, msg, msg_size);
-    if (st == FB_OK) {
-        st = fb_yaml_unique_keys(root, name, msg, msg_size); /* a key twice: refused */
-    }
+    fbStatus st = fb_summary_parse(text, length, name, &root, msg, msg_size);
     if (st != FB_OK) {
-        fb_yaml_free(root);
         return st;
     }
     memset(out, 0, sizeof *out);
     const char* bad = "case";
-    const fbYamlNode *node, *ex, *sub, *solver, *base;
+    const fbYamlNode *node, *sub, *solver, *base;
     double v;
 
     /* The case, its duration and channels. */
     st = FB_ERR_PARSE; /* until read through; the message names `bad` at the end */
-    if (!root || root->kind != FB_YAML_MAPPING) {
-        goto done;
-    }
-    node = fb_yaml_find(root, "case", NULL);
-    if (!node || !fb_yaml_string(node)) {
-        goto done;
-    }
-    snprintf(out->name, sizeof out->name, "%s", fb_yaml_string(node));
-    bad = "duration";
-    if (fb_yaml_number(root, "duration", &out->duration) != FB_OK) {
+    if (fb_summary_read_head(root, out->name, sizeof out->name, &out->duration, &bad) != FB_OK) {
         goto done;
     }
     node = fb_yaml_find(root, "channels", NULL);
@@ -869,16 +836,11 @@ fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, 
 
     /* Events and the solver's counters. */
     bad = "exceedance";
-    ex = fb_yaml_find(root, "exceedance", NULL);
-    if (!ex || fb_yaml_number(ex, "count", &v) != FB_OK ||
-        fb_yaml_number(ex, "duration", &out->exceedance_duration) != FB_OK ||
-        fb_yaml_number(ex, "H_max", &out->H_max) != FB_OK ||
-        fb_yaml_number(ex, "H_max_t", &out->H_max_t) != FB_OK ||
-        fb_yaml_number(ex, "Fz_min", &out->Fz_min) != FB_OK ||
-        fb_yaml_number(ex, "Fz_min_t", &out->Fz_min_t) != FB_OK) {
+    if (fb_summary_read_exceedance(fb_yaml_find(root, "exceedance", NULL), &out->exceedance_count,
+                                   &out->exceedance_duration, &out->H_max, &out->H_max_t,
+                                   &out->Fz_min, &out->Fz_min_t) != FB_OK) {
         goto done;
     }
-    out->exceedance_count = (int)v;
     bad = "deck_submerged";
     sub = fb_yaml_find(root, "deck_submerged", NULL);
     if (!sub || fb_yaml_number(sub, "count", &v) != FB_OK ||
@@ -925,8 +887,7 @@ fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, 
 done:
     if (st != FB_OK) {
         fb_run_summary_release(out);
-        snprintf(msg, msg_size, "%s:%d:%d: not a freeboard summary: '%s' is missing or mistyped",
-                 name, root ? root->line : 1, root ? root->column : 1, bad);
+        fb_summary_fail(msg, msg_size, name, root, "summary", bad);
     }
     fb_yaml_free(root);
     return st;
