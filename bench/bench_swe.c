@@ -19,6 +19,7 @@
 #include <freeboard/freeboard.h>
 #include <freeboard/run.h>
 #include <freeboard/swe.h>
+#include "run_private.h"
 
 #include "bench_common.h"
 

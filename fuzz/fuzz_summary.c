@@ -6,6 +6,7 @@
 
 #include <freeboard/bridge_run.h>
 #include <freeboard/run.h>
+#include "bridge_run_private.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 

@@ -9,6 +9,7 @@
 
 #include <freeboard/bridge_run.h>
 #include <freeboard/run.h>
+#include "bridge_run_private.h"
 #include "internal.h"
 
 /* Pontoon p's static load (fb_sim_static_balance, body frame) in the global frame: Q^T F with

@@ -1,6 +1,7 @@
 /* A prepared simulation of a case and the statistics of its channels (io + engine). */
 #define _POSIX_C_SOURCE 200809L /* getcwd */
 #include <freeboard/run.h>
+#include "bridge_run_private.h"
 #include "internal.h"
 
 #include <math.h>

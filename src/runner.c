@@ -9,6 +9,7 @@
 #include "internal.h"
 #include "timeloop.h"
 #include <freeboard/runner.h>
+#include "bridge_run_private.h"
 
 struct fbRunner {
     fbRun* run;          /* a single pontoon's, or NULL */

@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include <freeboard/run.h>
+#include "run_private.h"
 
 void fb_channel_add(fbChannelStats* c, double v) {
     c->n++;

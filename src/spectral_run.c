@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include <freeboard/run.h>
+#include "bridge_run_private.h"
 
 #include "internal.h"
 

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include <freeboard/freeboard.h>
+#include "bridge_run_private.h"
 
 /* A straight bridge of 5 pontoons, 125 m apart, fixed ends (the default girder and pontoon). */
 static fbCaseDef straight_case(double mass) {

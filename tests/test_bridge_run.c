@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include <freeboard/freeboard.h>
+#include "bridge_run_private.h"
 
 /* A tiny straight bridge case: 3 pontoons 125 m apart, 20 s at dt 0.1 s, Hs 3 m (wet decks). */
 static fbCaseDef tiny_case(void) {

@@ -12,6 +12,7 @@
 
 #include <freeboard/bridge_run.h>
 #include <freeboard/run.h>
+#include "bridge_run_private.h"
 
 /* A sample at t = 12.5 s with one motion set. */
 static fbSimSample sample_with(int dof, double value) {

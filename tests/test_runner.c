@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include <freeboard/freeboard.h>
+#include "bridge_run_private.h"
 
 /* The default pontoon over 30 s (Hs 2.1 m: its deck gets wet at times). */
 static fbCaseDef pontoon_case(void) {

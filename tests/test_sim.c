@@ -16,6 +16,7 @@
 #include <freeboard/freeboard.h>
 #include <freeboard/run.h>
 #include <freeboard/sim.h>
+#include "run_private.h"
 
 #define PI 3.14159265358979323846
 

@@ -18,6 +18,7 @@
 
 #include <freeboard/freeboard.h>
 #include <freeboard/spectral.h>
+#include "bridge_run_private.h"
 
 #define PI 3.14159265358979323846
 

@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include <freeboard/freeboard.h>
+#include "bridge_run_private.h"
 
 static void test_count_check_limits(void** state) {
     (void)state;

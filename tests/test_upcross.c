@@ -17,6 +17,7 @@
 #include <freeboard/freeboard.h>
 #include <freeboard/runner.h>
 #include <freeboard/spectral.h>
+#include "run_private.h"
 
 /* summary.json of a runner's statistics, as text (free it). */
 static char* summary_text(const fbRunner* r, const fbRunnerStats* with,
