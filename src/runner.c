@@ -1,6 +1,7 @@
 /* The one runner of a case, a single pontoon or a bridge (runner.h): it holds the structure's
  * own run (run.c or bridge_run.c) and gives the callers one layout, one time loop with one row
- * callback, one set of statistics and one summary, written and read back. */
+ * callback, one set of statistics and one summary, written and read back. What differs by kind
+ * is one table of functions (RunnerKind), chosen once when the runner is made. */
 #include <assert.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,25 +12,38 @@
 #include <freeboard/runner.h>
 #include "bridge_run_private.h"
 
+typedef struct RunnerKind RunnerKind;
+
 struct fbRunner {
-    fbRun* run;          /* a single pontoon's, or NULL */
-    fbBridgeRun* bridge; /* a bridge's, or NULL */
-    int cells, all;      /* a single pontoon's row: the cell elevations, every channel */
-    /* Opens the structure's model for the one time loop (open_pontoon, open_bridge); `rows`
-     * 1: the caller takes rows. */
-    fbStatus (*open)(struct fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
-                     fbTimeLoopModel* out, char* msg, size_t msg_size);
+    const RunnerKind* kind;
+    fbRun* run;           /* a single pontoon's, or NULL */
+    fbBridgeRun* bridge;  /* a bridge's, or NULL */
+    const fbCaseDef* def; /* the resolved case (the structure's run's) */
+    int pontoon_count;    /* 1 for a single pontoon */
+    int station_count;    /* 0 for a single pontoon */
+    int cells, all;       /* a single pontoon's row: the cell elevations, every channel */
 };
 
 struct fbRunnerStats {
     fbRunStats* pontoon;      /* a single pontoon's, or NULL */
     fbBridgeRunStats* bridge; /* a bridge's, or NULL */
+    const fbDeckStats* deck;  /* per pontoon (in the one or the other) */
+    int deck_count;
 };
 
-static fbStatus open_pontoon(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
-                             fbTimeLoopModel* out, char* msg, size_t msg_size);
-static fbStatus open_bridge(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
-                            fbTimeLoopModel* out, char* msg, size_t msg_size);
+/* What the runner does by kind of structure. */
+struct RunnerKind {
+    fbStatus (*layout)(const fbRunner* r, fbSeriesLayout** out);
+    int (*width)(const fbRunner* r);
+    /* Allocates the structure's statistics into `s`. Returns FB_ERR_NOMEM. */
+    fbStatus (*stats_create)(const fbRunner* r, fbRunnerStats* s);
+    /* Opens the structure's model of a run for the one time loop; `rows` 1: the caller takes
+     * rows. */
+    fbStatus (*open)(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
+                     fbTimeLoopModel* out, char* msg, size_t msg_size);
+    fbStatus (*summary_write)(FILE* f, const fbRunner* r, const fbRunnerStats* stats,
+                              const fbRunnerStats* baseline);
+};
 
 fbRunnerDef fb_runner_def_default(void) {
     fbRunnerDef d;
@@ -38,7 +52,112 @@ fbRunnerDef fb_runner_def_default(void) {
     return d;
 }
 
+/* ---- A single pontoon ------------------------------------------------------------------- */
+
+static fbStatus pontoon_layout(const fbRunner* r, fbSeriesLayout** out) {
+    return fb_run_layout(fb_run_sim(r->run), r->cells, r->all, out);
+}
+
+static int pontoon_width(const fbRunner* r) {
+    const fbSim* sim = fb_run_sim(r->run);
+    return (r->all ? FB_RUN_CHANNELS : FB_RUN_WRITTEN) +
+           (r->cells ? fb_deck_cells(fb_sim_deck(sim))->count : 0);
+}
+
+static fbStatus pontoon_stats_create(const fbRunner* r, fbRunnerStats* s) {
+    s->pontoon = calloc(1, sizeof *s->pontoon);
+    if (!s->pontoon) {
+        return FB_ERR_NOMEM;
+    }
+    fb_run_stats_init(s->pontoon);
+    s->deck = &s->pontoon->deck;
+    s->deck_count = 1;
+    return fb_run_stats_upcrossings(s->pontoon, fb_run_sim(r->run));
+}
+
+static fbStatus pontoon_open(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
+                             fbTimeLoopModel* out, char* msg, size_t msg_size) {
+    const fbSim* sim = baseline ? fb_run_baseline(r->run) : fb_run_sim(r->run);
+    if (!sim) {
+        return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                       "the run was prepared without its baseline (fbRunnerDef.baseline 0)");
+    }
+    return fb_run_loop_open(sim, stats->pontoon, rows, r->cells, r->all, out, msg, msg_size);
+}
+
+static fbStatus pontoon_summary_write(FILE* f, const fbRunner* r, const fbRunnerStats* stats,
+                                      const fbRunnerStats* baseline) {
+    return fb_run_write_summary(f, r->def, stats->pontoon, baseline ? baseline->pontoon : NULL);
+}
+
+static const RunnerKind pontoon_kind = {pontoon_layout, pontoon_width, pontoon_stats_create,
+                                        pontoon_open, pontoon_summary_write};
+
+/* ---- A bridge --------------------------------------------------------------------------- */
+
+static fbStatus bridge_layout(const fbRunner* r, fbSeriesLayout** out) {
+    return fb_bridge_run_layout(r->bridge, out);
+}
+
+static int bridge_width(const fbRunner* r) {
+    return fb_bridge_run_channel_count(r->bridge);
+}
+
+static fbStatus bridge_stats_create(const fbRunner* r, fbRunnerStats* s) {
+    fbStatus st = fb_bridge_run_stats_create(r->bridge, &s->bridge);
+    if (st == FB_OK) {
+        s->deck = s->bridge->deck;
+        s->deck_count = s->bridge->pontoon_count;
+    }
+    return st;
+}
+
+static fbStatus bridge_open(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
+                            fbTimeLoopModel* out, char* msg, size_t msg_size) {
+    (void)rows; /* a bridge's statistics are made from its rows */
+    return fb_bridge_run_loop_open(r->bridge, baseline, stats->bridge, out, msg, msg_size);
+}
+
+static fbStatus bridge_summary_write(FILE* f, const fbRunner* r, const fbRunnerStats* stats,
+                                     const fbRunnerStats* baseline) {
+    return fb_bridge_run_write_summary(f, r->bridge, stats->bridge,
+                                       baseline ? baseline->bridge : NULL);
+}
+
+static const RunnerKind bridge_kind = {bridge_layout, bridge_width, bridge_stats_create,
+                                       bridge_open, bridge_summary_write};
+
 /* ---- The prepared case ------------------------------------------------------------------ */
+
+/* The structure's run of a case: a bridge (the coupled model; the baseline's beside it when both
+ * go at once) or a single pontoon. */
+static fbStatus create_structure(fbRunner* r, const fbRunnerDef* def, char* msg, size_t msg_size,
+                                 char* warnings, size_t warnings_size) {
+    fbStatus st;
+    if (def->def->bridge.bridge.pontoon_count > 0) {
+        r->kind = &bridge_kind;
+        st = fb_bridge_run_create(def->def, def->case_path, &r->bridge, msg, msg_size, warnings,
+                                  warnings_size);
+        if (st == FB_OK && def->baseline && def->side_by_side) {
+            st = fb_bridge_run_prepare(r->bridge, msg, msg_size);
+        }
+        if (st == FB_OK) {
+            r->def = fb_bridge_run_case(r->bridge);
+            r->pontoon_count = fb_bridge_run_pontoon_count(r->bridge);
+            r->station_count = fb_bridge_run_station_count(r->bridge);
+        }
+        return st;
+    }
+    r->kind = &pontoon_kind;
+    st = fb_run_create(def->def, def->case_path, def->baseline, &r->run, msg, msg_size, warnings,
+                       warnings_size);
+    if (st == FB_OK) {
+        r->def = fb_run_case(r->run);
+        r->pontoon_count = 1;
+        r->station_count = 0;
+    }
+    return st;
+}
 
 fbStatus fb_runner_create(const fbRunnerDef* def, fbRunner** out, char* msg, size_t msg_size,
                           char* warnings, size_t warnings_size) {
@@ -50,20 +169,7 @@ fbStatus fb_runner_create(const fbRunnerDef* def, fbRunner** out, char* msg, siz
     }
     r->cells = def->cells;
     r->all = def->all_channels;
-    fbStatus st;
-    if (def->def->bridge.bridge.pontoon_count > 0) {
-        r->open = open_bridge;
-        /* A bridge: the coupled model; the baseline's beside it when both go at once. */
-        st = fb_bridge_run_create(def->def, def->case_path, &r->bridge, msg, msg_size, warnings,
-                                  warnings_size);
-        if (st == FB_OK && def->baseline && def->side_by_side) {
-            st = fb_bridge_run_prepare(r->bridge, msg, msg_size);
-        }
-    } else {
-        r->open = open_pontoon;
-        st = fb_run_create(def->def, def->case_path, def->baseline, &r->run, msg, msg_size,
-                           warnings, warnings_size);
-    }
+    fbStatus st = create_structure(r, def, msg, msg_size, warnings, warnings_size);
     if (st != FB_OK) {
         fb_runner_destroy(r);
         return st;
@@ -82,15 +188,15 @@ void fb_runner_destroy(fbRunner* r) {
 }
 
 const fbCaseDef* fb_runner_case(const fbRunner* r) {
-    return r->run ? fb_run_case(r->run) : fb_bridge_run_case(r->bridge);
+    return r->def;
 }
 
 int fb_runner_pontoon_count(const fbRunner* r) {
-    return r->run ? 1 : fb_bridge_run_pontoon_count(r->bridge);
+    return r->pontoon_count;
 }
 
 int fb_runner_station_count(const fbRunner* r) {
-    return r->run ? 0 : fb_bridge_run_station_count(r->bridge);
+    return r->station_count;
 }
 
 const fbRun* fb_runner_pontoon_run(const fbRunner* r) {
@@ -102,21 +208,14 @@ const fbBridgeRun* fb_runner_bridge_run(const fbRunner* r) {
 }
 
 fbStatus fb_runner_layout(const fbRunner* r, fbSeriesLayout** out) {
-    if (r->run) {
-        return fb_run_layout(fb_run_sim(r->run), r->cells, r->all, out);
-    }
-    return fb_bridge_run_layout(r->bridge, out);
+    return r->kind->layout(r, out);
 }
 
 int fb_runner_width(const fbRunner* r) {
-    if (r->run) {
-        const fbSim* sim = fb_run_sim(r->run);
-        return (r->all ? FB_RUN_CHANNELS : FB_RUN_WRITTEN) +
-               (r->cells ? fb_deck_cells(fb_sim_deck(sim))->count : 0);
-    }
-    return fb_bridge_run_channel_count(r->bridge);
+    return r->kind->width(r);
 }
 
+/* The shallow-water deck model is a single pontoon's (a bridge's decks have the cell model). */
 const fbCells* fb_runner_flow_cells(const fbRunner* r) {
     return r->run ? fb_sim_flow_cells(fb_run_sim(r->run)) : NULL;
 }
@@ -133,17 +232,7 @@ int fb_runner_flow_depth(const fbRunner* r, const fbRunnerRow* row, double* h) {
 fbStatus fb_runner_stats_create(const fbRunner* r, fbRunnerStats** out) {
     *out = NULL;
     fbRunnerStats* s = calloc(1, sizeof *s);
-    fbStatus st = s ? FB_OK : FB_ERR_NOMEM;
-    if (st == FB_OK && r->run) {
-        s->pontoon = calloc(1, sizeof *s->pontoon);
-        st = s->pontoon ? FB_OK : FB_ERR_NOMEM;
-        if (st == FB_OK) {
-            fb_run_stats_init(s->pontoon);
-            st = fb_run_stats_upcrossings(s->pontoon, fb_run_sim(r->run));
-        }
-    } else if (st == FB_OK) {
-        st = fb_bridge_run_stats_create(r->bridge, &s->bridge);
-    }
+    fbStatus st = s ? r->kind->stats_create(r, s) : FB_ERR_NOMEM;
     if (st != FB_OK) {
         fb_runner_stats_destroy(s);
         return st;
@@ -173,34 +262,14 @@ const fbBridgeRunStats* fb_runner_stats_bridge(const fbRunnerStats* s) {
 }
 
 int fb_runner_stats_exceedances(const fbRunnerStats* s) {
-    if (s->pontoon) {
-        return s->pontoon->deck.exceedance.count;
-    }
     int n = 0;
-    for (int p = 0; p < s->bridge->pontoon_count; ++p) {
-        n += s->bridge->deck[p].exceedance.count;
+    for (int p = 0; p < s->deck_count; ++p) {
+        n += s->deck[p].exceedance.count;
     }
     return n;
 }
 
 /* ---- The time loop ---------------------------------------------------------------------- */
-
-/* The structure's model of a run opened for the one time loop (timeloop.h). */
-static fbStatus open_pontoon(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
-                             fbTimeLoopModel* out, char* msg, size_t msg_size) {
-    const fbSim* sim = baseline ? fb_run_baseline(r->run) : fb_run_sim(r->run);
-    if (!sim) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "the run was prepared without its baseline (fbRunnerDef.baseline 0)");
-    }
-    return fb_run_loop_open(sim, stats->pontoon, rows, r->cells, r->all, out, msg, msg_size);
-}
-
-static fbStatus open_bridge(fbRunner* r, int baseline, fbRunnerStats* stats, int rows,
-                            fbTimeLoopModel* out, char* msg, size_t msg_size) {
-    (void)rows; /* a bridge's statistics are made from its rows */
-    return fb_bridge_run_loop_open(r->bridge, baseline, stats->bridge, out, msg, msg_size);
-}
 
 /* The caller's row callback through the loop's. */
 typedef struct RowCall {
@@ -223,7 +292,7 @@ fbStatus fb_runner_model(fbRunner* r, int baseline, fbRunnerStats* stats, fbRunn
         *stopped = 0;
     }
     fbTimeLoopModel model;
-    fbStatus st = r->open(r, baseline, stats, on_row != NULL, &model, msg, msg_size);
+    fbStatus st = r->kind->open(r, baseline, stats, on_row != NULL, &model, msg, msg_size);
     if (st != FB_OK) {
         return st;
     }
@@ -235,12 +304,7 @@ fbStatus fb_runner_model(fbRunner* r, int baseline, fbRunnerStats* stats, fbRunn
 
 fbStatus fb_runner_summary_write(FILE* f, const fbRunner* r, const fbRunnerStats* stats,
                                  const fbRunnerStats* baseline) {
-    if (r->run) {
-        return fb_run_write_summary(f, fb_run_case(r->run), stats->pontoon,
-                                    baseline ? baseline->pontoon : NULL);
-    }
-    return fb_bridge_run_write_summary(f, r->bridge, stats->bridge,
-                                       baseline ? baseline->bridge : NULL);
+    return r->kind->summary_write(f, r, stats, baseline);
 }
 
 void fb_runner_summary_destroy(fbRunnerSummary* s) {
