@@ -28,18 +28,21 @@ struct fbBridgeRun {
     fbRunFiles files;          /* hydro.coefficients and hydro.wamit */
 };
 
-static const char* const pontoon_channels[FB_BRIDGE_PONTOON_CHANNELS] = {
-    [FB_BRIDGE_P_ZETA] = "zeta",       [FB_BRIDGE_P_ETA1] = "eta1",
-    [FB_BRIDGE_P_ETA1 + 1] = "eta2",   [FB_BRIDGE_P_ETA1 + 2] = "eta3",
-    [FB_BRIDGE_P_ETA1 + 3] = "eta4",   [FB_BRIDGE_P_ETA1 + 4] = "eta5",
-    [FB_BRIDGE_P_ETA1 + 5] = "eta6",   [FB_BRIDGE_P_CHI_MAX] = "chi_max",
-    [FB_BRIDGE_P_H_MAX] = "H_max",     [FB_BRIDGE_P_WET_CELLS] = "wet_cells",
-    [FB_BRIDGE_P_FZ_DECK] = "Fz_deck", [FB_BRIDGE_P_MX_DECK] = "Mx_deck",
-    [FB_BRIDGE_P_MY_DECK] = "My_deck"};
+/* Each pontoon channel as the single pontoon's channel it is (run.h, FB_RUN_CH_*): one set of
+ * names, units and values for both kinds. */
+static const int pontoon_channel_of[FB_BRIDGE_PONTOON_CHANNELS] = {
+    [FB_BRIDGE_P_ZETA] = FB_RUN_CH_ZETA,         [FB_BRIDGE_P_ETA1] = FB_RUN_CH_ETA1,
+    [FB_BRIDGE_P_ETA1 + 1] = FB_RUN_CH_ETA1 + 1, [FB_BRIDGE_P_ETA1 + 2] = FB_RUN_CH_ETA1 + 2,
+    [FB_BRIDGE_P_ETA1 + 3] = FB_RUN_CH_ETA1 + 3, [FB_BRIDGE_P_ETA1 + 4] = FB_RUN_CH_ETA1 + 4,
+    [FB_BRIDGE_P_ETA1 + 5] = FB_RUN_CH_ETA1 + 5, [FB_BRIDGE_P_CHI_MAX] = FB_RUN_CH_CHI_MAX,
+    [FB_BRIDGE_P_H_MAX] = FB_RUN_CH_H_MAX,       [FB_BRIDGE_P_WET_CELLS] = FB_RUN_CH_WET_CELLS,
+    [FB_BRIDGE_P_FZ_DECK] = FB_RUN_CH_FZ_DECK,   [FB_BRIDGE_P_MX_DECK] = FB_RUN_CH_MX_DECK,
+    [FB_BRIDGE_P_MY_DECK] = FB_RUN_CH_MY_DECK};
 static const char* const station_channels[FB_BRIDGE_STATION_CHANNELS] = {"N", "T", "My", "Mz"};
 
 const char* fb_bridge_pontoon_channel_name(int c) {
-    return c >= 0 && c < FB_BRIDGE_PONTOON_CHANNELS ? pontoon_channels[c] : NULL;
+    return c >= 0 && c < FB_BRIDGE_PONTOON_CHANNELS ? fb_run_channel_name(pontoon_channel_of[c])
+                                                    : NULL;
 }
 
 const char* fb_bridge_station_channel_name(int c) {
@@ -240,7 +243,7 @@ const char* fb_bridge_run_channel_name(const fbBridgeRun* run, int c, char* buf,
     int np = FB_BRIDGE_PONTOON_CHANNELS * run->pontoon_count;
     if (c < np) {
         snprintf(buf, size, "p%02d_%s", c / FB_BRIDGE_PONTOON_CHANNELS + 1,
-                 pontoon_channels[c % FB_BRIDGE_PONTOON_CHANNELS]);
+                 fb_bridge_pontoon_channel_name(c % FB_BRIDGE_PONTOON_CHANNELS));
     } else {
         c -= np;
         snprintf(buf, size, "s%02d_%s", c / FB_BRIDGE_STATION_CHANNELS + 1,
@@ -249,9 +252,8 @@ const char* fb_bridge_run_channel_name(const fbBridgeRun* run, int c, char* buf,
     return buf;
 }
 
-/* Units and long names of the pontoon and station channels. */
-static const char* const pontoon_units[FB_BRIDGE_PONTOON_CHANNELS] = {
-    "m", "m", "m", "m", "rad", "rad", "rad", "m", "m", "1", "N", "N m", "N m"};
+/* Long names of the pontoon channels (their names and units are the single pontoon's), units
+ * and long names of the station channels. */
 static const char* const pontoon_long_names[FB_BRIDGE_PONTOON_CHANNELS] = {
     "incident wave elevation at the pontoon's body origin",
     "surge of the pontoon (body frame)",
@@ -284,8 +286,9 @@ fbStatus fb_bridge_run_layout(const fbBridgeRun* run, fbSeriesLayout** out) {
         int index =
             station ? (c - np) / FB_BRIDGE_STATION_CHANNELS : c / FB_BRIDGE_PONTOON_CHANNELS;
         fbSeriesChannel ch = {fb_bridge_run_channel_name(run, c, name, sizeof name),
-                              station ? station_channels[k] : pontoon_channels[k],
-                              station ? station_units[k] : pontoon_units[k],
+                              station ? station_channels[k] : fb_bridge_pontoon_channel_name(k),
+                              station ? station_units[k]
+                                      : fb_run_channel_unit(pontoon_channel_of[k]),
                               station ? station_long_names[k] : pontoon_long_names[k],
                               station ? FB_SERIES_STATION : FB_SERIES_PONTOON,
                               index};
@@ -377,17 +380,11 @@ static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const f
     for (int p = 0; p < n; ++p) {
         fbSimSample smp;
         fb_bridge_sim_sample(model, st, p, &smp);
-        double* v = row + FB_BRIDGE_PONTOON_CHANNELS * p;
-        v[FB_BRIDGE_P_ZETA] = smp.zeta;
-        for (int d = 0; d < 6; ++d) {
-            v[FB_BRIDGE_P_ETA1 + d] = smp.eta[d];
+        double all[FB_RUN_CHANNELS], *v = row + FB_BRIDGE_PONTOON_CHANNELS * p;
+        fb_run_channel_values(&smp, all);
+        for (int c = 0; c < FB_BRIDGE_PONTOON_CHANNELS; ++c) {
+            v[c] = all[pontoon_channel_of[c]];
         }
-        v[FB_BRIDGE_P_CHI_MAX] = smp.deck.chi_max;
-        v[FB_BRIDGE_P_H_MAX] = smp.deck.H_max;
-        v[FB_BRIDGE_P_WET_CELLS] = smp.deck.wet_cells;
-        v[FB_BRIDGE_P_FZ_DECK] = smp.deck.Fz;
-        v[FB_BRIDGE_P_MX_DECK] = smp.deck.Mx;
-        v[FB_BRIDGE_P_MY_DECK] = smp.deck.My;
         fb_deck_stats_add(&s->deck[p], t, &smp.deck);
         fb_channels_add(&s->eta[6 * p], 6, smp.eta);
     }
@@ -547,7 +544,8 @@ static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunSta
         fprintf(f, ", \"channels\": {");
         for (int d = 0; d < 6; ++d) {
             fprintf(f, "%s", d ? ", " : "");
-            fb_summary_write_channel(f, pontoon_channels[FB_BRIDGE_P_ETA1 + d], &s->eta[6 * p + d]);
+            fb_summary_write_channel(f, fb_bridge_pontoon_channel_name(FB_BRIDGE_P_ETA1 + d),
+                                     &s->eta[6 * p + d]);
         }
         fprintf(f, "}}%s\n", p + 1 < s->pontoon_count ? "," : "");
     }
@@ -613,8 +611,8 @@ static fbStatus read_pontoons(const fbYamlNode* seq, fbBridgeSummaryPontoon* out
             return FB_ERR_PARSE;
         }
         for (int d = 0; d < 6; ++d) {
-            if (fb_summary_read_channel(ch, pontoon_channels[FB_BRIDGE_P_ETA1 + d], &o->min[d],
-                                        &o->max[d], &o->mean[d], &o->std[d]) != FB_OK) {
+            if (fb_summary_read_channel(ch, fb_bridge_pontoon_channel_name(FB_BRIDGE_P_ETA1 + d),
+                                        &o->min[d], &o->max[d], &o->mean[d], &o->std[d]) != FB_OK) {
                 return FB_ERR_PARSE;
             }
         }

@@ -308,6 +308,10 @@ static const char* const channel_long_names[FB_RUN_CHANNELS] = {
     "heave excitation force",
     "Newton iterations of the step"};
 
+const char* fb_run_channel_unit(int channel) {
+    return channel >= 0 && channel < FB_RUN_CHANNELS ? channel_units[channel] : NULL;
+}
+
 fbStatus fb_run_layout(const fbSim* sim, int cells, int all, fbSeriesLayout** out) {
     fbSeriesLayout* l = NULL;
     fbStatus st = fb_series_layout_create(&l);
