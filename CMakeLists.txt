@@ -69,6 +69,8 @@ set(FB_SOURCES
   src/sweep.c
   src/sim.c
   src/run.c
+  src/runstats.c
+  src/summary_json.c
   src/forcing.c
   src/numeric.c
   src/case.c
@@ -97,6 +99,7 @@ set(FB_SOURCES
   src/bridge_run.c
   src/bridge_balance.c
   src/runner.c
+  src/timeloop.c
   src/numtext.c
   src/series.c
   src/series_read.c

@@ -1,6 +1,7 @@
 /* A prepared run of a bridge case, its channels, statistics and summary (bridge_run.h). */
 #include <freeboard/bridge_run.h>
 #include <freeboard/run.h>
+#include "bridge_run_private.h"
 
 #include "internal.h"
 
@@ -10,6 +11,8 @@
 #include <string.h>
 
 #include "bridge_private.h"
+#include "summary_json.h"
+#include "timeloop.h"
 #include "yamltree.h"
 
 struct fbBridgeRun {
@@ -26,18 +29,21 @@ struct fbBridgeRun {
     fbRunFiles files;           /* hydro.coefficients and hydro.wamit */
 };
 
-static const char* const pontoon_channels[FB_BRIDGE_PONTOON_CHANNELS] = {
-    [FB_BRIDGE_P_ZETA] = "zeta",       [FB_BRIDGE_P_ETA1] = "eta1",
-    [FB_BRIDGE_P_ETA1 + 1] = "eta2",   [FB_BRIDGE_P_ETA1 + 2] = "eta3",
-    [FB_BRIDGE_P_ETA1 + 3] = "eta4",   [FB_BRIDGE_P_ETA1 + 4] = "eta5",
-    [FB_BRIDGE_P_ETA1 + 5] = "eta6",   [FB_BRIDGE_P_CHI_MAX] = "chi_max",
-    [FB_BRIDGE_P_H_MAX] = "H_max",     [FB_BRIDGE_P_WET_CELLS] = "wet_cells",
-    [FB_BRIDGE_P_FZ_DECK] = "Fz_deck", [FB_BRIDGE_P_MX_DECK] = "Mx_deck",
-    [FB_BRIDGE_P_MY_DECK] = "My_deck"};
+/* Each pontoon channel as the single pontoon's channel it is (run.h, FB_RUN_CH_*): one set of
+ * names, units and values for both kinds. */
+static const int pontoon_channel_of[FB_BRIDGE_PONTOON_CHANNELS] = {
+    [FB_BRIDGE_P_ZETA] = FB_RUN_CH_ZETA,         [FB_BRIDGE_P_ETA1] = FB_RUN_CH_ETA1,
+    [FB_BRIDGE_P_ETA1 + 1] = FB_RUN_CH_ETA1 + 1, [FB_BRIDGE_P_ETA1 + 2] = FB_RUN_CH_ETA1 + 2,
+    [FB_BRIDGE_P_ETA1 + 3] = FB_RUN_CH_ETA1 + 3, [FB_BRIDGE_P_ETA1 + 4] = FB_RUN_CH_ETA1 + 4,
+    [FB_BRIDGE_P_ETA1 + 5] = FB_RUN_CH_ETA1 + 5, [FB_BRIDGE_P_CHI_MAX] = FB_RUN_CH_CHI_MAX,
+    [FB_BRIDGE_P_H_MAX] = FB_RUN_CH_H_MAX,       [FB_BRIDGE_P_WET_CELLS] = FB_RUN_CH_WET_CELLS,
+    [FB_BRIDGE_P_FZ_DECK] = FB_RUN_CH_FZ_DECK,   [FB_BRIDGE_P_MX_DECK] = FB_RUN_CH_MX_DECK,
+    [FB_BRIDGE_P_MY_DECK] = FB_RUN_CH_MY_DECK};
 static const char* const station_channels[FB_BRIDGE_STATION_CHANNELS] = {"N", "T", "My", "Mz"};
 
 const char* fb_bridge_pontoon_channel_name(int c) {
-    return c >= 0 && c < FB_BRIDGE_PONTOON_CHANNELS ? pontoon_channels[c] : NULL;
+    return c >= 0 && c < FB_BRIDGE_PONTOON_CHANNELS ? fb_run_channel_name(pontoon_channel_of[c])
+                                                    : NULL;
 }
 
 const char* fb_bridge_station_channel_name(int c) {
@@ -246,7 +252,7 @@ const char* fb_bridge_run_channel_name(const fbBridgeRun* run, int c, char* buf,
     int np = FB_BRIDGE_PONTOON_CHANNELS * run->pontoon_count;
     if (c < np) {
         snprintf(buf, size, "p%02d_%s", c / FB_BRIDGE_PONTOON_CHANNELS + 1,
-                 pontoon_channels[c % FB_BRIDGE_PONTOON_CHANNELS]);
+                 fb_bridge_pontoon_channel_name(c % FB_BRIDGE_PONTOON_CHANNELS));
     } else {
         c -= np;
         snprintf(buf, size, "s%02d_%s", c / FB_BRIDGE_STATION_CHANNELS + 1,
@@ -255,9 +261,8 @@ const char* fb_bridge_run_channel_name(const fbBridgeRun* run, int c, char* buf,
     return buf;
 }
 
-/* Units and long names of the pontoon and station channels. */
-static const char* const pontoon_units[FB_BRIDGE_PONTOON_CHANNELS] = {
-    "m", "m", "m", "m", "rad", "rad", "rad", "m", "m", "1", "N", "N m", "N m"};
+/* Long names of the pontoon channels (their names and units are the single pontoon's), units
+ * and long names of the station channels. */
 static const char* const pontoon_long_names[FB_BRIDGE_PONTOON_CHANNELS] = {
     "incident wave elevation at the pontoon's body origin",
     "surge of the pontoon (body frame)",
@@ -290,8 +295,9 @@ fbStatus fb_bridge_run_layout(const fbBridgeRun* run, fbSeriesLayout** out) {
         int index =
             station ? (c - np) / FB_BRIDGE_STATION_CHANNELS : c / FB_BRIDGE_PONTOON_CHANNELS;
         fbSeriesChannel ch = {fb_bridge_run_channel_name(run, c, name, sizeof name),
-                              station ? station_channels[k] : pontoon_channels[k],
-                              station ? station_units[k] : pontoon_units[k],
+                              station ? station_channels[k] : fb_bridge_pontoon_channel_name(k),
+                              station ? station_units[k]
+                                      : fb_run_channel_unit(pontoon_channel_of[k]),
                               station ? station_long_names[k] : pontoon_long_names[k],
                               station ? FB_SERIES_STATION : FB_SERIES_PONTOON,
                               index};
@@ -323,11 +329,7 @@ void fb_bridge_run_stats_destroy(fbBridgeRunStats* s) {
     if (!s) {
         return;
     }
-    free(s->exceedance);
-    free(s->H_max);
-    free(s->H_max_t);
-    free(s->Fz_min);
-    free(s->Fz_min_t);
+    free(s->deck);
     free(s->eta);
     free(s->station_max);
     free(s->deck_flow);
@@ -343,27 +345,19 @@ fbStatus fb_bridge_run_stats_create(const fbBridgeRun* run, fbBridgeRunStats** o
     }
     s->pontoon_count = n;
     s->station_count = ns;
-    s->exceedance = calloc((size_t)n, sizeof *s->exceedance);
-    s->H_max = calloc((size_t)n, sizeof(double));
-    s->H_max_t = calloc((size_t)n, sizeof(double));
-    s->Fz_min = calloc((size_t)n, sizeof(double));
-    s->Fz_min_t = calloc((size_t)n, sizeof(double));
+    s->deck = calloc((size_t)n, sizeof *s->deck);
     s->eta = calloc((size_t)n * 6, sizeof *s->eta);
     s->station_max = calloc((size_t)ns * FB_BRIDGE_STATION_CHANNELS, sizeof(double));
     s->deck_flow = malloc((size_t)n * 3 * sizeof(double));
-    if (!s->exceedance || !s->H_max || !s->H_max_t || !s->Fz_min || !s->Fz_min_t || !s->eta ||
-        !s->station_max || !s->deck_flow) {
+    if (!s->deck || !s->eta || !s->station_max || !s->deck_flow) {
         fb_bridge_run_stats_destroy(s);
         return FB_ERR_NOMEM;
     }
     for (int p = 0; p < n; ++p) {
         s->deck_flow[3 * p] = s->deck_flow[3 * p + 1] = s->deck_flow[3 * p + 2] = NAN;
-        s->exceedance[p] = fb_events_init();
-        for (int k = 0; k < 6; ++k) {
-            s->eta[6 * p + k].min = INFINITY;
-            s->eta[6 * p + k].max = -INFINITY;
-        }
+        fb_deck_stats_init(&s->deck[p]);
     }
+    fb_channels_init(s->eta, 6 * n);
     *out = s;
     return FB_OK;
 }
@@ -398,29 +392,13 @@ static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const f
     for (int p = 0; p < n; ++p) {
         fbSimSample smp;
         fb_bridge_sim_sample(model, st, p, &smp);
-        double* v = row + FB_BRIDGE_PONTOON_CHANNELS * p;
-        v[FB_BRIDGE_P_ZETA] = smp.zeta;
-        for (int d = 0; d < 6; ++d) {
-            v[FB_BRIDGE_P_ETA1 + d] = smp.eta[d];
+        double all[FB_RUN_CHANNELS], *v = row + FB_BRIDGE_PONTOON_CHANNELS * p;
+        fb_run_channel_values(&smp, all);
+        for (int c = 0; c < FB_BRIDGE_PONTOON_CHANNELS; ++c) {
+            v[c] = all[pontoon_channel_of[c]];
         }
-        v[FB_BRIDGE_P_CHI_MAX] = smp.deck.chi_max;
-        v[FB_BRIDGE_P_H_MAX] = smp.deck.H_max;
-        v[FB_BRIDGE_P_WET_CELLS] = smp.deck.wet_cells;
-        v[FB_BRIDGE_P_FZ_DECK] = smp.deck.Fz;
-        v[FB_BRIDGE_P_MX_DECK] = smp.deck.Mx;
-        v[FB_BRIDGE_P_MY_DECK] = smp.deck.My;
-        fb_events_update(&s->exceedance[p], t, smp.deck.exceedance);
-        if (smp.deck.H_max > s->H_max[p]) {
-            s->H_max[p] = smp.deck.H_max;
-            s->H_max_t[p] = t;
-        }
-        if (smp.deck.Fz < s->Fz_min[p]) {
-            s->Fz_min[p] = smp.deck.Fz;
-            s->Fz_min_t[p] = t;
-        }
-        for (int d = 0; d < 6; ++d) {
-            fb_channel_add(&s->eta[6 * p + d], smp.eta[d]);
-        }
+        fb_deck_stats_add(&s->deck[p], t, &smp.deck);
+        fb_channels_add(&s->eta[6 * p], 6, smp.eta);
     }
 
     /* The girder's section forces at the stations. */
@@ -436,12 +414,85 @@ static void sample_row(const fbBridgeRun* run, const fbBridgeSim* model, const f
     }
 }
 
-fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s,
-                             fbBridgeRunSampleFn on_sample, void* user, int* stopped, char* msg,
-                             size_t msg_size) {
-    if (stopped) {
-        *stopped = 0;
+/* The bridge's adapter of the time loop (timeloop.h): a state of the variant's model stepping,
+ * a row of channels made at each recorded step and fed to the statistics. */
+typedef struct BridgeLoop {
+    const fbBridgeRun* run;
+    const fbBridgeSim* model;
+    fbBridgeRunStats* stats;
+    fbBridgeSimState* state;
+    double* row;
+    int baseline; /* 1: the run without deck loads */
+} BridgeLoop;
+
+static fbStatus bridge_step(void* self, char* msg, size_t msg_size) {
+    BridgeLoop* l = self;
+    return fb_bridge_sim_step(l->model, l->state, msg, msg_size);
+}
+
+static double bridge_sample(void* self) {
+    return fb_bridge_sim_time(((BridgeLoop*)self)->state);
+}
+
+/* The motion is checked on the output grid (build-up included), every pontoon. */
+static fbStatus bridge_check(void* self, int on_grid, char* msg, size_t msg_size) {
+    BridgeLoop* l = self;
+    return on_grid ? check_pontoons(l->run, l->model, l->state, msg, msg_size) : FB_OK;
+}
+
+static void bridge_record(void* self, long m, int recorded) {
+    BridgeLoop* l = self;
+    (void)m;
+    if (recorded) {
+        sample_row(l->run, l->model, l->state, l->stats, l->row);
     }
+}
+
+static const double* bridge_row(void* self) {
+    return ((BridgeLoop*)self)->row;
+}
+
+static const fbSimState* bridge_pontoon_state(void* self) {
+    (void)self;
+    return NULL;
+}
+
+static const fbBridgeSimState* bridge_bridge_state(void* self) {
+    return ((const BridgeLoop*)self)->state;
+}
+
+static void bridge_finish(void* self, int complete) {
+    BridgeLoop* l = self;
+    fbBridgeRunStats* s = l->stats;
+    if (complete) {
+        for (int p = 0; p < s->pontoon_count; ++p) {
+            fb_deck_stats_finish(&s->deck[p]);
+        }
+        s->unconverged = fb_bridge_sim_unconverged_steps(l->state);
+        /* The shallow-water decks' water balance (their water moves with the deck loads). */
+        for (int p = 0; p < s->pontoon_count && !l->baseline; ++p) {
+            double* f = s->deck_flow + 3 * p;
+            fb_bridge_sim_deck_flow(l->model, l->state, p, f, f + 1, f + 2);
+        }
+    }
+}
+
+static void bridge_destroy(void* self) {
+    BridgeLoop* l = self;
+    if (l) {
+        fb_bridge_sim_state_destroy(l->state);
+        free(l->row);
+        free(l);
+    }
+}
+
+static const fbTimeLoopOps bridge_ops = {bridge_step,         bridge_sample, bridge_check,
+                                         bridge_record,       bridge_row,    bridge_pontoon_state,
+                                         bridge_bridge_state, bridge_finish, bridge_destroy};
+
+fbStatus fb_bridge_run_loop_open(fbBridgeRun* run, int baseline, fbBridgeRunStats* s,
+                                 fbTimeLoopModel* out, char* msg, size_t msg_size) {
+    memset(out, 0, sizeof *out);
     /* The variant's model: the one prepared beside the other, or built in place of the other
      * when that is the one in memory. */
     int variant = baseline ? 1 : 0;
@@ -452,62 +503,55 @@ fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s
         }
     }
     const fbBridgeSim* model = baseline && run->beside ? run->beside : run->model;
-    fbBridgeSimState* st = NULL;
-    double* row = malloc((size_t)fb_bridge_run_channel_count(run) * sizeof *row);
-    if (!row || fb_bridge_sim_state_create(model, &st) != FB_OK) {
-        free(row);
+    BridgeLoop* l = calloc(1, sizeof *l);
+    if (l) {
+        l->row = malloc((size_t)fb_bridge_run_channel_count(run) * sizeof *l->row);
+    }
+    if (!l || !l->row || fb_bridge_sim_state_create(model, &l->state) != FB_OK) {
+        bridge_destroy(l);
         return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the bridge state");
     }
-    long steps = fb_bridge_sim_step_count(model);
-    int stride = fb_bridge_sim_output_stride(model);
-    double dt = fb_bridge_sim_dt(model);
-    fbStatus status = FB_OK;
-    int stop = 0;
-    for (long k = 0; k <= steps && !stop; ++k) {
-        /* One step (the initial state is sample 0). */
-        if (k > 0) {
-            status = fb_bridge_sim_step(model, st, msg, msg_size);
-            if (status != FB_OK) {
-                break;
-            }
-        }
+    l->run = run;
+    l->model = model;
+    l->stats = s;
+    l->baseline = baseline;
+    out->ops = &bridge_ops;
+    out->self = l;
+    out->steps = fb_bridge_sim_step_count(model);
+    out->stride = fb_bridge_sim_output_stride(model);
+    out->dt = fb_bridge_sim_dt(model);
+    return FB_OK;
+}
 
-        /* Recorded: t >= 0 on the output grid (the build-up is not recorded). */
-        double t = fb_bridge_sim_time(st);
-        long m = lround(t / dt);
-        int recorded = m >= 0 && m % stride == 0;
-        if (m % stride == 0) {
-            status = check_pontoons(run, model, st, msg, msg_size);
-            if (status != FB_OK) {
-                break;
-            }
-        }
-        if (recorded) {
-            sample_row(run, model, st, s, row);
-        }
-        if (on_sample && on_sample(user, t, recorded ? row : NULL, st, k, steps)) {
-            stop = 1;
-        }
-    }
+const fbBridgeSimState* fb_bridge_run_loop_state(const fbTimeLoopModel* model) {
+    return bridge_bridge_state(model->self);
+}
 
-    /* Closed statistics only for a complete run. */
-    if (status == FB_OK && !stop) {
-        for (int p = 0; p < s->pontoon_count; ++p) {
-            fb_events_finish(&s->exceedance[p]);
-        }
-        s->unconverged = fb_bridge_sim_unconverged_steps(st);
-        /* The shallow-water decks' water balance (their water moves with the deck loads). */
-        for (int p = 0; p < s->pontoon_count && !baseline; ++p) {
-            double* f = s->deck_flow + 3 * p;
-            fb_bridge_sim_deck_flow(model, st, p, f, f + 1, f + 2);
-        }
-    }
+/* fb_bridge_run_model's callback through the loop's. */
+typedef struct SampleCall {
+    fbBridgeRunSampleFn on_sample;
+    void* user;
+} SampleCall;
+
+static int call_sample(void* user, const fbTimeLoopModel* model, const fbTimeLoopStep* s) {
+    const SampleCall* c = user;
+    return c->on_sample(c->user, s->t, s->recorded ? bridge_row(model->self) : NULL,
+                        fb_bridge_run_loop_state(model), s->step, s->steps);
+}
+
+fbStatus fb_bridge_run_model(fbBridgeRun* run, int baseline, fbBridgeRunStats* s,
+                             fbBridgeRunSampleFn on_sample, void* user, int* stopped, char* msg,
+                             size_t msg_size) {
     if (stopped) {
-        *stopped = stop;
+        *stopped = 0;
     }
-    fb_bridge_sim_state_destroy(st);
-    free(row);
-    return status;
+    fbTimeLoopModel model;
+    fbStatus st = fb_bridge_run_loop_open(run, baseline, s, &model, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
+    }
+    SampleCall call = {on_sample, user};
+    return fb_timeloop_run(&model, on_sample ? call_sample : NULL, &call, stopped, msg, msg_size);
 }
 
 /* ---- summary.json ----------------------------------------------------------------------- */
@@ -532,28 +576,13 @@ static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunSta
             fb_json_number(f, flow[1] - flow[2] - flow[0]);
             fprintf(f, "}");
         }
-        fprintf(f, ", \"exceedance\": {\"count\": %d, \"duration\": ", s->exceedance[p].count);
-        fb_json_number(f, s->exceedance[p].duration);
-        fprintf(f, ", \"H_max\": ");
-        fb_json_number(f, s->H_max[p]);
-        fprintf(f, ", \"H_max_t\": ");
-        fb_json_number(f, s->exceedance[p].count ? s->H_max_t[p] : NAN);
-        fprintf(f, ", \"Fz_min\": ");
-        fb_json_number(f, s->Fz_min[p]);
-        fprintf(f, ", \"Fz_min_t\": ");
-        fb_json_number(f, s->exceedance[p].count ? s->Fz_min_t[p] : NAN);
-        fprintf(f, "}, \"channels\": {");
+        fprintf(f, ", \"exceedance\": ");
+        fb_summary_write_exceedance(f, &s->deck[p]);
+        fprintf(f, ", \"channels\": {");
         for (int d = 0; d < 6; ++d) {
-            const fbChannelStats* c = &s->eta[6 * p + d];
-            fprintf(f, "%s\"eta%d\": {\"min\": ", d ? ", " : "", d + 1);
-            fb_json_number(f, c->min);
-            fprintf(f, ", \"max\": ");
-            fb_json_number(f, c->max);
-            fprintf(f, ", \"mean\": ");
-            fb_json_number(f, c->mean);
-            fprintf(f, ", \"std\": ");
-            fb_json_number(f, fb_channel_std(c));
-            fprintf(f, "}");
+            fprintf(f, "%s", d ? ", " : "");
+            fb_summary_write_channel(f, fb_bridge_pontoon_channel_name(FB_BRIDGE_P_ETA1 + d),
+                                     &s->eta[6 * p + d]);
         }
         fprintf(f, "}}%s\n", p + 1 < s->pontoon_count ? "," : "");
     }
@@ -578,10 +607,7 @@ static void write_girder(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats
 
 fbStatus fb_bridge_run_write_summary(FILE* f, const fbBridgeRun* run, const fbBridgeRunStats* s,
                                      const fbBridgeRunStats* base) {
-    fprintf(f, "{\n  \"case\": ");
-    fb_json_string(f, run->def.name);
-    fprintf(f, ",\n  \"duration\": ");
-    fb_json_number(f, run->def.sim.duration);
+    fb_summary_write_head(f, &run->def);
     fprintf(f, ",\n  \"pontoons\": ");
     write_pontoons(f, run, s, "  ");
     fprintf(f, ",\n  \"girder\": ");
@@ -612,27 +638,18 @@ static fbStatus read_pontoons(const fbYamlNode* seq, fbBridgeSummaryPontoon* out
     *count = (int)seq->count;
     for (size_t i = 0; i < seq->count; ++i) {
         const fbYamlNode* p = fb_yaml_item(seq, i);
-        const fbYamlNode* ex = fb_yaml_find(p, "exceedance", NULL);
         const fbYamlNode* ch = fb_yaml_find(p, "channels", NULL);
         fbBridgeSummaryPontoon* o = &out[i];
-        double n;
-        if (fb_yaml_number(p, "s", &o->s) != FB_OK || fb_yaml_number(ex, "count", &n) != FB_OK ||
-            fb_yaml_number(ex, "duration", &o->exceedance_duration) != FB_OK ||
-            fb_yaml_number(ex, "H_max", &o->H_max) != FB_OK ||
-            fb_yaml_number(ex, "H_max_t", &o->H_max_t) != FB_OK ||
-            fb_yaml_number(ex, "Fz_min", &o->Fz_min) != FB_OK ||
-            fb_yaml_number(ex, "Fz_min_t", &o->Fz_min_t) != FB_OK || !ch) {
+        if (fb_yaml_number(p, "s", &o->s) != FB_OK ||
+            fb_summary_read_exceedance(fb_yaml_find(p, "exceedance", NULL), &o->exceedance_count,
+                                       &o->exceedance_duration, &o->H_max, &o->H_max_t, &o->Fz_min,
+                                       &o->Fz_min_t) != FB_OK ||
+            !ch) {
             return FB_ERR_PARSE;
         }
-        o->exceedance_count = (int)n;
         for (int d = 0; d < 6; ++d) {
-            char key[8];
-            snprintf(key, sizeof key, "eta%d", d + 1);
-            const fbYamlNode* e = fb_yaml_find(ch, key, NULL);
-            if (fb_yaml_number(e, "min", &o->min[d]) != FB_OK ||
-                fb_yaml_number(e, "max", &o->max[d]) != FB_OK ||
-                fb_yaml_number(e, "mean", &o->mean[d]) != FB_OK ||
-                fb_yaml_number(e, "std", &o->std[d]) != FB_OK) {
+            if (fb_summary_read_channel(ch, fb_bridge_pontoon_channel_name(FB_BRIDGE_P_ETA1 + d),
+                                        &o->min[d], &o->max[d], &o->mean[d], &o->std[d]) != FB_OK) {
                 return FB_ERR_PARSE;
             }
         }
@@ -677,30 +694,17 @@ int fb_bridge_run_is_summary(const char* text, size_t length) {
 fbStatus fb_bridge_run_read_summary(const char* text, size_t length, const char* name,
                                     fbBridgeRunSummary* out, char* msg, size_t msg_size) {
     fbYamlNode* root = NULL;
-    fbStatus st = fb_yaml_parse(text, length, name, &root, msg, msg_size);
-    if (st == FB_OK) {
-        st = fb_yaml_unique_keys(root, name, msg, msg_size); /* a key twice: refused */
-    }
+    fbStatus st = fb_summary_parse(text, length, name, &root, msg, msg_size);
     if (st != FB_OK) {
-        fb_yaml_free(root);
         return st;
     }
     memset(out, 0, sizeof *out);
     const char* bad = "case";
-    const fbYamlNode *node, *base;
+    const fbYamlNode* base;
     int n = 0;
     double v;
     st = FB_ERR_PARSE; /* until read through; the message names `bad` at the end */
-    if (!root || root->kind != FB_YAML_MAPPING) {
-        goto done;
-    }
-    node = fb_yaml_find(root, "case", NULL);
-    if (!node || !fb_yaml_string(node)) {
-        goto done;
-    }
-    snprintf(out->name, sizeof out->name, "%s", fb_yaml_string(node));
-    bad = "duration";
-    if (fb_yaml_number(root, "duration", &out->duration) != FB_OK) {
+    if (fb_summary_read_head(root, out->name, sizeof out->name, &out->duration, &bad) != FB_OK) {
         goto done;
     }
     bad = "pontoons";
@@ -736,9 +740,7 @@ fbStatus fb_bridge_run_read_summary(const char* text, size_t length, const char*
 
 done:
     if (st != FB_OK) {
-        snprintf(msg, msg_size,
-                 "%s:%d:%d: not a freeboard bridge summary: '%s' is missing or mistyped", name,
-                 root ? root->line : 1, root ? root->column : 1, bad);
+        fb_summary_fail(msg, msg_size, name, root, "bridge summary", bad);
     }
     fb_yaml_free(root);
     return st;

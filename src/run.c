@@ -1,6 +1,7 @@
 /* A prepared simulation of a case and the statistics of its channels (io + engine). */
 #define _POSIX_C_SOURCE 200809L /* getcwd */
 #include <freeboard/run.h>
+#include "bridge_run_private.h"
 #include "internal.h"
 
 #include <math.h>
@@ -10,6 +11,8 @@
 #include <unistd.h>
 
 #include "forcing.h"
+#include "summary_json.h"
+#include "timeloop.h"
 #include "yamltree.h"
 
 struct fbRun {
@@ -305,6 +308,10 @@ static const char* const channel_long_names[FB_RUN_CHANNELS] = {
     "heave excitation force",
     "Newton iterations of the step"};
 
+const char* fb_run_channel_unit(int channel) {
+    return channel >= 0 && channel < FB_RUN_CHANNELS ? channel_units[channel] : NULL;
+}
+
 fbStatus fb_run_layout(const fbSim* sim, int cells, int all, fbSeriesLayout** out) {
     fbSeriesLayout* l = NULL;
     fbStatus st = fb_series_layout_create(&l);
@@ -380,48 +387,15 @@ void fb_run_channel_values(const fbSimSample* s, double v[FB_RUN_CHANNELS]) {
 
 void fb_run_stats_init(fbRunStats* r) {
     memset(r, 0, sizeof *r);
-    for (int i = 0; i < FB_RUN_CHANNELS; ++i) {
-        r->ch[i].min = INFINITY;
-        r->ch[i].max = -INFINITY;
-    }
-    r->exceedance = fb_events_init();
-    r->submerged = fb_events_init();
-    r->clearance_min = INFINITY;
-}
-
-void fb_channel_add(fbChannelStats* c, double v) {
-    c->n++;
-    c->min = v < c->min ? v : c->min;
-    c->max = v > c->max ? v : c->max;
-    double d = v - c->mean;
-    c->mean += d / c->n;
-    c->m2 += d * (v - c->mean);
-}
-
-double fb_channel_std(const fbChannelStats* c) {
-    return c->n > 1 ? sqrt(c->m2 / (c->n - 1)) : 0.0;
+    fb_channels_init(r->ch, FB_RUN_CHANNELS);
+    fb_deck_stats_init(&r->deck);
 }
 
 void fb_run_stats_add(fbRunStats* r, const fbSimSample* s) {
     double v[FB_RUN_CHANNELS];
     fb_run_channel_values(s, v);
-    for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
-        fb_channel_add(&r->ch[c], v[c]);
-    }
-    fb_events_update(&r->exceedance, s->t, s->deck.exceedance);
-    if (s->deck.H_max > r->H_max) {
-        r->H_max = s->deck.H_max;
-        r->H_max_t = s->t;
-    }
-    if (s->deck.Fz < r->Fz_min) {
-        r->Fz_min = s->deck.Fz;
-        r->Fz_min_t = s->t;
-    }
-    fb_events_update(&r->submerged, s->t, -s->deck.clearance_min);
-    if (s->deck.clearance_min < r->clearance_min) {
-        r->clearance_min = s->deck.clearance_min;
-        r->clearance_min_t = s->t;
-    }
+    fb_channels_add(r->ch, FB_RUN_CHANNELS, v);
+    fb_deck_stats_add(&r->deck, s->t, &s->deck);
 }
 
 fbStatus fb_run_stats_upcrossings(fbRunStats* r, const fbSim* sim) {
@@ -468,8 +442,7 @@ static void count_upcrossings(fbRunStats* r, const fbSim* sim, const fbSimState*
 }
 
 void fb_run_stats_finish(fbRunStats* r, const fbSimState* state) {
-    fb_events_finish(&r->exceedance);
-    fb_events_finish(&r->submerged);
+    fb_deck_stats_finish(&r->deck);
     if (state) {
         r->unconverged = fb_sim_unconverged_steps(state);
         r->cut_steps = fb_sim_cut_cell_steps(state);
@@ -539,63 +512,146 @@ fbStatus fb_run_check_balance(const fbSim* sim, double draft, double freeboard, 
     return FB_ERR_INVALID; /* its message is written above */
 }
 
+/* The single pontoon's adapter of the time loop (timeloop.h): a state of `sim` stepping, its
+ * sample read after each step and fed to the statistics. */
+typedef struct PontoonLoop {
+    const fbSim* sim;
+    fbRunStats* stats;
+    fbSimState* state;
+    fbSimSample sample;      /* of the current step */
+    int cells, all;          /* the row's layout (fb_run_layout) */
+    double* row;             /* the row, or NULL when opened without rows */
+    double draft, freeboard; /* the motion's range of validity [m] */
+} PontoonLoop;
+
+static fbStatus pontoon_step(void* self, char* msg, size_t msg_size) {
+    PontoonLoop* l = self;
+    return fb_sim_step(l->sim, l->state, msg, msg_size);
+}
+
+static double pontoon_sample(void* self) {
+    PontoonLoop* l = self;
+    fb_sim_sample(l->sim, l->state, &l->sample);
+    return l->sample.t;
+}
+
+/* Every step's motion is checked (the single pontoon's step is cheap beside it). */
+static fbStatus pontoon_check(void* self, int on_grid, char* msg, size_t msg_size) {
+    PontoonLoop* l = self;
+    (void)on_grid;
+    return fb_run_check_motion(&l->sample, l->draft, l->freeboard, "", msg, msg_size);
+}
+
+static void pontoon_record(void* self, long m, int recorded) {
+    PontoonLoop* l = self;
+    if (recorded) {
+        fb_run_stats_add(l->stats, &l->sample);
+    }
+    if (m >= 0 && l->stats->upcross_cells > 0) {
+        count_upcrossings(l->stats, l->sim, l->state, &l->sample); /* every step of the record */
+    }
+}
+
+static const double* pontoon_row(void* self) {
+    PontoonLoop* l = self;
+    if (l->row) {
+        fb_run_row(l->sim, &l->sample, l->state, l->cells, l->all, l->row);
+    }
+    return l->row;
+}
+
+static const fbSimState* pontoon_state(void* self) {
+    return ((PontoonLoop*)self)->state;
+}
+
+static const fbBridgeSimState* pontoon_bridge_state(void* self) {
+    (void)self;
+    return NULL;
+}
+
+static void pontoon_finish(void* self, int complete) {
+    PontoonLoop* l = self;
+    fbRunStats* r = l->stats;
+    r->sim = l->sim;
+    if (complete) {
+        fb_run_stats_finish(r, l->state);
+        r->has_flow = fb_sim_deck_flow(l->sim, l->state, &r->flow_water, &r->flow_in, &r->flow_out);
+    }
+}
+
+static void pontoon_destroy(void* self) {
+    PontoonLoop* l = self;
+    if (l) {
+        fb_sim_state_destroy(l->state);
+        free(l->row);
+        free(l);
+    }
+}
+
+static const fbTimeLoopOps pontoon_ops = {pontoon_step,         pontoon_sample, pontoon_check,
+                                          pontoon_record,       pontoon_row,    pontoon_state,
+                                          pontoon_bridge_state, pontoon_finish, pontoon_destroy};
+
+fbStatus fb_run_loop_open(const fbSim* sim, fbRunStats* stats, int row, int cells, int all,
+                          fbTimeLoopModel* out, char* msg, size_t msg_size) {
+    memset(out, 0, sizeof *out);
+    PontoonLoop* l = calloc(1, sizeof *l);
+    if (!l || fb_sim_state_create(sim, &l->state) != FB_OK) {
+        pontoon_destroy(l);
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the simulation state");
+    }
+    if (row) {
+        int width = (all ? FB_RUN_CHANNELS : FB_RUN_WRITTEN) +
+                    (cells ? fb_deck_cells(fb_sim_deck(sim))->count : 0);
+        l->row = malloc((size_t)width * sizeof *l->row);
+        if (!l->row) {
+            pontoon_destroy(l);
+            return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for a row of the run");
+        }
+    }
+    const fbDeck* deck = fb_sim_deck(sim);
+    l->sim = sim;
+    l->stats = stats;
+    l->cells = cells;
+    l->all = all;
+    l->draft = fb_deck_draft(deck);
+    l->freeboard = fb_deck_freeboard(deck);
+    out->ops = &pontoon_ops;
+    out->self = l;
+    out->steps = fb_sim_step_count(sim);
+    out->stride = fb_sim_output_stride(sim);
+    out->dt = fb_sim_dt(sim);
+    return FB_OK;
+}
+
+const fbSimSample* fb_run_loop_sample(const fbTimeLoopModel* model) {
+    return &((const PontoonLoop*)model->self)->sample;
+}
+
+/* fb_run_model's callback through the loop's. */
+typedef struct SampleCall {
+    fbRunSampleFn on_sample;
+    void* user;
+} SampleCall;
+
+static int call_sample(void* user, const fbTimeLoopModel* model, const fbTimeLoopStep* s) {
+    const SampleCall* c = user;
+    return c->on_sample(c->user, fb_run_loop_sample(model), pontoon_state(model->self), s->recorded,
+                        s->step, s->steps);
+}
+
 fbStatus fb_run_model(const fbSim* sim, fbRunStats* r, fbRunSampleFn on_sample, void* user,
                       int* stopped, char* msg, size_t msg_size) {
     if (stopped) {
         *stopped = 0;
     }
-    fbSimState* st = NULL;
-    if (fb_sim_state_create(sim, &st) != FB_OK) {
-        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the simulation state");
+    fbTimeLoopModel model;
+    fbStatus st = fb_run_loop_open(sim, r, 0, 0, 0, &model, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
     }
-    long steps = fb_sim_step_count(sim);
-    int stride = fb_sim_output_stride(sim);
-    double dt = fb_sim_dt(sim);
-    fbStatus status = FB_OK;
-    int stop = 0;
-    for (long k = 0; k <= steps && !stop; ++k) {
-        /* One step (the initial state is sample 0). */
-        if (k > 0) {
-            status = fb_sim_step(sim, st, msg, msg_size);
-            if (status != FB_OK) {
-                break;
-            }
-        }
-        fbSimSample s;
-        fb_sim_sample(sim, st, &s);
-        const fbDeck* deck = fb_sim_deck(sim);
-        status = fb_run_check_motion(&s, fb_deck_draft(deck), fb_deck_freeboard(deck), "", msg,
-                                     msg_size);
-        if (status != FB_OK) {
-            break;
-        }
-
-        /* Recorded: t >= 0 on the output grid (the build-up is not recorded). */
-        long m = lround(s.t / dt);
-        int recorded = m >= 0 && m % stride == 0;
-        if (recorded) {
-            fb_run_stats_add(r, &s);
-        }
-        if (m >= 0 && r->upcross_cells > 0) {
-            count_upcrossings(r, sim, st, &s); /* every solver step of the record */
-        }
-        if (on_sample && on_sample(user, &s, st, recorded, k, steps)) {
-            stop = 1;
-        }
-    }
-
-    r->sim = sim;
-
-    /* Closed statistics only for a complete run. */
-    if (status == FB_OK && !stop) {
-        fb_run_stats_finish(r, st);
-        r->has_flow = fb_sim_deck_flow(sim, st, &r->flow_water, &r->flow_in, &r->flow_out);
-    }
-    if (stopped) {
-        *stopped = stop;
-    }
-    fb_sim_state_destroy(st);
-    return status;
+    SampleCall call = {on_sample, user};
+    return fb_timeloop_run(&model, on_sample ? call_sample : NULL, &call, stopped, msg, msg_size);
 }
 
 /* ---- summary.json --------------------------------------------------------------------- */
@@ -603,16 +659,9 @@ fbStatus fb_run_model(const fbSim* sim, fbRunStats* r, fbRunSampleFn on_sample, 
 static void json_channels(FILE* f, const fbRunStats* r, const char* indent) {
     fprintf(f, "{\n");
     for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
-        const fbChannelStats* s = &r->ch[c];
-        fprintf(f, "%s  \"%s\": {\"min\": ", indent, channel_names[c]);
-        fb_json_number(f, s->min);
-        fprintf(f, ", \"max\": ");
-        fb_json_number(f, s->max);
-        fprintf(f, ", \"mean\": ");
-        fb_json_number(f, s->mean);
-        fprintf(f, ", \"std\": ");
-        fb_json_number(f, fb_channel_std(s));
-        fprintf(f, "}%s\n", c + 1 < FB_RUN_CHANNELS ? "," : "");
+        fprintf(f, "%s  ", indent);
+        fb_summary_write_channel(f, channel_names[c], &r->ch[c]);
+        fprintf(f, "%s\n", c + 1 < FB_RUN_CHANNELS ? "," : "");
     }
     fprintf(f, "%s}", indent);
 }
@@ -689,28 +738,17 @@ static void json_upcrossings(FILE* f, const fbRunStats* r, const char* indent) {
 
 fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r,
                               const fbRunStats* base) {
-    fprintf(f, "{\n  \"case\": ");
-    fb_json_string(f, def->name);
-    fprintf(f, ",\n  \"duration\": ");
-    fb_json_number(f, def->sim.duration);
+    fb_summary_write_head(f, def);
     fprintf(f, ",\n  \"channels\": ");
     json_channels(f, r, "  ");
-    fprintf(f, ",\n  \"exceedance\": {\"count\": %d, \"duration\": ", r->exceedance.count);
-    fb_json_number(f, r->exceedance.duration);
-    fprintf(f, ", \"H_max\": ");
-    fb_json_number(f, r->H_max);
-    fprintf(f, ", \"H_max_t\": ");
-    fb_json_number(f, r->exceedance.count ? r->H_max_t : NAN);
-    fprintf(f, ", \"Fz_min\": ");
-    fb_json_number(f, r->Fz_min);
-    fprintf(f, ", \"Fz_min_t\": ");
-    fb_json_number(f, r->exceedance.count ? r->Fz_min_t : NAN);
-    fprintf(f, "},\n  \"deck_submerged\": {\"count\": %d, \"duration\": ", r->submerged.count);
-    fb_json_number(f, r->submerged.duration);
+    fprintf(f, ",\n  \"exceedance\": ");
+    fb_summary_write_exceedance(f, &r->deck);
+    fprintf(f, ",\n  \"deck_submerged\": {\"count\": %d, \"duration\": ", r->deck.submerged.count);
+    fb_json_number(f, r->deck.submerged.duration);
     fprintf(f, ", \"clearance_min\": ");
-    fb_json_number(f, r->clearance_min);
+    fb_json_number(f, r->deck.clearance_min);
     fprintf(f, ", \"clearance_min_t\": ");
-    fb_json_number(f, r->clearance_min_t);
+    fb_json_number(f, r->deck.clearance_min_t);
     fprintf(f, "},\n  \"solver\": {\"unconverged_steps\": %ld, \"cut_cell_steps\": %ld}",
             r->unconverged, r->cut_steps);
     if (r->has_flow) {
@@ -741,12 +779,9 @@ fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r
 static fbStatus summary_channels(const fbYamlNode* map, double* mn, double* mx, double* mean,
                                  double* sd, const char** bad) {
     for (int c = 0; c < FB_RUN_CHANNELS; ++c) {
-        const fbYamlNode* ch = fb_yaml_find(map, channel_names[c], NULL);
         *bad = channel_names[c];
-        if (!ch || fb_yaml_number(ch, "min", &mn[c]) != FB_OK ||
-            fb_yaml_number(ch, "max", &mx[c]) != FB_OK ||
-            fb_yaml_number(ch, "mean", &mean[c]) != FB_OK ||
-            fb_yaml_number(ch, "std", &sd[c]) != FB_OK) {
+        if (fb_summary_read_channel(map, channel_names[c], &mn[c], &mx[c], &mean[c], &sd[c]) !=
+            FB_OK) {
             return FB_ERR_PARSE;
         }
     }
@@ -790,31 +825,18 @@ static fbStatus summary_upcrossings(const fbYamlNode* map, int* cells, double* s
 fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, fbRunSummary* out,
                              char* msg, size_t msg_size) {
     fbYamlNode* root = NULL;
-    fbStatus st = fb_yaml_parse(text, length, name, &root, msg, msg_size);
-    if (st == FB_OK) {
-        st = fb_yaml_unique_keys(root, name, msg, msg_size); /* a key twice: refused */
-    }
+    fbStatus st = fb_summary_parse(text, length, name, &root, msg, msg_size);
     if (st != FB_OK) {
-        fb_yaml_free(root);
         return st;
     }
     memset(out, 0, sizeof *out);
     const char* bad = "case";
-    const fbYamlNode *node, *ex, *sub, *solver, *base;
+    const fbYamlNode *node, *sub, *solver, *base;
     double v;
 
     /* The case, its duration and channels. */
     st = FB_ERR_PARSE; /* until read through; the message names `bad` at the end */
-    if (!root || root->kind != FB_YAML_MAPPING) {
-        goto done;
-    }
-    node = fb_yaml_find(root, "case", NULL);
-    if (!node || !fb_yaml_string(node)) {
-        goto done;
-    }
-    snprintf(out->name, sizeof out->name, "%s", fb_yaml_string(node));
-    bad = "duration";
-    if (fb_yaml_number(root, "duration", &out->duration) != FB_OK) {
+    if (fb_summary_read_head(root, out->name, sizeof out->name, &out->duration, &bad) != FB_OK) {
         goto done;
     }
     node = fb_yaml_find(root, "channels", NULL);
@@ -824,16 +846,11 @@ fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, 
 
     /* Events and the solver's counters. */
     bad = "exceedance";
-    ex = fb_yaml_find(root, "exceedance", NULL);
-    if (!ex || fb_yaml_number(ex, "count", &v) != FB_OK ||
-        fb_yaml_number(ex, "duration", &out->exceedance_duration) != FB_OK ||
-        fb_yaml_number(ex, "H_max", &out->H_max) != FB_OK ||
-        fb_yaml_number(ex, "H_max_t", &out->H_max_t) != FB_OK ||
-        fb_yaml_number(ex, "Fz_min", &out->Fz_min) != FB_OK ||
-        fb_yaml_number(ex, "Fz_min_t", &out->Fz_min_t) != FB_OK) {
+    if (fb_summary_read_exceedance(fb_yaml_find(root, "exceedance", NULL), &out->exceedance_count,
+                                   &out->exceedance_duration, &out->H_max, &out->H_max_t,
+                                   &out->Fz_min, &out->Fz_min_t) != FB_OK) {
         goto done;
     }
-    out->exceedance_count = (int)v;
     bad = "deck_submerged";
     sub = fb_yaml_find(root, "deck_submerged", NULL);
     if (!sub || fb_yaml_number(sub, "count", &v) != FB_OK ||
@@ -880,8 +897,7 @@ fbStatus fb_run_read_summary(const char* text, size_t length, const char* name, 
 done:
     if (st != FB_OK) {
         fb_run_summary_release(out);
-        snprintf(msg, msg_size, "%s:%d:%d: not a freeboard summary: '%s' is missing or mistyped",
-                 name, root ? root->line : 1, root ? root->column : 1, bad);
+        fb_summary_fail(msg, msg_size, name, root, "summary", bad);
     }
     fb_yaml_free(root);
     return st;
