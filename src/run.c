@@ -312,6 +312,10 @@ const char* fb_run_channel_unit(int channel) {
     return channel >= 0 && channel < FB_RUN_CHANNELS ? channel_units[channel] : NULL;
 }
 
+const char* fb_run_channel_long_name(int channel) {
+    return channel >= 0 && channel < FB_RUN_CHANNELS ? channel_long_names[channel] : NULL;
+}
+
 fbStatus fb_run_layout(const fbSim* sim, int cells, int all, fbSeriesLayout** out) {
     fbSeriesLayout* l = NULL;
     fbStatus st = fb_series_layout_create(&l);

@@ -40,10 +40,6 @@ const fbSim* fb_run_baseline(const fbRun* run);
  * fb_runner_layout (runner.h). */
 fbStatus fb_run_layout(const fbSim* sim, int cells, int all, fbSeriesLayout** out);
 
-/* The unit of a channel (UDUNITS text, "m", "N m"; NULL out of range): a single pontoon's and
- * a bridge's pontoon channels. */
-const char* fb_run_channel_unit(int channel);
-
 /* The values of a row of that layout for a sample (and, with `cells`, the state's cell
  * elevations): FB_RUN_WRITTEN values (FB_RUN_CHANNELS with `all`), then the cells'. */
 void fb_run_row(const fbSim* sim, const fbSimSample* sample, const fbSimState* state, int cells,

@@ -71,7 +71,7 @@ if [ $have_ncdump -eq 1 ]; then
     check "CF conventions" grep -q ':Conventions = "CF-1.8"' header
     check "history attribute" grep -q ':history = ' header
     check "units of H_max_max" grep -q 'H_max_max:units = "m"' header
-    check "long name of Fz_deck_min" grep -q 'Fz_deck_min:long_name = "minimum of the water-on-deck heave force"' header
+    check "long name of Fz_deck_min" grep -q 'Fz_deck_min:long_name = "minimum of the water-on-deck heave force, z up (memo eq. 8)"' header
     check "axes as coordinates" grep -q 'H_max_max:coordinates = "case_name waves_seed waves_direction"' header
     check "direction in degrees" grep -q 'waves_direction:units = "degree"' header
     check "every variable has units" sh -c "[ \$(grep -c '^	[a-z]* [A-Za-z0-9_]*(' header) -eq \$(( \$(grep -c ':units = ' header) + \$(grep -c '^	string ' header) + 1 )) ]"

@@ -11,32 +11,6 @@
 
 /* ---- Variables ------------------------------------------------------------------------- */
 
-static const char* const channel_units[FB_RUN_CHANNELS] = {
-    "m", "m", "m", "m", "rad", "rad", "rad", "m s-2", "rad s-2", "rad s-2", "m",
-    "m", "1", "m", "N", "N m", "N m", "N",   "N m",   "N m",     "N",       "1"};
-static const char* const channel_long[FB_RUN_CHANNELS] = {
-    "incident wave elevation at the body origin",
-    "surge",
-    "sway",
-    "heave",
-    "roll",
-    "pitch",
-    "yaw",
-    "heave acceleration",
-    "roll acceleration",
-    "pitch acceleration",
-    "largest relative wave elevation on the deck chi",
-    "largest freeboard exceedance H",
-    "wet deck cells",
-    "lowest deck clearance above the water",
-    "water-on-deck heave force",
-    "water-on-deck roll moment",
-    "water-on-deck pitch moment",
-    "restoring correction heave force",
-    "restoring correction roll moment",
-    "restoring correction pitch moment",
-    "wave excitation heave force",
-    "Newton iterations of the step"};
 static const char* const stat_names[SD_STATS] = {"min", "max", "mean", "std"};
 static const char* const stat_long[SD_STATS] = {"minimum", "maximum", "mean", "standard deviation"};
 
@@ -45,15 +19,15 @@ int sd_channel_var(int channel, int stat, int baseline) {
 }
 
 void sd_var_info(int v, SdVarInfo* info) {
-    /* Channels: name, long name and units from the tables above. */
+    /* Channels: name, long name and units as in timeseries.nc (run.h). */
     if (v < SD_CHANNEL_VARS) {
         int stat = v % SD_STATS, ch = (v / SD_STATS) % FB_RUN_CHANNELS;
         int base = v / (SD_STATS * FB_RUN_CHANNELS);
         snprintf(info->name, sizeof info->name, "%s%s_%s", base ? "baseline_" : "",
                  fb_run_channel_name(ch), stat_names[stat]);
         snprintf(info->long_name, sizeof info->long_name, "%s of the %s%s", stat_long[stat],
-                 channel_long[ch], base ? ", without water-on-deck loads" : "");
-        snprintf(info->units, sizeof info->units, "%s", channel_units[ch]);
+                 fb_run_channel_long_name(ch), base ? ", without water-on-deck loads" : "");
+        snprintf(info->units, sizeof info->units, "%s", fb_run_channel_unit(ch));
         return;
     }
     /* Events and counters. */

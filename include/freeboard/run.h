@@ -77,6 +77,10 @@ enum {
 
 /** The name of a channel (timeseries.csv's column) and the channels' values of a sample. */
 FB_API const char* fb_run_channel_name(int channel);
+/** Its unit (UDUNITS text, "m", "N m") and its long name (timeseries.nc's long_name); NULL out
+ * of range. A single pontoon's channels and a bridge's pontoon channels. */
+FB_API const char* fb_run_channel_unit(int channel);
+FB_API const char* fb_run_channel_long_name(int channel);
 FB_API void fb_run_channel_values(const fbSimSample* sample, double values[FB_RUN_CHANNELS]);
 
 /* ---- The one statistics accumulator of a run, a single pontoon's or a bridge's ---------- */
