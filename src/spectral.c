@@ -266,22 +266,38 @@ static void body_load(const Body* b, int j, cplx F[6]) {
     F[4] += -h * f0;
 }
 
-/* The frequency-dependent part of the pontoon's impedance beyond M, B, C (with the memory:
- * -w^2 (A(w) - A_inf) + i w B(w)), plus i w B_eq; `k0` subtracts the memory's K(0) dt / 2 the
- * bridge's damping band holds. */
-static void body_extra(const Body* b, double w, int k0, cplx Z[36]) {
+/* The radiation's part of a pontoon's impedance at w (with the memory: -w^2 (A(w) - A_inf) +
+ * i w B(w); zero without); `k0` subtracts the memory's K(0) dt / 2 the bridge's damping band
+ * holds. */
+static void body_radiation(const Body* b, double w, int k0, cplx Z[36]) {
+    if (!b->lin.radiation) {
+        for (int i = 0; i < 36; ++i) {
+            Z[i] = 0.0;
+        }
+        return;
+    }
+    double A[36], B[36];
+    fb_radiation_at(b->lin.radiation, w, A, B);
+    for (int i = 0; i < 36; ++i) {
+        double bk = k0 ? 0.5 * (b->lin.K0[i] + b->lin.K0[6 * (i % 6) + i / 6]) : 0.0;
+        Z[i] = -w * w * (A[i] - b->lin.A_inf[i]) + I * w * (B[i] - bk);
+    }
+}
+
+/* Whether two pontoons have the same radiation part (the same data and memory). */
+static int same_radiation(const Body* a, const Body* b) {
+    return a->lin.radiation == b->lin.radiation &&
+           (!a->lin.radiation || (memcmp(a->lin.A_inf, b->lin.A_inf, sizeof a->lin.A_inf) == 0 &&
+                                  memcmp(a->lin.K0, b->lin.K0, sizeof a->lin.K0) == 0));
+}
+
+/* The frequency-dependent part of the pontoon's impedance beyond M, B, C: its radiation part R
+ * (body_radiation) plus i w B_eq. */
+static void body_extra(const Body* b, double w, const cplx R[36], cplx Z[36]) {
     double D[36];
     body_beq(b, D);
     for (int i = 0; i < 36; ++i) {
-        Z[i] = I * w * D[i];
-    }
-    if (b->lin.radiation) {
-        double A[36], B[36];
-        fb_radiation_at(b->lin.radiation, w, A, B);
-        for (int i = 0; i < 36; ++i) {
-            double bk = k0 ? 0.5 * (b->lin.K0[i] + b->lin.K0[6 * (i % 6) + i / 6]) : 0.0;
-            Z[i] += -w * w * (A[i] - b->lin.A_inf[i]) + I * w * (B[i] - bk);
-        }
+        Z[i] = I * w * D[i] + R[i];
     }
 }
 
@@ -353,8 +369,9 @@ static fbStatus sim_pass(Ctx* c, char* msg, size_t msg_size) {
     memset(b->sum, 0, sizeof b->sum);
     for (int f = 0; f < c->F; ++f) {
         double w = c->w[c->order[c->start[f]]];
-        cplx Z[36], E[36];
-        body_extra(b, w, 0, E);
+        cplx Z[36], E[36], R[36];
+        body_radiation(b, w, 0, R);
+        body_extra(b, w, R, E);
         for (int i = 0; i < 36; ++i) {
             Z[i] = -w * w * b->lin.M[i] + I * w * b->lin.B[i] + b->lin.C[i] + E[i];
         }
@@ -465,10 +482,15 @@ static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
     fb_beam_band_combine(k->Zr, 1.0, fb_bridge_sim_stiffness(k->model), -w * w,
                          fb_bridge_sim_mass(k->model), 0.0, NULL);
     fb_beam_band_combine(k->Zi, w, fb_bridge_sim_damping(k->model), 0.0, NULL, 0.0, NULL);
+    cplx R[36];
     for (int p = 0; p < c->np; ++p) {
         cplx E[36];
         double re[36], im[36], G[36];
-        body_extra(c->b + p, w, 1, E);
+        /* The radiation part once for the pontoons that share it (the same numbers). */
+        if (p == 0 || !same_radiation(c->b + p, c->b + p - 1)) {
+            body_radiation(c->b + p, w, 1, R);
+        }
+        body_extra(c->b + p, w, R, E);
         for (int i = 0; i < 6; ++i) {
             for (int j = 0; j < 6; ++j) {
                 cplx s = 0.5 * (E[6 * i + j] + E[6 * j + i]);

@@ -9,6 +9,8 @@
 
 #include <freeboard/run.h>
 
+#include "bridge_private.h"
+#include "forcing.h"
 #include "internal.h"
 
 /* The girder stations of a bridge case: its list, or one at each pontoon's girder node. */
@@ -69,14 +71,31 @@ static fbStatus result_stations(fbSpectralResult* r, const fbBridge* br) {
     return FB_OK;
 }
 
-/* The bridge's model and its solution. */
+/* The first model of a refined case, kept so that the later rounds' models take its radiation
+ * memory (the same data, dt and memory time: the same numbers) instead of fitting it again. */
+typedef struct Like {
+    fbBridgeSim* bridge;
+    fbSim* sim;
+    fbWaves* waves; /* the kept model's */
+} Like;
+
+static void like_free(Like* like) {
+    fb_bridge_sim_destroy(like->bridge);
+    fb_sim_destroy(like->sim);
+    fb_waves_destroy(like->waves);
+    memset(like, 0, sizeof *like);
+}
+
+/* The bridge's model and its solution. `like` (may be NULL): its model gives the radiation
+ * memory; one made while it holds none is kept in it. */
 static fbStatus case_bridge(fbCaseDef* d, const fbWaves* waves, const fbSpectralDef* sdef,
-                            fbSpectralResult** out, char* msg, size_t msg_size) {
+                            Like* like, fbSpectralResult** out, char* msg, size_t msg_size) {
     fbBridgeSim* model = NULL;
     fbBridgeStation* st = NULL;
     int ns = 0;
-    fbStatus s = fb_bridge_sim_create(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water,
-                                      &d->body, &d->sim, waves, &model, msg, msg_size);
+    fbStatus s = fb_bridge_sim_create_like(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water,
+                                           &d->body, &d->sim, waves, like ? like->bridge : NULL,
+                                           &model, msg, msg_size);
     if (s == FB_OK) {
         s = case_stations(d, fb_bridge_sim_bridge(model), &st, &ns, msg, msg_size);
     }
@@ -91,8 +110,29 @@ static fbStatus case_bridge(fbCaseDef* d, const fbWaves* waves, const fbSpectral
         }
     }
     free(st);
-    fb_bridge_sim_destroy(model);
+    if (s == FB_OK && like && !like->bridge) {
+        like->bridge = model;
+    } else {
+        fb_bridge_sim_destroy(model);
+    }
     return s;
+}
+
+/* The single pontoon's model and its solution (`like` as for case_bridge). */
+static fbStatus case_sim(fbCaseDef* d, const fbWaves* waves, const fbSpectralDef* sdef, Like* like,
+                         fbSpectralResult** out, char* msg, size_t msg_size) {
+    fbSim* sim = NULL;
+    fbStatus st = fb_sim_create_like(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim,
+                                     waves, like ? like->sim : NULL, &sim, msg, msg_size);
+    if (st == FB_OK) {
+        st = fb_spectral_sim(sim, d->model.alpha, sdef, out, msg, msg_size);
+    }
+    if (st == FB_OK && like && !like->sim) {
+        like->sim = sim;
+    } else {
+        fb_sim_destroy(sim);
+    }
+    return st;
 }
 
 static int case_refinable(const fbCaseDef* d);
@@ -134,15 +174,9 @@ fbStatus fb_spectral_case(const fbCaseDef* def, const char* case_path, int frequ
     if (st == FB_OK && sdef->refine && case_refinable(d)) {
         st = case_refined(d, frequencies, sdef, out, msg, msg_size);
     } else if (st == FB_OK && d->bridge.bridge.pontoon_count > 0) {
-        st = case_bridge(d, waves, sdef, out, msg, msg_size);
+        st = case_bridge(d, waves, sdef, NULL, out, msg, msg_size);
     } else if (st == FB_OK) {
-        fbSim* sim = NULL;
-        st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim, waves,
-                           &sim, msg, msg_size);
-        if (st == FB_OK) {
-            st = fb_spectral_sim(sim, d->model.alpha, sdef, out, msg, msg_size);
-        }
-        fb_sim_destroy(sim);
+        st = case_sim(d, waves, sdef, NULL, out, msg, msg_size);
     }
     if (st == FB_OK && resolved) {
         *resolved = *d;
@@ -545,7 +579,7 @@ static int case_refinable(const fbCaseDef* d) {
 /* The case's model on the unit components of u and its solution weighted by its sea (the
  * weakest components cut as the time domain's band cuts them, or all kept). */
 static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sdef, int cut,
-                           fbSpectralResult** out, char* msg, size_t msg_size) {
+                           Like* like, fbSpectralResult** out, char* msg, size_t msg_size) {
     fbWaves* waves = NULL;
     double* a = malloc((size_t)u->nf * (size_t)u->nb * sizeof *a);
     fbStatus st = a ? FB_OK : FB_ERR_NOMEM;
@@ -559,15 +593,13 @@ static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sde
     fbSpectralDef sd = *sdef;
     sd.amplitude = a;
     if (st == FB_OK && d->bridge.bridge.pontoon_count > 0) {
-        st = case_bridge(d, waves, &sd, out, msg, msg_size);
+        st = case_bridge(d, waves, &sd, like, out, msg, msg_size);
     } else if (st == FB_OK) {
-        fbSim* sim = NULL;
-        st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim, waves,
-                           &sim, msg, msg_size);
-        if (st == FB_OK) {
-            st = fb_spectral_sim(sim, d->model.alpha, &sd, out, msg, msg_size);
-        }
-        fb_sim_destroy(sim);
+        st = case_sim(d, waves, &sd, like, out, msg, msg_size);
+    }
+    if (like && !like->waves && (like->bridge || like->sim)) {
+        like->waves = waves; /* the kept model's waves live as long as it */
+        waves = NULL;
     }
     fb_waves_destroy(waves);
     free(a);
@@ -797,7 +829,7 @@ static fbStatus grid_unit(const Grid* g, const Unit* base, Unit* u) {
 
 /* The rounds of splitting with the linearisation of `sigma` held. */
 static fbStatus grid_refine(fbCaseDef* d, Grid* g, const Unit* base, const fbSpectralDef* sdef,
-                            const double* sigma, char* msg, size_t msg_size) {
+                            const double* sigma, Like* like, char* msg, size_t msg_size) {
     fbSpectralDef sd = *sdef;
     sd.sigma_start = sigma;
     sd.fixed = 1;
@@ -811,7 +843,7 @@ static fbStatus grid_refine(fbCaseDef* d, Grid* g, const Unit* base, const fbSpe
         fbSpectralResult* r = NULL;
         st = grid_new_unit(g, base, &u);
         if (st == FB_OK) {
-            st = unit_solve(d, &u, &sd, 0, &r, msg, msg_size);
+            st = unit_solve(d, &u, &sd, 0, like, &r, msg, msg_size);
         }
         if (st == FB_OK) {
             flagged = grid_split(g, r);
@@ -831,11 +863,13 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
     memset(&fine, 0, sizeof fine);
     Grid g;
     memset(&g, 0, sizeof g);
+    Like like;
+    memset(&like, 0, sizeof like);
     fbSpectralResult* first = NULL;
     /* The first grid to its fixed point, its refinement, the final grid to its own. */
     fbStatus st = unit_make(d, 1, frequencies, &base, msg, msg_size);
     if (st == FB_OK) {
-        st = unit_solve(d, &base, sdef, 0, &first, msg, msg_size);
+        st = unit_solve(d, &base, sdef, 0, &like, &first, msg, msg_size);
     }
     if (st == FB_OK) {
         st = grid_start(&g, &base, first) == FB_OK
@@ -843,7 +877,7 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
                  : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency grid");
     }
     if (st == FB_OK) {
-        st = grid_refine(d, &g, &base, sdef, first->sigma, msg, msg_size);
+        st = grid_refine(d, &g, &base, sdef, first->sigma, &like, msg, msg_size);
     }
     if (st == FB_OK) {
         st = grid_unit(&g, &base, &fine);
@@ -851,12 +885,13 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
     if (st == FB_OK) {
         fbSpectralDef sd = *sdef;
         sd.sigma_start = first->sigma;
-        st = unit_solve(d, &fine, &sd, 0, out, msg, msg_size);
+        st = unit_solve(d, &fine, &sd, 0, &like, out, msg, msg_size);
     }
     if (st == FB_OK) {
         (*out)->iterations += first->iterations;
     }
     fb_spectral_result_destroy(first);
+    like_free(&like);
     grid_free(&g);
     unit_free(&fine);
     unit_free(&base);
