@@ -102,6 +102,8 @@ typedef struct Ctx {
     int* start; /* F + 1: each frequency's first place in order */
     int max_group;
     const double* scale; /* per component amplitude factor, or NULL */
+    double* var;         /* F x np x FB_SPECTRAL_SIGMAS: each frequency's part of the variances
+                            the last pass gathered (fbSpectralResult.variance_w) */
     double* rre;         /* scratch rows (forcing rows) */
     double* rim;
 } Ctx;
@@ -114,6 +116,7 @@ static void ctx_free(Ctx* c) {
     }
     free(c->b);
     free(c->w);
+    free(c->var);
     free(c->order);
     free(c->start);
     free(c->rre);
@@ -302,17 +305,35 @@ static void body_extra(const Body* b, double w, const cplx R[36], cplx Z[36]) {
 }
 
 /* Gathers a pontoon's variances of its relative velocities and dof velocities from the motion of
- * component j. */
-static void body_gather(Body* b, int j, double w) {
+ * component j, and the same with the fluid's velocities into v (its frequency's part). */
+static void body_gather(Body* b, int j, double w, double v[FB_SPECTRAL_SIGMAS]) {
     const double h = b->lin.lever;
     const cplx* X = b->X + 6 * j;
     cplx rel0 = b->u[2 * j] - I * w * (X[0] - h * X[4]);
     cplx rel1 = b->u[2 * j + 1] - I * w * (X[1] + h * X[3]);
-    b->sum[0] += 0.5 * (creal(rel0) * creal(rel0) + cimag(rel0) * cimag(rel0));
-    b->sum[1] += 0.5 * (creal(rel1) * creal(rel1) + cimag(rel1) * cimag(rel1));
+    double s[FB_SPECTRAL_SIGMAS];
+    s[0] = 0.5 * (creal(rel0) * creal(rel0) + cimag(rel0) * cimag(rel0));
+    s[1] = 0.5 * (creal(rel1) * creal(rel1) + cimag(rel1) * cimag(rel1));
     for (int i = 0; i < 6; ++i) {
-        b->sum[2 + i] += 0.5 * w * w * (creal(X[i]) * creal(X[i]) + cimag(X[i]) * cimag(X[i]));
+        s[2 + i] = 0.5 * w * w * (creal(X[i]) * creal(X[i]) + cimag(X[i]) * cimag(X[i]));
     }
+    for (int k = 0; k < 2; ++k) {
+        cplx u = b->u[2 * j + k];
+        s[LINEARISED + k] = 0.5 * (creal(u) * creal(u) + cimag(u) * cimag(u));
+    }
+    for (int i = 0; i < LINEARISED; ++i) {
+        b->sum[i] += s[i];
+    }
+    for (int i = 0; i < FB_SPECTRAL_SIGMAS; ++i) {
+        v[i] += s[i];
+    }
+}
+
+/* Frequency f's part of the variances of pontoon p, zeroed. */
+static double* ctx_var(const Ctx* c, int f, int p) {
+    double* v = c->var + ((size_t)f * (size_t)c->np + (size_t)p) * FB_SPECTRAL_SIGMAS;
+    memset(v, 0, FB_SPECTRAL_SIGMAS * sizeof *v);
+    return v;
 }
 
 /* ---- The single pontoon --------------------------------------------------------------------- */
@@ -375,6 +396,7 @@ static fbStatus sim_pass(Ctx* c, char* msg, size_t msg_size) {
         for (int i = 0; i < 36; ++i) {
             Z[i] = -w * w * b->lin.M[i] + I * w * b->lin.B[i] + b->lin.C[i] + E[i];
         }
+        double* v = ctx_var(c, f, 0);
         for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
             int j = c->order[g];
             cplx A[36], F[6], r[6];
@@ -394,7 +416,7 @@ static fbStatus sim_pass(Ctx* c, char* msg, size_t msg_size) {
             for (int a = 0; a < nf; ++a) {
                 X[free_dof[a]] = r[a];
             }
-            body_gather(b, j, w);
+            body_gather(b, j, w, v);
         }
     }
     return FB_OK;
@@ -640,6 +662,9 @@ static fbStatus bridge_pass(Ctx* c, BridgeWork* k, BridgeVisit visit, void* user
             return fb_fail(FB_ERR_NUMERIC, msg, msg_size,
                            "spectral: the bridge's system is singular at %g rad/s", w);
         }
+        for (int p = 0; p < c->np; ++p) {
+            ctx_var(c, f, p);
+        }
         for (int g = 0; g < ng; ++g) {
             int j = c->order[g0 + g];
             bridge_motions(c, k, j, g, ng);
@@ -647,7 +672,8 @@ static fbStatus bridge_pass(Ctx* c, BridgeWork* k, BridgeVisit visit, void* user
                 visit(user, j, k);
             }
             for (int p = 0; p < c->np; ++p) {
-                body_gather(c->b + p, j, w);
+                body_gather(c->b + p, j, w,
+                            c->var + ((size_t)f * (size_t)c->np + (size_t)p) * FB_SPECTRAL_SIGMAS);
             }
         }
     }
@@ -822,6 +848,9 @@ static fbStatus iterate(Ctx* c, BridgeWork* k, const fbSpectralDef* def, BridgeV
             Body* b = c->b + p;
             for (int s = 0; s < LINEARISED; ++s) {
                 double next = sqrt(b->sum[s]);
+                if (def->sigma_scale) {
+                    next *= def->sigma_scale[FB_SPECTRAL_SIGMAS * p + s];
+                }
                 if (sigma_used(b, s)) {
                     double d = fabs(next - b->sigma[s]) / fmax(next, 1e-300);
                     worst = next > 0.0 ? fmax(worst, d) : worst;
@@ -886,6 +915,7 @@ void fb_spectral_result_destroy(fbSpectralResult* r) {
     free(r->cell_count);
     free(r->cell_channel);
     free(r->sigma);
+    free(r->variance_w);
     free(r->pontoon_s);
     free(r);
 }
@@ -916,8 +946,10 @@ static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out
     r->cell_count = calloc((size_t)c->np, sizeof *r->cell_count);
     r->cell_channel = calloc((size_t)c->np, sizeof *r->cell_channel);
     r->sigma = calloc((size_t)c->np * FB_SPECTRAL_SIGMAS, sizeof *r->sigma);
+    size_t nv = F * (size_t)c->np * FB_SPECTRAL_SIGMAS;
+    r->variance_w = malloc(nv * sizeof *r->variance_w);
     if (!r->w || !r->dw || !r->channels || !r->S || !r->cell_count || !r->cell_channel ||
-        !r->sigma) {
+        !r->sigma || !r->variance_w) {
         fb_spectral_result_destroy(r);
         return FB_ERR_NOMEM;
     }
@@ -929,6 +961,7 @@ static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out
         double hi = f + 1 < c->F ? r->w[f + 1] - r->w[f] : -1.0;
         r->dw[f] = lo > 0.0 && hi > 0.0 ? 0.5 * (lo + hi) : lo > 0.0 ? lo : hi > 0.0 ? hi : 1.0;
     }
+    memcpy(r->variance_w, c->var, nv * sizeof *r->variance_w);
     for (int p = 0; p < c->np; ++p) {
         memcpy(r->sigma + FB_SPECTRAL_SIGMAS * p, c->b[p].sigma, sizeof c->b[p].sigma);
         r->cell_count[p] = c->b[p].cells;
@@ -1028,7 +1061,13 @@ static fbStatus ctx_create(Ctx* c, const fbSim* first, int np, const fbSpectralD
     for (int j = 0; j < c->J; ++j) {
         c->w[j] = fb_forcing_component(f, j, c->rre, c->rim);
     }
-    return ctx_groups(c);
+    fbStatus st = ctx_groups(c);
+    if (st == FB_OK) {
+        size_t F = (size_t)(c->F > 0 ? c->F : 1);
+        c->var = calloc(F * (size_t)np * FB_SPECTRAL_SIGMAS, sizeof *c->var);
+        st = c->var ? FB_OK : FB_ERR_NOMEM;
+    }
+    return st;
 }
 
 /* ---- One pontoon ----------------------------------------------------------------------------- */

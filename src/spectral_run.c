@@ -611,6 +611,8 @@ static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sde
 typedef struct Grid {
     int n, cap, channels;
     double *wq, *dq, *S; /* S: n x channels */
+    int nv;              /* pontoons x FB_SPECTRAL_SIGMAS */
+    double* V;           /* n x nv: the densities of the linearisation's variances */
     unsigned char* split;
     int* block;          /* n: the block of the first grid an interval lies in */
     int blocks;          /* REFINE_BLOCKS, or fewer intervals */
@@ -624,6 +626,7 @@ static void grid_free(Grid* g) {
     free(g->wq);
     free(g->dq);
     free(g->S);
+    free(g->V);
     free(g->split);
     free(g->block);
     free(g->block_width);
@@ -641,11 +644,13 @@ static fbStatus grid_reserve(Grid* g, int n) {
     g->dq = dq ? dq : g->dq;
     double* S = realloc(g->S, (size_t)cap * (size_t)g->channels * sizeof *S);
     g->S = S ? S : g->S;
+    double* V = realloc(g->V, (size_t)cap * (size_t)g->nv * sizeof *V);
+    g->V = V ? V : g->V;
     unsigned char* split = realloc(g->split, (size_t)cap);
     g->split = split ? split : g->split;
     int* block = realloc(g->block, (size_t)cap * sizeof *block);
     g->block = block ? block : g->block;
-    if (!wq || !dq || !S || !split || !block) {
+    if (!wq || !dq || !S || !V || !split || !block) {
         return FB_ERR_NOMEM;
     }
     g->cap = cap;
@@ -660,6 +665,10 @@ static void grid_take(Grid* g, int q, const fbSpectralResult* r, int f) {
         S[c] = f < 0
                    ? 0.0
                    : r->S[(size_t)c * (size_t)r->frequency_count + (size_t)f] * r->dw[f] / g->dq[q];
+    }
+    double* V = g->V + (size_t)q * (size_t)g->nv;
+    for (int i = 0; i < g->nv; ++i) {
+        V[i] = f < 0 ? 0.0 : r->variance_w[(size_t)f * (size_t)g->nv + (size_t)i] / g->dq[q];
     }
 }
 
@@ -696,6 +705,7 @@ static void grid_moments(Grid* g) {
 static fbStatus grid_start(Grid* g, const Unit* u, const fbSpectralResult* r) {
     memset(g, 0, sizeof *g);
     g->channels = r->channel_count;
+    g->nv = r->pontoon_count * FB_SPECTRAL_SIGMAS;
     g->blocks = u->nf < REFINE_BLOCKS ? u->nf : REFINE_BLOCKS;
     g->m0 = malloc((size_t)g->channels * sizeof *g->m0);
     g->block_width = calloc((size_t)g->blocks, sizeof *g->block_width);
@@ -751,7 +761,7 @@ static int grid_split(Grid* g, const fbSpectralResult* r) {
     for (int q = 0; q < g->n; ++q) {
         n += g->split[q] ? 3 : 1;
     }
-    const size_t C = (size_t)g->channels;
+    const size_t C = (size_t)g->channels, V = (size_t)g->nv;
     double* change = calloc((size_t)g->blocks * C, sizeof *change);
     if (!change || grid_reserve(g, n) != FB_OK) {
         free(change);
@@ -765,11 +775,13 @@ static int grid_split(Grid* g, const fbSpectralResult* r) {
             g->wq[k] = g->wq[q];
             g->dq[k] = g->dq[q];
             memmove(g->S + (size_t)k * C, g->S + (size_t)q * C, C * sizeof *g->S);
+            memmove(g->V + (size_t)k * V, g->V + (size_t)q * V, V * sizeof *g->V);
             k--;
             continue;
         }
         double w = g->wq[q], d = g->dq[q] / 3.0;
         memmove(g->S + (size_t)(k - 1) * C, g->S + (size_t)q * C, C * sizeof *g->S);
+        memmove(g->V + (size_t)(k - 1) * V, g->V + (size_t)q * V, V * sizeof *g->V);
         for (int i = 1; i >= -1; --i, --k) {
             g->wq[k] = w + i * d;
             g->dq[k] = d;
@@ -857,6 +869,90 @@ static fbStatus grid_refine(fbCaseDef* d, Grid* g, const Unit* base, const fbSpe
     return st;
 }
 
+/* The standard deviations of the linearisation on the refined grid (the square roots of its
+ * variances). */
+static void grid_sigma(const Grid* g, double* sigma) {
+    for (int i = 0; i < g->nv; ++i) {
+        double v = 0.0;
+        for (int q = 0; q < g->n; ++q) {
+            v += g->V[(size_t)q * (size_t)g->nv + (size_t)i] * g->dq[q];
+        }
+        sigma[i] = sqrt(v);
+    }
+}
+
+/* The final grid's fixed point by defect correction (docs/theory.md, "The directional sea"): the
+ * first grid's fixed point with its standard deviations scaled by rho (the refined grid's over
+ * the first grid's at the same linearisation) predicts the refined grid's; one pass of the
+ * refined grid with that linearisation is the answer when its standard deviations change by no
+ * more than the tolerance, else rho is corrected by that pass and the prediction made again. */
+#define CORRECTIONS 3
+
+static fbStatus refined_fixed_point(fbCaseDef* d, const Unit* base, const Unit* fine,
+                                    const fbSpectralDef* sdef, const fbSpectralResult* first,
+                                    double* rho, Like* like, fbSpectralResult** out, int* passes,
+                                    char* msg, size_t msg_size) {
+    const size_t nv = (size_t)first->pontoon_count * FB_SPECTRAL_SIGMAS;
+    double* sigma = malloc(nv * sizeof *sigma);
+    if (!sigma) {
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the linearisation");
+    }
+    memcpy(sigma, first->sigma, nv * sizeof *sigma);
+    fbStatus st = FB_OK;
+    for (int k = 0; st == FB_OK && k < CORRECTIONS; ++k) {
+        /* The prediction: the first grid's fixed point, corrected (a tighter tolerance, so that
+         * the prediction's own error does not decide the check). */
+        fbSpectralDef sd = *sdef;
+        sd.sigma_start = sigma;
+        sd.sigma_scale = rho;
+        sd.tolerance = 0.1 * sdef->tolerance;
+        fbSpectralResult* c = NULL;
+        st = unit_solve(d, base, &sd, 0, like, &c, msg, msg_size);
+        if (st != FB_OK) {
+            break;
+        }
+        *passes += c->iterations;
+        memcpy(sigma, c->sigma, nv * sizeof *sigma);
+        fb_spectral_result_destroy(c);
+        /* The check: one pass of the refined grid with the predicted linearisation. */
+        sd = *sdef;
+        sd.sigma_start = sigma;
+        sd.fixed = 1;
+        fbSpectralResult* r = NULL;
+        st = unit_solve(d, fine, &sd, 0, like, &r, msg, msg_size);
+        if (st != FB_OK) {
+            break;
+        }
+        *passes += r->iterations;
+        if (r->change <= sdef->tolerance) {
+            *out = r;
+            free(sigma);
+            return FB_OK;
+        }
+        /* rho corrected by the pass: its standard deviations over the first grid's there
+         * (sigma / rho, the prediction unscaled). The next start is the pass's, with the first
+         * grid's fluid velocities (so that it is not scaled again). */
+        for (size_t i = 0; i < nv; ++i) {
+            double c0 = rho[i] > 0.0 ? sigma[i] / rho[i] : 0.0;
+            rho[i] = r->sigma[i] > 0.0 && c0 > 0.0 ? r->sigma[i] / c0 : 1.0;
+            sigma[i] =
+                i % FB_SPECTRAL_SIGMAS < FB_SPECTRAL_SIGMAS - 2 ? r->sigma[i] : first->sigma[i];
+        }
+        fb_spectral_result_destroy(r);
+    }
+    /* Not there: the refined grid iterated to its own fixed point from the last pass. */
+    if (st == FB_OK) {
+        fbSpectralDef sd = *sdef;
+        sd.sigma_start = sigma;
+        st = unit_solve(d, fine, &sd, 0, like, out, msg, msg_size);
+        if (st == FB_OK) {
+            *passes += (*out)->iterations;
+        }
+    }
+    free(sigma);
+    return st;
+}
+
 static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef* sdef,
                              fbSpectralResult** out, char* msg, size_t msg_size) {
     Unit base, fine;
@@ -866,10 +962,15 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
     Like like;
     memset(&like, 0, sizeof like);
     fbSpectralResult* first = NULL;
+    double* rho = NULL;
     /* The first grid to its fixed point, its refinement, the final grid to its own. */
     fbStatus st = unit_make(d, 1, frequencies, &base, msg, msg_size);
     if (st == FB_OK) {
-        st = unit_solve(d, &base, sdef, 0, &like, &first, msg, msg_size);
+        /* Converged tighter than asked, so that the refinement's linearisation and the first
+         * grid's last pass agree (the prediction below takes both). */
+        fbSpectralDef sd = *sdef;
+        sd.tolerance = 0.01 * sdef->tolerance;
+        st = unit_solve(d, &base, &sd, 0, &like, &first, msg, msg_size);
     }
     if (st == FB_OK) {
         st = grid_start(&g, &base, first) == FB_OK
@@ -883,13 +984,24 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
         st = grid_unit(&g, &base, &fine);
     }
     if (st == FB_OK) {
-        fbSpectralDef sd = *sdef;
-        sd.sigma_start = first->sigma;
-        st = unit_solve(d, &fine, &sd, 0, &like, out, msg, msg_size);
+        rho = malloc((size_t)g.nv * sizeof *rho);
+        st = rho ? FB_OK : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the grid");
+    }
+    int passes = 0;
+    if (st == FB_OK) {
+        /* rho of the refinement's linearisation (the first grid's fixed point). */
+        grid_sigma(&g, rho);
+        for (int i = 0; i < g.nv; ++i) {
+            double c = first->sigma[i];
+            rho[i] = rho[i] > 0.0 && c > 0.0 ? rho[i] / c : 1.0;
+        }
+        st = refined_fixed_point(d, &base, &fine, sdef, first, rho, &like, out, &passes, msg,
+                                 msg_size);
     }
     if (st == FB_OK) {
-        (*out)->iterations += first->iterations;
+        (*out)->iterations = first->iterations + passes;
     }
+    free(rho);
     fb_spectral_result_destroy(first);
     like_free(&like);
     grid_free(&g);

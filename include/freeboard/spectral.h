@@ -57,6 +57,10 @@ typedef struct fbSpectralDef {
                                   0 keeps the uniform grid of fb_waves_create_grid */
     int fixed;                 /* 0 (default); 1: one pass with the linearisation of sigma_start
                                   as given (not scaled, not iterated; sigma_start required) */
+    const double* sigma_scale; /* NULL, or FB_SPECTRAL_SIGMAS factors per pontoon multiplying
+                                  the response's standard deviations before the linearisation
+                                  compares and iterates them (a coarse grid's corrected to a
+                                  finer one's: fb_spectral_case, docs/theory.md) */
     int coherent;              /* 0 (default): the variances of the components add (the
                                   expectation over random phases: the spectrum); 1: the
                                   components at one frequency add as complex amplitudes first
@@ -110,6 +114,10 @@ typedef struct fbSpectralResult {
     double s0;                   /* the freeboard the elevations are compared with [m] */
     double* sigma;               /* FB_SPECTRAL_SIGMAS per pontoon: the linearisation's
                                     standard deviations at the fixed point */
+    double* variance_w;          /* frequency_count x pontoon_count x FB_SPECTRAL_SIGMAS: each
+                                    frequency's part of the variances of the last pass whose
+                                    square roots are those standard deviations (before
+                                    sigma_scale), the fluid's two included [SI^2] */
     double* pontoon_s;           /* fb_spectral_case on a bridge: each pontoon's arc length
                                     along the girder [m]; NULL otherwise */
     int iterations;              /* of the linearisation (1 without drag; fb_spectral_case: over
