@@ -11,6 +11,7 @@
 #include "forcing.h"
 #include "internal.h"
 #include "spectral_band.h"
+#include "spectral_plan.h"
 
 typedef double complex cplx;
 
@@ -84,9 +85,13 @@ typedef struct Body {
     double an0;  /* alpha; the cells' nu from the deck */
     double R[9]; /* rows: the body axes in the global frame (bridge) */
     int node;    /* body node (bridge) */
-    cplx* exc;   /* J x 6 wave excitation (body frame) [N, N m] */
-    cplx* u;     /* J x 2 fluid velocity at mid-draft */
-    cplx* X;     /* J x 6 motion (body frame) of the last pass */
+    cplx* exc;   /* J x 6 wave excitation (body frame) [N, N m], amplitude factors applied */
+    cplx* u;     /* J x 2 fluid velocity at mid-draft, the same */
+    cplx* exc1;  /* J x 6, J x 2: the same per unit amplitude factor */
+    cplx* u1;
+    cplx* rows; /* J x (cells + 1): each component's cell and origin elevations per unit factor,
+                   or NULL (read from the forcing) */
+    cplx* X;    /* J x 6 motion (body frame) of the last pass */
     double sigma[FB_SPECTRAL_SIGMAS];
     double sum[FB_SPECTRAL_SIGMAS]; /* variances gathered in a pass */
     double ceq[2], qeq[6];          /* equivalent drag and quadratic damping */
@@ -112,6 +117,9 @@ static void ctx_free(Ctx* c) {
     for (int p = 0; c->b && p < c->np; ++p) {
         free(c->b[p].exc);
         free(c->b[p].u);
+        free(c->b[p].exc1);
+        free(c->b[p].u1);
+        free(c->b[p].rows);
         free(c->b[p].X);
     }
     free(c->b);
@@ -138,8 +146,10 @@ static int pair_cmp(const void* a, const void* b) {
 static fbStatus ctx_groups(Ctx* c) {
     size_t J = (size_t)(c->J > 0 ? c->J : 1);
     Pair* pairs = malloc(J * sizeof *pairs);
-    c->order = malloc(J * sizeof *c->order);
-    c->start = malloc((J + 1) * sizeof *c->start);
+    if (!c->order) {
+        c->order = malloc(J * sizeof *c->order);
+        c->start = malloc((J + 1) * sizeof *c->start);
+    }
     if (!pairs || !c->order || !c->start) {
         free(pairs);
         return FB_ERR_NOMEM;
@@ -169,19 +179,26 @@ static fbStatus ctx_groups(Ctx* c) {
     return FB_OK;
 }
 
-/* A pontoon's unit loads: the excitation and fluid velocity of every component. */
-static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha) {
+/* The most memory the cached elevation rows of all pontoons may take [bytes]. */
+#define ROWS_CACHE_MAX (64u << 20)
+
+/* A pontoon's unit loads: the excitation and fluid velocity of every component per unit
+ * amplitude factor, and its elevation rows when `cache_rows`. */
+static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha, int cache_rows) {
     b->sim = sim;
     fb_sim_linear(sim, &b->lin);
     b->deck = fb_sim_deck(sim);
     b->cells = fb_deck_cells(b->deck)->count;
     b->an0 = alpha;
     const fbForcing* f = fb_sim_forcing(sim);
-    size_t J = (size_t)(c->J > 0 ? c->J : 1);
+    size_t J = (size_t)(c->J > 0 ? c->J : 1), nr = (size_t)b->cells + 1;
     b->exc = malloc(J * 6 * sizeof *b->exc);
     b->u = malloc(J * 2 * sizeof *b->u);
+    b->exc1 = malloc(J * 6 * sizeof *b->exc1);
+    b->u1 = malloc(J * 2 * sizeof *b->u1);
+    b->rows = cache_rows ? malloc(J * nr * sizeof *b->rows) : NULL;
     b->X = calloc(J * 6, sizeof *b->X);
-    if (!b->exc || !b->u || !b->X) {
+    if (!b->exc || !b->u || !b->exc1 || !b->u1 || (cache_rows && !b->rows) || !b->X) {
         return FB_ERR_NOMEM;
     }
     for (int j = 0; j < c->J; ++j) {
@@ -192,14 +209,28 @@ static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha) {
         }
         fb_forcing_loads(f, c->rre, er, ur);
         fb_forcing_loads(f, c->rim, ei, ui);
-        double s = c->scale ? c->scale[j] : 1.0;
         for (int d = 0; d < 6; ++d) {
-            b->exc[6 * j + d] = s * (er[d] + I * ei[d]);
+            b->exc1[6 * j + d] = er[d] + I * ei[d];
         }
-        b->u[2 * j] = s * (ur[0] + I * ui[0]);
-        b->u[2 * j + 1] = s * (ur[1] + I * ui[1]);
+        b->u1[2 * j] = ur[0] + I * ui[0];
+        b->u1[2 * j + 1] = ur[1] + I * ui[1];
+        for (size_t q = 0; b->rows && q < nr; ++q) {
+            b->rows[(size_t)j * nr + q] = c->rre[NCH + q] + I * c->rim[NCH + q];
+        }
     }
     return FB_OK;
+}
+
+/* A pontoon's loads with the amplitude factors of a solve. */
+static void body_scale(const Ctx* c, Body* b) {
+    for (int j = 0; j < c->J; ++j) {
+        double s = c->scale ? c->scale[j] : 1.0;
+        for (int d = 0; d < 6; ++d) {
+            b->exc[6 * j + d] = s * b->exc1[6 * j + d];
+        }
+        b->u[2 * j] = s * b->u1[2 * j];
+        b->u[2 * j + 1] = s * b->u1[2 * j + 1];
+    }
 }
 
 /* The standard deviations to start from: the fluid's velocity (the body at rest), or a
@@ -1014,10 +1045,17 @@ static fbStatus acc_create(Acc* a, fbSpectralResult* r, int coherent) {
 
 /* A pontoon's rows of component j (elevations after the channels), the amplitude factor applied. */
 static void body_rows(const Ctx* c, const Body* b, int j, cplx* rows) {
+    double s = c->scale ? c->scale[j] : 1.0;
+    if (b->rows) {
+        const size_t nr = (size_t)b->cells + 1;
+        for (size_t q = 0; q < nr; ++q) {
+            rows[NCH + q] = s * b->rows[(size_t)j * nr + q];
+        }
+        return;
+    }
     const fbForcing* f = fb_sim_forcing(b->sim);
     int n = fb_forcing_row_count(f);
     fb_forcing_component(f, j, c->rre, c->rim);
-    double s = c->scale ? c->scale[j] : 1.0;
     for (int q = 0; q < n; ++q) {
         rows[q] = s * (c->rre[q] + I * c->rim[q]);
     }
@@ -1042,13 +1080,13 @@ static void body_cell_means(fbSpectralResult* r, const Body* b, const double x[6
     }
 }
 
-/* Shared set-up: the components of a model's wave field, the scratch rows. */
-static fbStatus ctx_create(Ctx* c, const fbSim* first, int np, const fbSpectralDef* def) {
+/* Shared set-up: the components of a model's wave field, the scratch rows, the frequency groups
+ * with every component (the most any solve has). */
+static fbStatus ctx_create(Ctx* c, const fbSim* first, int np) {
     memset(c, 0, sizeof *c);
     const fbForcing* f = fb_sim_forcing(first);
     c->np = np;
     c->J = fb_forcing_component_count(f);
-    c->scale = def->amplitude;
     int rows = fb_forcing_row_count(f);
     size_t J = (size_t)(c->J > 0 ? c->J : 1);
     c->b = calloc((size_t)np, sizeof *c->b);
@@ -1068,6 +1106,23 @@ static fbStatus ctx_create(Ctx* c, const fbSim* first, int np, const fbSpectralD
         st = c->var ? FB_OK : FB_ERR_NOMEM;
     }
     return st;
+}
+
+/* A solve's components: those of a non-zero amplitude factor, grouped, and every pontoon's loads
+ * scaled. */
+static fbStatus ctx_select(Ctx* c, const double* scale) {
+    c->scale = scale;
+    fbStatus st = ctx_groups(c);
+    for (int p = 0; st == FB_OK && p < c->np; ++p) {
+        body_scale(c, c->b + p);
+    }
+    return st;
+}
+
+/* Whether the pontoons' elevation rows fit the cache. */
+static int rows_cached(const Ctx* c, const fbSim* first) {
+    size_t cells = (size_t)fb_deck_cells(fb_sim_deck(first))->count + 1;
+    return (size_t)c->J * cells * (size_t)c->np * sizeof(cplx) <= ROWS_CACHE_MAX;
 }
 
 /* ---- One pontoon ----------------------------------------------------------------------------- */
@@ -1147,42 +1202,6 @@ static fbStatus sim_collect(const Ctx* c, fbSpectralResult* r, int coherent) {
     }
     body_cell_means(r, b, x, SIM_CELLS);
     return FB_OK;
-}
-
-fbStatus fb_spectral_sim(const fbSim* sim, double alpha, const fbSpectralDef* def,
-                         fbSpectralResult** out, char* msg, size_t msg_size) {
-    *out = NULL;
-    if (fb_sim_flow_cells(sim)) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "model.deck: the frequency domain has the cell model only (not swe)");
-    }
-    /* The unit loads, the fixed point, the channels. */
-    Ctx c;
-    fbStatus st = ctx_create(&c, sim, 1, def);
-    if (st == FB_OK) {
-        st = body_setup(&c, c.b, sim, alpha);
-    }
-    int iterations = 0;
-    double change = 0.0;
-    if (st == FB_OK) {
-        st = iterate(&c, NULL, def, NULL, NULL, &iterations, &change, msg, msg_size);
-    }
-    fbSpectralResult* r = NULL;
-    if (st == FB_OK) {
-        st = result_create(&c, SIM_CELLS + c.b->cells, &r);
-    }
-    if (st == FB_OK) {
-        st = sim_collect(&c, r, def->coherent);
-    }
-    if (st == FB_OK) {
-        r->iterations = iterations;
-        r->change = change;
-        *out = r;
-    } else {
-        fb_spectral_result_destroy(r);
-    }
-    ctx_free(&c);
-    return st;
 }
 
 /* ---- The bridge ------------------------------------------------------------------------------ */
@@ -1354,55 +1373,128 @@ static fbStatus bridge_collect(const Ctx* c, const Stations* s, fbSpectralResult
     return FB_OK;
 }
 
-fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBridgeStation* stations,
-                            int station_count, const fbSpectralDef* def, fbSpectralResult** out,
-                            char* msg, size_t msg_size) {
+/* ---- Plans: a model's unit loads kept for many solves -----------------------------------------
+ */
+
+struct fbSpectralPlan {
+    Ctx c;
+    const fbBridgeSim* model; /* NULL: one pontoon */
+    BridgeWork k;
+    Stations s;
+};
+
+void fb_spectral_plan_destroy(fbSpectralPlan* plan) {
+    if (!plan) {
+        return;
+    }
+    free(plan->s.Y);
+    free(plan->s.lo);
+    free(plan->s.map);
+    work_free(&plan->k);
+    ctx_free(&plan->c);
+    free(plan);
+}
+
+fbStatus fb_spectral_plan_sim(const fbSim* sim, double alpha, fbSpectralPlan** out, char* msg,
+                              size_t msg_size) {
+    *out = NULL;
+    if (fb_sim_flow_cells(sim)) {
+        return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                       "model.deck: the frequency domain has the cell model only (not swe)");
+    }
+    fbSpectralPlan* plan = calloc(1, sizeof *plan);
+    if (!plan) {
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency domain");
+    }
+    fbStatus st = ctx_create(&plan->c, sim, 1);
+    if (st == FB_OK) {
+        st = body_setup(&plan->c, plan->c.b, sim, alpha, rows_cached(&plan->c, sim));
+    }
+    if (st != FB_OK) {
+        fb_spectral_plan_destroy(plan);
+        return st == FB_ERR_NOMEM
+                   ? fb_fail(st, msg, msg_size, "out of memory for the frequency domain")
+                   : st;
+    }
+    *out = plan;
+    return FB_OK;
+}
+
+fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
+                                 const fbBridgeStation* stations, int station_count,
+                                 fbSpectralPlan** out, char* msg, size_t msg_size) {
     *out = NULL;
     const fbBridge* br = fb_bridge_sim_bridge(model);
     const int np = fb_bridge_sim_pontoon_count(model);
-    Ctx c;
-    BridgeWork k;
-    memset(&k, 0, sizeof k);
-    Stations s = {stations, station_count, 0, NULL, NULL, NULL};
-    fbStatus st = ctx_create(&c, fb_bridge_sim_pontoon(model, 0), np, def);
+    fbSpectralPlan* plan = calloc(1, sizeof *plan);
+    if (!plan) {
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency domain");
+    }
+    plan->model = model;
+    plan->s = (Stations){stations, station_count, 0, NULL, NULL, NULL};
+    Ctx* c = &plan->c;
+    fbStatus st = ctx_create(c, fb_bridge_sim_pontoon(model, 0), np);
+    int cache = st == FB_OK && rows_cached(c, fb_bridge_sim_pontoon(model, 0));
     for (int p = 0; st == FB_OK && p < np; ++p) {
-        Body* b = c.b + p;
-        st = body_setup(&c, b, fb_bridge_sim_pontoon(model, p), alpha);
+        Body* b = c->b + p;
+        st = body_setup(c, b, fb_bridge_sim_pontoon(model, p), alpha, cache);
         double h = br->pontoons[p].heading * FB_PI / 180.0;
         double R[9] = {sin(h), -cos(h), 0.0, cos(h), sin(h), 0.0, 0.0, 0.0, 1.0};
         memcpy(b->R, R, sizeof R);
         b->node = br->pontoons[p].body_node;
     }
     if (st == FB_OK) {
-        st = work_create(&c, model, &k);
+        st = work_create(c, model, &plan->k);
     }
     if (st == FB_OK) {
-        st = stations_map(&s, br, k.n, k.kd);
+        st = stations_map(&plan->s, br, plan->k.n, plan->k.kd);
     }
     if (st == FB_OK && station_count > 0) {
-        s.Y = malloc((size_t)(c.J > 0 ? c.J : 1) * (size_t)station_count * 4 * sizeof *s.Y);
-        st = s.Y ? FB_OK : FB_ERR_NOMEM;
+        plan->s.Y =
+            malloc((size_t)(c->J > 0 ? c->J : 1) * (size_t)station_count * 4 * sizeof *plan->s.Y);
+        st = plan->s.Y ? FB_OK : FB_ERR_NOMEM;
     }
+    if (st != FB_OK) {
+        fb_spectral_plan_destroy(plan);
+        return st == FB_ERR_NOMEM
+                   ? fb_fail(st, msg, msg_size, "out of memory for the frequency domain")
+                   : st;
+    }
+    *out = plan;
+    return FB_OK;
+}
+
+fbStatus fb_spectral_plan_solve(fbSpectralPlan* plan, const fbSpectralDef* def,
+                                fbSpectralResult** out, char* msg, size_t msg_size) {
+    *out = NULL;
+    Ctx* c = &plan->c;
+    Stations* s = &plan->s;
+    /* The components of the solve, the fixed point, the channels. */
+    fbStatus st = ctx_select(c, def->amplitude);
     int iterations = 0;
     double change = 0.0;
     if (st == FB_OK) {
-        st = iterate(&c, &k, def, station_count > 0 ? stations_visit : NULL, &s, &iterations,
-                     &change, msg, msg_size);
+        st = plan->model ? iterate(c, &plan->k, def, s->count > 0 ? stations_visit : NULL, s,
+                                   &iterations, &change, msg, msg_size)
+                         : iterate(c, NULL, def, NULL, NULL, &iterations, &change, msg, msg_size);
     }
     fbSpectralResult* r = NULL;
     if (st == FB_OK) {
         int cells = 0;
-        for (int p = 0; p < np; ++p) {
-            cells += c.b[p].cells;
+        for (int p = 0; p < c->np; ++p) {
+            cells += c->b[p].cells;
         }
-        st = result_create(&c, 7 * np + 4 * station_count + cells, &r);
+        st = result_create(c, plan->model ? 7 * c->np + 4 * s->count + cells : SIM_CELLS + cells,
+                           &r);
     }
-    if (st == FB_OK) {
-        bridge_channel_names(r, &c, station_count);
-        st = bridge_collect(&c, &s, r, def->coherent);
-    }
-    if (st == FB_OK) {
-        st = bridge_mean(&c, model, &s, r);
+    if (st == FB_OK && plan->model) {
+        bridge_channel_names(r, c, s->count);
+        st = bridge_collect(c, s, r, def->coherent);
+        if (st == FB_OK) {
+            st = bridge_mean(c, plan->model, s, r);
+        }
+    } else if (st == FB_OK) {
+        st = sim_collect(c, r, def->coherent);
     }
     if (st == FB_OK) {
         r->iterations = iterations;
@@ -1411,10 +1503,30 @@ fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBrid
     } else {
         fb_spectral_result_destroy(r);
     }
-    free(s.Y);
-    free(s.lo);
-    free(s.map);
-    work_free(&k);
-    ctx_free(&c);
+    return st;
+}
+
+fbStatus fb_spectral_sim(const fbSim* sim, double alpha, const fbSpectralDef* def,
+                         fbSpectralResult** out, char* msg, size_t msg_size) {
+    fbSpectralPlan* plan = NULL;
+    fbStatus st = fb_spectral_plan_sim(sim, alpha, &plan, msg, msg_size);
+    if (st == FB_OK) {
+        st = fb_spectral_plan_solve(plan, def, out, msg, msg_size);
+    }
+    fb_spectral_plan_destroy(plan);
+    return st;
+}
+
+fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBridgeStation* stations,
+                            int station_count, const fbSpectralDef* def, fbSpectralResult** out,
+                            char* msg, size_t msg_size) {
+    *out = NULL;
+    fbSpectralPlan* plan = NULL;
+    fbStatus st =
+        fb_spectral_plan_bridge(model, alpha, stations, station_count, &plan, msg, msg_size);
+    if (st == FB_OK) {
+        st = fb_spectral_plan_solve(plan, def, out, msg, msg_size);
+    }
+    fb_spectral_plan_destroy(plan);
     return st;
 }

@@ -12,6 +12,7 @@
 #include "bridge_private.h"
 #include "forcing.h"
 #include "internal.h"
+#include "spectral_plan.h"
 
 /* The girder stations of a bridge case: its list, or one at each pontoon's girder node. */
 static fbStatus case_stations(const fbCaseDef* d, const fbBridge* bridge, fbBridgeStation** out,
@@ -450,6 +451,13 @@ static fbStatus sea_states_reused(fbCaseDef* cases, int count, const char* case_
         st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim, waves,
                            &sim, msg, msg_size);
     }
+    /* The plan: every unit component's loads once, each sea state weighting them. */
+    fbSpectralPlan* plan = NULL;
+    if (st == FB_OK) {
+        st = bridge ? fb_spectral_plan_bridge(bridge, d->model.alpha, stations, ns, &plan, msg,
+                                              msg_size)
+                    : fb_spectral_plan_sim(sim, d->model.alpha, &plan, msg, msg_size);
+    }
     double* a = st == FB_OK ? malloc((size_t)u.nf * (size_t)u.nb * sizeof *a) : NULL;
     if (st == FB_OK && !a) {
         st = FB_ERR_NOMEM;
@@ -477,9 +485,7 @@ static fbStatus sea_states_reused(fbCaseDef* cases, int count, const char* case_
         sd.sigma_start = prev ? prev->sigma : NULL; /* the neighbour's fixed point */
         fbSpectralResult* r = NULL;
         if (st == FB_OK) {
-            st = bridge ? fb_spectral_bridge(bridge, d->model.alpha, stations, ns, &sd, &r, msg,
-                                             msg_size)
-                        : fb_spectral_sim(sim, d->model.alpha, &sd, &r, msg, msg_size);
+            st = fb_spectral_plan_solve(plan, &sd, &r, msg, msg_size);
         }
         if (st == FB_OK && bridge) {
             st = result_stations(r, fb_bridge_sim_bridge(bridge));
@@ -494,6 +500,7 @@ static fbStatus sea_states_reused(fbCaseDef* cases, int count, const char* case_
     fb_spectral_result_destroy(prev);
     free(order);
     free(a);
+    fb_spectral_plan_destroy(plan);
     free(stations);
     fb_sim_destroy(sim);
     fb_bridge_sim_destroy(bridge);

@@ -1,0 +1,31 @@
+/* A model's frequency-domain solve prepared once for many (private to spectral: the refined
+ * grid's passes and a scatter diagram's sea states on one model). The plan holds every
+ * component's loads per unit amplitude factor, the pontoons' elevation rows (when they fit in
+ * 64 MB), the bridge's band work and the girder stations' maps; a solve weights the components by
+ * fbSpectralDef.amplitude and gives the result fb_spectral_sim / fb_spectral_bridge give (the
+ * same numbers). */
+#ifndef FREEBOARD_SPECTRAL_PLAN_H
+#define FREEBOARD_SPECTRAL_PLAN_H
+
+#include <freeboard/spectral.h>
+
+typedef struct fbSpectralPlan fbSpectralPlan;
+
+/* The plan of one pontoon's model (fb_spectral_sim's arguments); the model must outlive it. */
+fbStatus fb_spectral_plan_sim(const fbSim* sim, double alpha, fbSpectralPlan** out, char* msg,
+                              size_t msg_size);
+
+/* The plan of a bridge (fb_spectral_bridge's arguments); the model and the stations must outlive
+ * it. */
+fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
+                                 const fbBridgeStation* stations, int station_count,
+                                 fbSpectralPlan** out, char* msg, size_t msg_size);
+
+/* One solve (fb_spectral_sim / fb_spectral_bridge with `def`). Not concurrently on one plan. */
+fbStatus fb_spectral_plan_solve(fbSpectralPlan* plan, const fbSpectralDef* def,
+                                fbSpectralResult** out, char* msg, size_t msg_size);
+
+/* Frees a plan. NULL is allowed. */
+void fb_spectral_plan_destroy(fbSpectralPlan* plan);
+
+#endif
