@@ -85,13 +85,11 @@ typedef struct Body {
     double an0;  /* alpha; the cells' nu from the deck */
     double R[9]; /* rows: the body axes in the global frame (bridge) */
     int node;    /* body node (bridge) */
-    cplx* exc;   /* J x 6 wave excitation (body frame) [N, N m], amplitude factors applied */
+    cplx* exc;   /* J x 6 wave excitation (body frame) per unit amplitude factor [N, N m] */
     cplx* u;     /* J x 2 fluid velocity at mid-draft, the same */
-    cplx* exc1;  /* J x 6, J x 2: the same per unit amplitude factor */
-    cplx* u1;
-    cplx* rows; /* J x (cells + 1): each component's cell and origin elevations per unit factor,
-                   or NULL (read from the forcing) */
-    cplx* X;    /* J x 6 motion (body frame) of the last pass */
+    cplx* rows;  /* J x (cells + 1): each component's cell and origin elevations per unit factor,
+                    or NULL (read from the forcing) */
+    cplx* X;     /* J x 6 motion (body frame) of the last pass */
     double sigma[FB_SPECTRAL_SIGMAS];
     double sum[FB_SPECTRAL_SIGMAS]; /* variances gathered in a pass */
     double ceq[2], qeq[6];          /* equivalent drag and quadratic damping */
@@ -117,8 +115,6 @@ static void ctx_free(Ctx* c) {
     for (int p = 0; c->b && p < c->np; ++p) {
         free(c->b[p].exc);
         free(c->b[p].u);
-        free(c->b[p].exc1);
-        free(c->b[p].u1);
         free(c->b[p].rows);
         free(c->b[p].X);
     }
@@ -194,11 +190,9 @@ static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha, int 
     size_t J = (size_t)(c->J > 0 ? c->J : 1), nr = (size_t)b->cells + 1;
     b->exc = malloc(J * 6 * sizeof *b->exc);
     b->u = malloc(J * 2 * sizeof *b->u);
-    b->exc1 = malloc(J * 6 * sizeof *b->exc1);
-    b->u1 = malloc(J * 2 * sizeof *b->u1);
     b->rows = cache_rows ? malloc(J * nr * sizeof *b->rows) : NULL;
     b->X = calloc(J * 6, sizeof *b->X);
-    if (!b->exc || !b->u || !b->exc1 || !b->u1 || (cache_rows && !b->rows) || !b->X) {
+    if (!b->exc || !b->u || (cache_rows && !b->rows) || !b->X) {
         return FB_ERR_NOMEM;
     }
     for (int j = 0; j < c->J; ++j) {
@@ -210,10 +204,10 @@ static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha, int 
         fb_forcing_loads(f, c->rre, er, ur);
         fb_forcing_loads(f, c->rim, ei, ui);
         for (int d = 0; d < 6; ++d) {
-            b->exc1[6 * j + d] = er[d] + I * ei[d];
+            b->exc[6 * j + d] = er[d] + I * ei[d];
         }
-        b->u1[2 * j] = ur[0] + I * ui[0];
-        b->u1[2 * j + 1] = ur[1] + I * ui[1];
+        b->u[2 * j] = ur[0] + I * ui[0];
+        b->u[2 * j + 1] = ur[1] + I * ui[1];
         for (size_t q = 0; b->rows && q < nr; ++q) {
             b->rows[(size_t)j * nr + q] = c->rre[NCH + q] + I * c->rim[NCH + q];
         }
@@ -221,16 +215,9 @@ static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha, int 
     return FB_OK;
 }
 
-/* A pontoon's loads with the amplitude factors of a solve. */
-static void body_scale(const Ctx* c, Body* b) {
-    for (int j = 0; j < c->J; ++j) {
-        double s = c->scale ? c->scale[j] : 1.0;
-        for (int d = 0; d < 6; ++d) {
-            b->exc[6 * j + d] = s * b->exc1[6 * j + d];
-        }
-        b->u[2 * j] = s * b->u1[2 * j];
-        b->u[2 * j + 1] = s * b->u1[2 * j + 1];
-    }
+/* Component j's amplitude factor in a solve. */
+static double ctx_scale(const Ctx* c, int j) {
+    return c->scale ? c->scale[j] : 1.0;
 }
 
 /* The standard deviations to start from: the fluid's velocity (the body at rest), or a
@@ -239,7 +226,7 @@ static void body_sigma_start(const Ctx* c, Body* b, const double* start) {
     double s[2] = {0.0, 0.0};
     for (int j = 0; j < c->J; ++j) {
         for (int k = 0; k < 2; ++k) {
-            double a = cabs(b->u[2 * j + k]);
+            double a = cabs(ctx_scale(c, j) * b->u[2 * j + k]);
             s[k] += 0.5 * a * a;
         }
     }
@@ -287,13 +274,15 @@ static void body_beq(const Body* b, double D[36]) {
     }
 }
 
-/* The load of component j on a pontoon: its excitation plus the drag's, B_eq u. */
-static void body_load(const Body* b, int j, cplx F[6]) {
+/* The load of component j (amplitude factor s) on a pontoon: its excitation plus the drag's,
+ * B_eq u. */
+static void body_load(const Body* b, int j, double s, cplx F[6]) {
     const double h = b->lin.lever;
     for (int d = 0; d < 6; ++d) {
-        F[d] = b->exc[6 * j + d];
+        F[d] = s * b->exc[6 * j + d];
     }
-    cplx f0 = b->ceq[0] * b->u[2 * j], f1 = b->ceq[1] * b->u[2 * j + 1];
+    cplx u0 = s * b->u[2 * j], u1 = s * b->u[2 * j + 1];
+    cplx f0 = b->ceq[0] * u0, f1 = b->ceq[1] * u1;
     F[0] += f0;
     F[1] += f1;
     F[3] += h * f1;
@@ -336,12 +325,14 @@ static void body_extra(const Body* b, double w, const cplx R[36], cplx Z[36]) {
 }
 
 /* Gathers a pontoon's variances of its relative velocities and dof velocities from the motion of
- * component j, and the same with the fluid's velocities into v (its frequency's part). */
-static void body_gather(Body* b, int j, double w, double v[FB_SPECTRAL_SIGMAS]) {
+ * component j (amplitude factor sj), and the same with the fluid's velocities into v (its
+ * frequency's part). */
+static void body_gather(Body* b, int j, double sj, double w, double v[FB_SPECTRAL_SIGMAS]) {
     const double h = b->lin.lever;
     const cplx* X = b->X + 6 * j;
-    cplx rel0 = b->u[2 * j] - I * w * (X[0] - h * X[4]);
-    cplx rel1 = b->u[2 * j + 1] - I * w * (X[1] + h * X[3]);
+    cplx u0 = sj * b->u[2 * j], u1 = sj * b->u[2 * j + 1];
+    cplx rel0 = u0 - I * w * (X[0] - h * X[4]);
+    cplx rel1 = u1 - I * w * (X[1] + h * X[3]);
     double s[FB_SPECTRAL_SIGMAS];
     s[0] = 0.5 * (creal(rel0) * creal(rel0) + cimag(rel0) * cimag(rel0));
     s[1] = 0.5 * (creal(rel1) * creal(rel1) + cimag(rel1) * cimag(rel1));
@@ -349,7 +340,7 @@ static void body_gather(Body* b, int j, double w, double v[FB_SPECTRAL_SIGMAS]) 
         s[2 + i] = 0.5 * w * w * (creal(X[i]) * creal(X[i]) + cimag(X[i]) * cimag(X[i]));
     }
     for (int k = 0; k < 2; ++k) {
-        cplx u = b->u[2 * j + k];
+        cplx u = k == 0 ? u0 : u1;
         s[LINEARISED + k] = 0.5 * (creal(u) * creal(u) + cimag(u) * cimag(u));
     }
     for (int i = 0; i < LINEARISED; ++i) {
@@ -431,7 +422,7 @@ static fbStatus sim_pass(Ctx* c, char* msg, size_t msg_size) {
         for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
             int j = c->order[g];
             cplx A[36], F[6], r[6];
-            body_load(b, j, F);
+            body_load(b, j, ctx_scale(c, j), F);
             for (int a = 0; a < nf; ++a) {
                 r[a] = F[free_dof[a]];
                 for (int q = 0; q < nf; ++q) {
@@ -447,7 +438,7 @@ static fbStatus sim_pass(Ctx* c, char* msg, size_t msg_size) {
             for (int a = 0; a < nf; ++a) {
                 X[free_dof[a]] = r[a];
             }
-            body_gather(b, j, w, v);
+            body_gather(b, j, ctx_scale(c, j), w, v);
         }
     }
     return FB_OK;
@@ -584,7 +575,7 @@ static void bridge_load(const Ctx* c, BridgeWork* k, int j, int g, int m) {
     for (int p = 0; p < c->np; ++p) {
         cplx F[6];
         double fr[6], fi[6], gr[6], gi[6];
-        body_load(c->b + p, j, F);
+        body_load(c->b + p, j, ctx_scale(c, j), F);
         for (int d = 0; d < 6; ++d) {
             fr[d] = creal(F[d]);
             fi[d] = cimag(F[d]);
@@ -703,7 +694,7 @@ static fbStatus bridge_pass(Ctx* c, BridgeWork* k, BridgeVisit visit, void* user
                 visit(user, j, k);
             }
             for (int p = 0; p < c->np; ++p) {
-                body_gather(c->b + p, j, w,
+                body_gather(c->b + p, j, ctx_scale(c, j), w,
                             c->var + ((size_t)f * (size_t)c->np + (size_t)p) * FB_SPECTRAL_SIGMAS);
             }
         }
@@ -1108,15 +1099,10 @@ static fbStatus ctx_create(Ctx* c, const fbSim* first, int np) {
     return st;
 }
 
-/* A solve's components: those of a non-zero amplitude factor, grouped, and every pontoon's loads
- * scaled. */
+/* A solve's components: those of a non-zero amplitude factor, grouped. */
 static fbStatus ctx_select(Ctx* c, const double* scale) {
     c->scale = scale;
-    fbStatus st = ctx_groups(c);
-    for (int p = 0; st == FB_OK && p < c->np; ++p) {
-        body_scale(c, c->b + p);
-    }
-    return st;
+    return ctx_groups(c);
 }
 
 /* Whether the pontoons' elevation rows fit the cache. */
@@ -1188,7 +1174,7 @@ static fbStatus sim_collect(const Ctx* c, fbSpectralResult* r, int coherent) {
             for (int d = 0; d < 3; ++d) {
                 result_add(&acc, SIM_ACC3 + d, f, -w * w * X[2 + d]);
             }
-            result_add(&acc, SIM_FZ_EXC, f, b->exc[6 * j + 2]);
+            result_add(&acc, SIM_FZ_EXC, f, ctx_scale(c, j) * b->exc[6 * j + 2]);
             body_add_cells(&acc, b, rows, j, f, SIM_CELLS);
         }
         acc_flush(&acc, f);

@@ -583,33 +583,104 @@ static int case_refinable(const fbCaseDef* d) {
     return waves;
 }
 
-/* The case's model on the unit components of u and its solution weighted by its sea (the
- * weakest components cut as the time domain's band cuts them, or all kept). */
-static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sdef, int cut,
-                           Like* like, fbSpectralResult** out, char* msg, size_t msg_size) {
-    fbWaves* waves = NULL;
-    double* a = malloc((size_t)u->nf * (size_t)u->nb * sizeof *a);
-    fbStatus st = a ? FB_OK : FB_ERR_NOMEM;
+/* The case's model on the unit components of a grid, its plan and the sea's weights, for one
+ * solve or several (the refined grid's passes). */
+typedef struct Prepared {
+    fbWaves* waves;
+    fbBridgeSim* bridge;
+    fbSim* sim;
+    int owned; /* 0: the model and its waves are the Like's */
+    fbBridgeStation* stations;
+    int ns;
+    fbSpectralPlan* plan;
+    double* a; /* the amplitude factors */
+} Prepared;
+
+static void prepared_free(Prepared* p) {
+    fb_spectral_plan_destroy(p->plan);
+    free(p->stations);
+    free(p->a);
+    if (p->owned) {
+        fb_bridge_sim_destroy(p->bridge);
+        fb_sim_destroy(p->sim);
+        fb_waves_destroy(p->waves);
+    }
+    memset(p, 0, sizeof *p);
+}
+
+/* The model of u's components weighted by the case's sea (the weakest components cut as the time
+ * domain's band cuts them, or all kept). `like` (may be NULL): its model gives the radiation
+ * memory; one made while it holds none is kept in it. */
+static fbStatus unit_prepare(fbCaseDef* d, const Unit* u, int cut, Like* like, Prepared* p,
+                             char* msg, size_t msg_size) {
+    memset(p, 0, sizeof *p);
+    p->owned = 1;
+    p->a = malloc((size_t)u->nf * (size_t)u->nb * sizeof *p->a);
+    fbStatus st = p->a ? FB_OK : FB_ERR_NOMEM;
     if (st == FB_OK) {
         st = fb_waves_create_unit(&d->waves, d->water.gravity, d->sim.ramp, u->nf * u->nb, u->w,
-                                  u->b, &waves, msg, msg_size);
+                                  u->b, &p->waves, msg, msg_size);
     }
     if (st == FB_OK) {
-        st = unit_amplitudes(u, d, cut, a, msg, msg_size);
+        st = unit_amplitudes(u, d, cut, p->a, msg, msg_size);
     }
-    fbSpectralDef sd = *sdef;
-    sd.amplitude = a;
     if (st == FB_OK && d->bridge.bridge.pontoon_count > 0) {
-        st = case_bridge(d, waves, &sd, like, out, msg, msg_size);
+        st = fb_bridge_sim_create_like(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water,
+                                       &d->body, &d->sim, p->waves, like ? like->bridge : NULL,
+                                       &p->bridge, msg, msg_size);
+        if (st == FB_OK) {
+            st = case_stations(d, fb_bridge_sim_bridge(p->bridge), &p->stations, &p->ns, msg,
+                               msg_size);
+        }
+        if (st == FB_OK) {
+            st = fb_spectral_plan_bridge(p->bridge, d->model.alpha, p->stations, p->ns, &p->plan,
+                                         msg, msg_size);
+        }
     } else if (st == FB_OK) {
-        st = case_sim(d, waves, &sd, like, out, msg, msg_size);
+        st = fb_sim_create_like(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim,
+                                p->waves, like ? like->sim : NULL, &p->sim, msg, msg_size);
+        if (st == FB_OK) {
+            st = fb_spectral_plan_sim(p->sim, d->model.alpha, &p->plan, msg, msg_size);
+        }
     }
-    if (like && !like->waves && (like->bridge || like->sim)) {
-        like->waves = waves; /* the kept model's waves live as long as it */
-        waves = NULL;
+    if (st == FB_OK && like && !like->bridge && !like->sim) {
+        /* Kept: the model and its waves live as long as the Like. */
+        like->bridge = p->bridge;
+        like->sim = p->sim;
+        like->waves = p->waves;
+        p->owned = 0;
     }
-    fb_waves_destroy(waves);
-    free(a);
+    if (st != FB_OK) {
+        prepared_free(p);
+    }
+    return st;
+}
+
+/* One solve of a prepared model with its sea's weights. */
+static fbStatus prepared_solve(const Prepared* p, const fbSpectralDef* sdef, fbSpectralResult** out,
+                               char* msg, size_t msg_size) {
+    fbSpectralDef sd = *sdef;
+    sd.amplitude = p->a;
+    fbStatus st = fb_spectral_plan_solve(p->plan, &sd, out, msg, msg_size);
+    if (st == FB_OK && p->bridge) {
+        st = result_stations(*out, fb_bridge_sim_bridge(p->bridge));
+        if (st != FB_OK) {
+            fb_spectral_result_destroy(*out);
+            *out = NULL;
+        }
+    }
+    return st;
+}
+
+/* The case's model on the unit components of u and its solution (unit_prepare's arguments). */
+static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sdef, int cut,
+                           Like* like, fbSpectralResult** out, char* msg, size_t msg_size) {
+    Prepared p;
+    fbStatus st = unit_prepare(d, u, cut, like, &p, msg, msg_size);
+    if (st == FB_OK) {
+        st = prepared_solve(&p, sdef, out, msg, msg_size);
+    }
+    prepared_free(&p);
     return st;
 }
 
@@ -895,10 +966,10 @@ static void grid_sigma(const Grid* g, double* sigma) {
  * more than the tolerance, else rho is corrected by that pass and the prediction made again. */
 #define CORRECTIONS 3
 
-static fbStatus refined_fixed_point(fbCaseDef* d, const Unit* base, const Unit* fine,
+static fbStatus refined_fixed_point(const Prepared* base, const Prepared* fine,
                                     const fbSpectralDef* sdef, const fbSpectralResult* first,
-                                    double* rho, Like* like, fbSpectralResult** out, int* passes,
-                                    char* msg, size_t msg_size) {
+                                    double* rho, fbSpectralResult** out, int* passes, char* msg,
+                                    size_t msg_size) {
     const size_t nv = (size_t)first->pontoon_count * FB_SPECTRAL_SIGMAS;
     double* sigma = malloc(nv * sizeof *sigma);
     if (!sigma) {
@@ -914,7 +985,7 @@ static fbStatus refined_fixed_point(fbCaseDef* d, const Unit* base, const Unit* 
         sd.sigma_scale = rho;
         sd.tolerance = 0.1 * sdef->tolerance;
         fbSpectralResult* c = NULL;
-        st = unit_solve(d, base, &sd, 0, like, &c, msg, msg_size);
+        st = prepared_solve(base, &sd, &c, msg, msg_size);
         if (st != FB_OK) {
             break;
         }
@@ -926,7 +997,7 @@ static fbStatus refined_fixed_point(fbCaseDef* d, const Unit* base, const Unit* 
         sd.sigma_start = sigma;
         sd.fixed = 1;
         fbSpectralResult* r = NULL;
-        st = unit_solve(d, fine, &sd, 0, like, &r, msg, msg_size);
+        st = prepared_solve(fine, &sd, &r, msg, msg_size);
         if (st != FB_OK) {
             break;
         }
@@ -951,7 +1022,7 @@ static fbStatus refined_fixed_point(fbCaseDef* d, const Unit* base, const Unit* 
     if (st == FB_OK) {
         fbSpectralDef sd = *sdef;
         sd.sigma_start = sigma;
-        st = unit_solve(d, fine, &sd, 0, like, out, msg, msg_size);
+        st = prepared_solve(fine, &sd, out, msg, msg_size);
         if (st == FB_OK) {
             *passes += (*out)->iterations;
         }
@@ -970,14 +1041,20 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
     memset(&like, 0, sizeof like);
     fbSpectralResult* first = NULL;
     double* rho = NULL;
+    Prepared pb, pf; /* the first grid's and the refined grid's models */
+    memset(&pb, 0, sizeof pb);
+    memset(&pf, 0, sizeof pf);
     /* The first grid to its fixed point, its refinement, the final grid to its own. */
     fbStatus st = unit_make(d, 1, frequencies, &base, msg, msg_size);
+    if (st == FB_OK) {
+        st = unit_prepare(d, &base, 0, &like, &pb, msg, msg_size);
+    }
     if (st == FB_OK) {
         /* Converged tighter than asked, so that the refinement's linearisation and the first
          * grid's last pass agree (the prediction below takes both). */
         fbSpectralDef sd = *sdef;
         sd.tolerance = 0.01 * sdef->tolerance;
-        st = unit_solve(d, &base, &sd, 0, &like, &first, msg, msg_size);
+        st = prepared_solve(&pb, &sd, &first, msg, msg_size);
     }
     if (st == FB_OK) {
         st = grid_start(&g, &base, first) == FB_OK
@@ -991,6 +1068,9 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
         st = grid_unit(&g, &base, &fine);
     }
     if (st == FB_OK) {
+        st = unit_prepare(d, &fine, 0, &like, &pf, msg, msg_size);
+    }
+    if (st == FB_OK) {
         rho = malloc((size_t)g.nv * sizeof *rho);
         st = rho ? FB_OK : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the grid");
     }
@@ -1002,14 +1082,15 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
             double c = first->sigma[i];
             rho[i] = rho[i] > 0.0 && c > 0.0 ? rho[i] / c : 1.0;
         }
-        st = refined_fixed_point(d, &base, &fine, sdef, first, rho, &like, out, &passes, msg,
-                                 msg_size);
+        st = refined_fixed_point(&pb, &pf, sdef, first, rho, out, &passes, msg, msg_size);
     }
     if (st == FB_OK) {
         (*out)->iterations = first->iterations + passes;
     }
     free(rho);
     fb_spectral_result_destroy(first);
+    prepared_free(&pf);
+    prepared_free(&pb);
     like_free(&like);
     grid_free(&g);
     unit_free(&fine);
