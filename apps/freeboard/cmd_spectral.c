@@ -9,6 +9,9 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <freeboard/spectral.h>
 
@@ -320,6 +323,15 @@ static int frequencies_option(const CliArgs* args, int* n) {
 }
 
 static int run(const CliArgs* args) {
+#ifdef __GLIBC__
+    /* The refined grid's rounds and a scatter diagram's sea states allocate and free blocks of
+     * the same sizes over and over: keep the memory freed for the next (every block from the
+     * heap, the heap not trimmed) instead of returning it to the system and faulting it in
+     * again, which cost a tenth of the default bridge (bench/bench_spectral.sh), as
+     * `freeboard sweep` does. */
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+#endif
     fbCaseDef def;
     const char* case_path = NULL;
     if (cli_load_case(args, &def, &case_path) != 0) {
