@@ -477,7 +477,8 @@ typedef struct BridgeWork {
     double *br, *bi;   /* n x max_group */
     double *b0r, *b0i; /* n: the first right-hand side, for the residual */
     double *vr, *vi;
-    int pivoted; /* frequencies the residual sent to the pivoted LU */
+    double *yr, *yi; /* n: the residual */
+    int pivoted;     /* frequencies the residual sent to the pivoted LU */
 } BridgeWork;
 
 static void work_free(BridgeWork* k) {
@@ -492,6 +493,8 @@ static void work_free(BridgeWork* k) {
     free(k->bi);
     free(k->vr);
     free(k->vi);
+    free(k->yr);
+    free(k->yi);
 }
 
 static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* k) {
@@ -510,12 +513,15 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     k->bi = malloc(n * (size_t)c->max_group * sizeof *k->bi);
     k->vr = malloc(n * sizeof *k->vr);
     k->vi = malloc(n * sizeof *k->vi);
+    k->yr = malloc(n * sizeof *k->yr);
+    k->yi = malloc(n * sizeof *k->yi);
     k->lr = malloc((size_t)(k->kd + 1) * n * sizeof *k->lr);
     k->li = malloc((size_t)(k->kd + 1) * n * sizeof *k->li);
     k->b0r = malloc(n * sizeof *k->b0r);
     k->b0i = malloc(n * sizeof *k->b0i);
-    return k->br && k->bi && k->vr && k->vi && k->lr && k->li && k->b0r && k->b0i ? FB_OK
-                                                                                  : FB_ERR_NOMEM;
+    return k->br && k->bi && k->vr && k->vi && k->yr && k->yi && k->lr && k->li && k->b0r && k->b0i
+               ? FB_OK
+               : FB_ERR_NOMEM;
 }
 
 /* The impedance at w in the complex band: Z = K - w^2 M + i w C of the bridge's bands plus each
@@ -612,21 +618,37 @@ static void bridge_motions(Ctx* c, BridgeWork* k, int j, int g, int m) {
 }
 
 /* |Z x - b| / |b| of the first right-hand side (Z the lower symmetric band, x its solution). */
-static double bridge_residual(const BridgeWork* k, int m) {
+static double bridge_residual(BridgeWork* k, int m) {
     const int n = k->n, kd = k->kd, ld = kd + 1;
     const double *zr = k->Zr->ab, *zi = k->Zi->ab;
+    double *xr = k->vr, *xi = k->vi, *yr = k->yr, *yi = k->yi;
+    for (int i = 0; i < n; ++i) {
+        xr[i] = k->br[(size_t)i * (size_t)m];
+        xi[i] = k->bi[(size_t)i * (size_t)m];
+        yr[i] = -k->b0r[i];
+        yi[i] = -k->b0i[i];
+    }
+    /* y = Z x - b column by column: the column below the diagonal (and the diagonal) times x_j,
+     * and its transpose (the symmetric upper part) dotted with x. */
+    for (int j = 0; j < n; ++j) {
+        const double* cr = zr + (size_t)ld * (size_t)j;
+        const double* ci = zi + (size_t)ld * (size_t)j;
+        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        double ar = xr[j], ai = xi[j], sr = 0.0, si = 0.0;
+        for (int t = 0; t <= km; ++t) {
+            yr[j + t] += cr[t] * ar - ci[t] * ai;
+            yi[j + t] += cr[t] * ai + ci[t] * ar;
+        }
+        for (int t = 1; t <= km; ++t) {
+            sr += cr[t] * xr[j + t] - ci[t] * xi[j + t];
+            si += cr[t] * xi[j + t] + ci[t] * xr[j + t];
+        }
+        yr[j] += sr;
+        yi[j] += si;
+    }
     double rr = 0.0, bb = 0.0;
     for (int i = 0; i < n; ++i) {
-        double sr = -k->b0r[i], si = -k->b0i[i];
-        int lo = i - kd > 0 ? i - kd : 0, hi = i + kd < n - 1 ? i + kd : n - 1;
-        for (int j = lo; j <= hi; ++j) {
-            size_t e = j <= i ? (size_t)(i - j) + (size_t)ld * (size_t)j
-                              : (size_t)(j - i) + (size_t)ld * (size_t)i;
-            double xr = k->br[(size_t)j * (size_t)m], xi = k->bi[(size_t)j * (size_t)m];
-            sr += zr[e] * xr - zi[e] * xi;
-            si += zr[e] * xi + zi[e] * xr;
-        }
-        rr += sr * sr + si * si;
+        rr += yr[i] * yr[i] + yi[i] * yi[i];
         bb += k->b0r[i] * k->b0r[i] + k->b0i[i] * k->b0i[i];
     }
     return bb > 0.0 ? sqrt(rr / bb) : sqrt(rr);

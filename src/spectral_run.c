@@ -58,6 +58,14 @@ static void case_resolve(fbCaseDef* d) {
     }
     d->waves.ramp = d->sim.ramp;
     d->sim.deck = FB_DECK_OFF;
+    /* The frequency domain takes A(w), B(w) from the table (the memory's own form); the time
+     * domain's state-space fit of the memory is not needed: the convolution's model has the same
+     * A_inf, and the instantaneous part K0 it puts into the bridge's damping band is taken out
+     * again (the same numbers to rounding). */
+    if (d->body.radiation_memory == FB_MEMORY_STATE_SPACE ||
+        d->body.radiation_memory == FB_MEMORY_STATE_SPACE_ONLY) {
+        d->body.radiation_memory = FB_MEMORY_CONVOLUTION;
+    }
 }
 
 /* The pontoons' arc lengths into a bridge's result. */
@@ -181,6 +189,7 @@ fbStatus fb_spectral_case(const fbCaseDef* def, const char* case_path, int frequ
     }
     if (st == FB_OK && resolved) {
         *resolved = *d;
+        resolved->body.radiation_memory = def->body.radiation_memory; /* as the case asks */
     }
     fb_run_files_free(&files);
     fb_waves_destroy(waves);
