@@ -1389,6 +1389,8 @@ struct fbSpectralPlan {
     const fbBridgeSim* model; /* NULL: one pontoon */
     BridgeWork k;
     Stations s;
+    int iterations; /* of the last fb_spectral_plan_iterate */
+    double change;
 };
 
 void fb_spectral_plan_destroy(fbSpectralPlan* plan) {
@@ -1472,29 +1474,41 @@ fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
     return FB_OK;
 }
 
-fbStatus fb_spectral_plan_solve(fbSpectralPlan* plan, const fbSpectralDef* def,
-                                fbSpectralResult** out, char* msg, size_t msg_size) {
+fbStatus fb_spectral_plan_iterate(fbSpectralPlan* plan, const fbSpectralDef* def, double* sigma,
+                                  double* change, char* msg, size_t msg_size) {
+    Ctx* c = &plan->c;
+    Stations* s = &plan->s;
+    /* The components of the solve, the fixed point. */
+    fbStatus st = ctx_select(c, def->amplitude);
+    plan->iterations = 0;
+    plan->change = 0.0;
+    if (st == FB_OK) {
+        st = plan->model ? iterate(c, &plan->k, def, s->count > 0 ? stations_visit : NULL, s,
+                                   &plan->iterations, &plan->change, msg, msg_size)
+                         : iterate(c, NULL, def, NULL, NULL, &plan->iterations, &plan->change, msg,
+                                   msg_size);
+    }
+    for (int p = 0; sigma && p < c->np; ++p) {
+        memcpy(sigma + FB_SPECTRAL_SIGMAS * p, c->b[p].sigma, sizeof c->b[p].sigma);
+    }
+    if (change) {
+        *change = plan->change;
+    }
+    return st;
+}
+
+fbStatus fb_spectral_plan_result(fbSpectralPlan* plan, const fbSpectralDef* def,
+                                 fbSpectralResult** out, char* msg, size_t msg_size) {
     *out = NULL;
     Ctx* c = &plan->c;
     Stations* s = &plan->s;
-    /* The components of the solve, the fixed point, the channels. */
-    fbStatus st = ctx_select(c, def->amplitude);
-    int iterations = 0;
-    double change = 0.0;
-    if (st == FB_OK) {
-        st = plan->model ? iterate(c, &plan->k, def, s->count > 0 ? stations_visit : NULL, s,
-                                   &iterations, &change, msg, msg_size)
-                         : iterate(c, NULL, def, NULL, NULL, &iterations, &change, msg, msg_size);
+    int cells = 0;
+    for (int p = 0; p < c->np; ++p) {
+        cells += c->b[p].cells;
     }
     fbSpectralResult* r = NULL;
-    if (st == FB_OK) {
-        int cells = 0;
-        for (int p = 0; p < c->np; ++p) {
-            cells += c->b[p].cells;
-        }
-        st = result_create(c, plan->model ? 7 * c->np + 4 * s->count + cells : SIM_CELLS + cells,
-                           &r);
-    }
+    fbStatus st =
+        result_create(c, plan->model ? 7 * c->np + 4 * s->count + cells : SIM_CELLS + cells, &r);
     if (st == FB_OK && plan->model) {
         bridge_channel_names(r, c, s->count);
         st = bridge_collect(c, s, r, def->coherent);
@@ -1504,14 +1518,23 @@ fbStatus fb_spectral_plan_solve(fbSpectralPlan* plan, const fbSpectralDef* def,
     } else if (st == FB_OK) {
         st = sim_collect(c, r, def->coherent);
     }
-    if (st == FB_OK) {
-        r->iterations = iterations;
-        r->change = change;
-        *out = r;
-    } else {
+    if (st != FB_OK) {
         fb_spectral_result_destroy(r);
+        return st == FB_ERR_NOMEM
+                   ? fb_fail(st, msg, msg_size, "out of memory for the frequency domain's result")
+                   : st;
     }
-    return st;
+    r->iterations = plan->iterations;
+    r->change = plan->change;
+    *out = r;
+    return FB_OK;
+}
+
+fbStatus fb_spectral_plan_solve(fbSpectralPlan* plan, const fbSpectralDef* def,
+                                fbSpectralResult** out, char* msg, size_t msg_size) {
+    *out = NULL;
+    fbStatus st = fb_spectral_plan_iterate(plan, def, NULL, NULL, msg, msg_size);
+    return st == FB_OK ? fb_spectral_plan_result(plan, def, out, msg, msg_size) : st;
 }
 
 fbStatus fb_spectral_sim(const fbSim* sim, double alpha, const fbSpectralDef* def,

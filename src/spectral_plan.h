@@ -21,7 +21,19 @@ fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
                                  const fbBridgeStation* stations, int station_count,
                                  fbSpectralPlan** out, char* msg, size_t msg_size);
 
-/* One solve (fb_spectral_sim / fb_spectral_bridge with `def`). Not concurrently on one plan. */
+/* The fixed point of a solve (or with def->fixed its one pass) without the channels: `sigma`
+ * (may be NULL) receives FB_SPECTRAL_SIGMAS per pontoon (fbSpectralResult.sigma), `change` (may
+ * be NULL) the last relative change. Errors as fb_spectral_bridge. */
+fbStatus fb_spectral_plan_iterate(fbSpectralPlan* plan, const fbSpectralDef* def, double* sigma,
+                                  double* change, char* msg, size_t msg_size);
+
+/* The result of the last fb_spectral_plan_iterate (def: its amplitudes and `coherent`, as
+ * given to it). FB_ERR_NOMEM. */
+fbStatus fb_spectral_plan_result(fbSpectralPlan* plan, const fbSpectralDef* def,
+                                 fbSpectralResult** out, char* msg, size_t msg_size);
+
+/* One solve: fb_spectral_plan_iterate then fb_spectral_plan_result (fb_spectral_sim /
+ * fb_spectral_bridge with `def`). Not concurrently on one plan. */
 fbStatus fb_spectral_plan_solve(fbSpectralPlan* plan, const fbSpectralDef* def,
                                 fbSpectralResult** out, char* msg, size_t msg_size);
 

@@ -681,6 +681,22 @@ static fbStatus prepared_solve(const Prepared* p, const fbSpectralDef* sdef, fbS
     return st;
 }
 
+/* The result of a prepared model's last fb_spectral_plan_iterate. */
+static fbStatus prepared_result(const Prepared* p, const fbSpectralDef* sdef,
+                                fbSpectralResult** out, char* msg, size_t msg_size) {
+    fbSpectralDef sd = *sdef;
+    sd.amplitude = p->a;
+    fbStatus st = fb_spectral_plan_result(p->plan, &sd, out, msg, msg_size);
+    if (st == FB_OK && p->bridge) {
+        st = result_stations(*out, fb_bridge_sim_bridge(p->bridge));
+        if (st != FB_OK) {
+            fb_spectral_result_destroy(*out);
+            *out = NULL;
+        }
+    }
+    return st;
+}
+
 /* The case's model on the unit components of u and its solution (unit_prepare's arguments). */
 static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sdef, int cut,
                            Like* like, fbSpectralResult** out, char* msg, size_t msg_size) {
@@ -980,10 +996,11 @@ static fbStatus refined_fixed_point(const Prepared* base, const Prepared* fine,
                                     double* rho, fbSpectralResult** out, int* passes, char* msg,
                                     size_t msg_size) {
     const size_t nv = (size_t)first->pontoon_count * FB_SPECTRAL_SIGMAS;
-    double* sigma = malloc(nv * sizeof *sigma);
+    double* sigma = malloc(2 * nv * sizeof *sigma);
     if (!sigma) {
         return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the linearisation");
     }
+    double* next = sigma + nv; /* a check's standard deviations */
     memcpy(sigma, first->sigma, nv * sizeof *sigma);
     fbStatus st = FB_OK;
     for (int k = 0; st == FB_OK && k < CORRECTIONS; ++k) {
@@ -1001,31 +1018,30 @@ static fbStatus refined_fixed_point(const Prepared* base, const Prepared* fine,
         *passes += c->iterations;
         memcpy(sigma, c->sigma, nv * sizeof *sigma);
         fb_spectral_result_destroy(c);
-        /* The check: one pass of the refined grid with the predicted linearisation. */
+        /* The check: one pass of the refined grid with the predicted linearisation (its
+         * channels only when it holds). */
         sd = *sdef;
         sd.sigma_start = sigma;
         sd.fixed = 1;
-        fbSpectralResult* r = NULL;
-        st = prepared_solve(fine, &sd, &r, msg, msg_size);
+        sd.amplitude = fine->a;
+        double change = 0.0;
+        st = fb_spectral_plan_iterate(fine->plan, &sd, next, &change, msg, msg_size);
         if (st != FB_OK) {
             break;
         }
-        *passes += r->iterations;
-        if (r->change <= sdef->tolerance) {
-            *out = r;
+        *passes += 1;
+        if (change <= sdef->tolerance) {
             free(sigma);
-            return FB_OK;
+            return prepared_result(fine, &sd, out, msg, msg_size);
         }
         /* rho corrected by the pass: its standard deviations over the first grid's there
          * (sigma / rho, the prediction unscaled). The next start is the pass's, with the first
          * grid's fluid velocities (so that it is not scaled again). */
         for (size_t i = 0; i < nv; ++i) {
             double c0 = rho[i] > 0.0 ? sigma[i] / rho[i] : 0.0;
-            rho[i] = r->sigma[i] > 0.0 && c0 > 0.0 ? r->sigma[i] / c0 : 1.0;
-            sigma[i] =
-                i % FB_SPECTRAL_SIGMAS < FB_SPECTRAL_SIGMAS - 2 ? r->sigma[i] : first->sigma[i];
+            rho[i] = next[i] > 0.0 && c0 > 0.0 ? next[i] / c0 : 1.0;
+            sigma[i] = i % FB_SPECTRAL_SIGMAS < FB_SPECTRAL_SIGMAS - 2 ? next[i] : first->sigma[i];
         }
-        fb_spectral_result_destroy(r);
     }
     /* Not there: the refined grid iterated to its own fixed point from the last pass. */
     if (st == FB_OK) {
