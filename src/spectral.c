@@ -107,6 +107,8 @@ typedef struct Ctx {
     const double* scale; /* per component amplitude factor, or NULL */
     double* var;         /* F x np x FB_SPECTRAL_SIGMAS: each frequency's part of the variances
                             the last pass gathered (fbSpectralResult.variance_w) */
+    int nw;              /* distinct frequencies of all components */
+    double* wall;        /* nw, increasing [rad/s] */
     double* rre;         /* scratch rows (forcing rows) */
     double* rim;
 } Ctx;
@@ -121,6 +123,7 @@ static void ctx_free(Ctx* c) {
     free(c->b);
     free(c->w);
     free(c->var);
+    free(c->wall);
     free(c->order);
     free(c->start);
     free(c->rre);
@@ -174,6 +177,9 @@ static fbStatus ctx_groups(Ctx* c) {
     free(pairs);
     return FB_OK;
 }
+
+/* The most memory the bridge's cached impedances without the drag may take [bytes]. */
+#define Z0_CACHE_MAX (64u << 20)
 
 /* The most memory the cached elevation rows of all pontoons may take [bytes]. */
 #define ROWS_CACHE_MAX (64u << 20)
@@ -477,8 +483,12 @@ typedef struct BridgeWork {
     double *br, *bi;   /* n x max_group */
     double *b0r, *b0i; /* n: the first right-hand side, for the residual */
     double *vr, *vi;
-    double *yr, *yi; /* n: the residual */
-    int pivoted;     /* frequencies the residual sent to the pivoted LU */
+    double *yr, *yi;        /* n: the residual */
+    double *z0r, *z0i;      /* nw x (kd + 1) n: the impedance without the drag at each frequency of
+                               the components, made when first needed; NULL when it would take more
+                               than Z0_CACHE_MAX */
+    unsigned char* z0_have; /* nw */
+    int pivoted;            /* frequencies the residual sent to the pivoted LU */
 } BridgeWork;
 
 static void work_free(BridgeWork* k) {
@@ -495,6 +505,9 @@ static void work_free(BridgeWork* k) {
     free(k->vi);
     free(k->yr);
     free(k->yi);
+    free(k->z0r);
+    free(k->z0i);
+    free(k->z0_have);
 }
 
 static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* k) {
@@ -515,6 +528,15 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     k->vi = malloc(n * sizeof *k->vi);
     k->yr = malloc(n * sizeof *k->yr);
     k->yi = malloc(n * sizeof *k->yi);
+    size_t band = (size_t)(k->kd + 1) * n, nw = (size_t)(c->nw > 0 ? c->nw : 1);
+    if (2 * nw * band * sizeof(double) <= Z0_CACHE_MAX) {
+        k->z0r = malloc(nw * band * sizeof *k->z0r);
+        k->z0i = malloc(nw * band * sizeof *k->z0i);
+        k->z0_have = calloc(nw, 1);
+        if (!k->z0r || !k->z0i || !k->z0_have) {
+            return FB_ERR_NOMEM;
+        }
+    }
     k->lr = malloc((size_t)(k->kd + 1) * n * sizeof *k->lr);
     k->li = malloc((size_t)(k->kd + 1) * n * sizeof *k->li);
     k->b0r = malloc(n * sizeof *k->b0r);
@@ -524,26 +546,27 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
                : FB_ERR_NOMEM;
 }
 
-/* The impedance at w in the complex band: Z = K - w^2 M + i w C of the bridge's bands plus each
- * pontoon's frequency-dependent and linearised blocks (symmetric: the bands hold lower
+/* The impedance at w without the drag in the complex band: Z = K - w^2 M + i w C of the bridge's
+ * bands plus each pontoon's frequency-dependent blocks (symmetric: the bands hold lower
  * triangles). */
-static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
+static void bridge_impedance_static(const Ctx* c, BridgeWork* k, double w) {
     const fbBeam* beam = k->bridge->beam;
     fb_beam_band_combine(k->Zr, 1.0, fb_bridge_sim_stiffness(k->model), -w * w,
                          fb_bridge_sim_mass(k->model), 0.0, NULL);
     fb_beam_band_combine(k->Zi, w, fb_bridge_sim_damping(k->model), 0.0, NULL, 0.0, NULL);
     cplx R[36];
     for (int p = 0; p < c->np; ++p) {
-        cplx E[36];
+        if (!c->b[p].lin.radiation) {
+            continue;
+        }
         double re[36], im[36], G[36];
         /* The radiation part once for the pontoons that share it (the same numbers). */
         if (p == 0 || !same_radiation(c->b + p, c->b + p - 1)) {
             body_radiation(c->b + p, w, 1, R);
         }
-        body_extra(c->b + p, w, R, E);
         for (int i = 0; i < 6; ++i) {
             for (int j = 0; j < 6; ++j) {
-                cplx s = 0.5 * (E[6 * i + j] + E[6 * j + i]);
+                cplx s = 0.5 * (R[6 * i + j] + R[6 * j + i]);
                 re[6 * i + j] = creal(s);
                 im[6 * i + j] = cimag(s);
             }
@@ -552,6 +575,45 @@ static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
         fb_beam_band_add_block(beam, k->Zr, c->b[p].node, G);
         fb_bridge_rotate_block(c->b[p].R, im, G);
         fb_beam_band_add_block(beam, k->Zi, c->b[p].node, G);
+    }
+}
+
+/* The impedance at w: the static part (from the cache when it has it), then each pontoon's
+ * linearised drag, i w B_eq (symmetric), in the imaginary band. */
+static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
+    const size_t band = (size_t)(k->kd + 1) * (size_t)k->n;
+    if (k->z0r) {
+        /* The frequency's place among all components' (its solve may hold fewer). */
+        int lo = 0, hi = c->nw - 1;
+        while (lo < hi) {
+            int mid = (lo + hi) / 2;
+            if (c->wall[mid] < w) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        double *zr = k->z0r + (size_t)lo * band, *zi = k->z0i + (size_t)lo * band;
+        if (!k->z0_have[lo]) {
+            bridge_impedance_static(c, k, w);
+            memcpy(zr, k->Zr->ab, band * sizeof *zr);
+            memcpy(zi, k->Zi->ab, band * sizeof *zi);
+            k->z0_have[lo] = 1;
+        } else {
+            memcpy(k->Zr->ab, zr, band * sizeof *zr);
+            memcpy(k->Zi->ab, zi, band * sizeof *zi);
+        }
+    } else {
+        bridge_impedance_static(c, k, w);
+    }
+    for (int p = 0; p < c->np; ++p) {
+        double D[36], G[36];
+        body_beq(c->b + p, D);
+        for (int i = 0; i < 36; ++i) {
+            D[i] *= w;
+        }
+        fb_bridge_rotate_block(c->b[p].R, D, G);
+        fb_beam_band_add_block(k->bridge->beam, k->Zi, c->b[p].node, G);
     }
 }
 
@@ -1116,8 +1178,13 @@ static fbStatus ctx_create(Ctx* c, const fbSim* first, int np) {
     if (st == FB_OK) {
         size_t F = (size_t)(c->F > 0 ? c->F : 1);
         c->var = calloc(F * (size_t)np * FB_SPECTRAL_SIGMAS, sizeof *c->var);
-        st = c->var ? FB_OK : FB_ERR_NOMEM;
+        c->wall = malloc(F * sizeof *c->wall);
+        st = c->var && c->wall ? FB_OK : FB_ERR_NOMEM;
     }
+    for (int q = 0; st == FB_OK && q < c->F; ++q) {
+        c->wall[q] = c->w[c->order[c->start[q]]];
+    }
+    c->nw = c->F;
     return st;
 }
 
