@@ -53,8 +53,10 @@ typedef struct fbSpectralDef {
                                   FB_SPECTRAL_REFINE_TOLERANCE times m0 times the block's share
                                   of the band (at most 16 rounds, 40000 frequencies); the
                                   linearisation held at the first grid's fixed point while
-                                  refining, then the final grid solved to its own fixed point;
-                                  0 keeps the uniform grid of fb_waves_create_grid */
+                                  refining, then the final grid's own fixed point found by
+                                  defect correction (the first grid scaled to the refined one
+                                  predicts it, a pass of the refined grid checks it); 0 keeps
+                                  the uniform grid of fb_waves_create_grid */
     int fixed;                 /* 0 (default); 1: one pass with the linearisation of sigma_start
                                   as given (not scaled, not iterated; sigma_start required) */
     const double* sigma_scale; /* NULL, or FB_SPECTRAL_SIGMAS factors per pontoon multiplying
