@@ -190,6 +190,16 @@ void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi) {
     }
 }
 
+/* The rank-one update of one column of the trailing triangle: x -= l y over len entries (real
+ * and imaginary parts apart; the arrays do not overlap). */
+static void column_update(int len, double lr, double li, const double* restrict yr,
+                          const double* restrict yi, double* restrict xr, double* restrict xi) {
+    for (int t = 0; t < len; ++t) {
+        xr[t] -= lr * yr[t] - li * yi[t];
+        xi[t] -= lr * yi[t] + li * yr[t];
+    }
+}
+
 int fb_csband_factor(int n, int kd, double* re, double* im) {
     const int ld = kd + 1;
     for (int j = 0; j < n; ++j) {
@@ -203,14 +213,10 @@ int fb_csband_factor(int n, int kd, double* re, double* im) {
         int km = kd < n - 1 - j ? kd : n - 1 - j;
         /* Columns j + 1 .. j + km lose l_ij t_k, t_k = a_kj = l_kj d_j (rows k .. j + km). */
         for (int k = 1; k <= km; ++k) {
-            double* kr = re + (size_t)ld * (size_t)(j + k);
-            double* ki = im + (size_t)ld * (size_t)(j + k);
             double tr = cr[k], ti = ci[k];
             double lr = tr * pr - ti * pi, li = tr * pi + ti * pr;
-            for (int i = k; i <= km; ++i) {
-                kr[i - k] -= lr * cr[i] - li * ci[i];
-                ki[i - k] -= lr * ci[i] + li * cr[i];
-            }
+            column_update(km - k + 1, lr, li, cr + k, ci + k, re + (size_t)ld * (size_t)(j + k),
+                          im + (size_t)ld * (size_t)(j + k));
         }
         for (int i = 1; i <= km; ++i) {
             double xr = cr[i], xi = ci[i];
