@@ -96,9 +96,9 @@ int fb_cband_factor(fbCBand* a) {
     return 0;
 }
 
-/* Row i of B minus (lr + i li) times row j. */
-static void axpy_row(int nrhs, double lr, double li, const double* jr, const double* ji, double* ir,
-                     double* ii) {
+/* Row i of B minus (lr + i li) times row j (other rows: the arrays do not overlap). */
+static void axpy_row(int nrhs, double lr, double li, const double* restrict jr,
+                     const double* restrict ji, double* restrict ir, double* restrict ii) {
     for (int r = 0; r < nrhs; ++r) {
         ir[r] -= lr * jr[r] - li * ji[r];
         ii[r] -= lr * ji[r] + li * jr[r];
