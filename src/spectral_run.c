@@ -864,37 +864,30 @@ static int grid_split(Grid* g, const fbSpectralResult* r) {
     for (int q = 0; q < g->n; ++q) {
         n += g->split[q] ? 3 : 1;
     }
-    const size_t C = (size_t)g->channels, V = (size_t)g->nv;
+    const size_t C = (size_t)g->channels;
     double* change = calloc((size_t)g->blocks * C, sizeof *change);
     if (!change || grid_reserve(g, n) != FB_OK) {
         free(change);
         return -1;
     }
-    /* From the end backwards, so that the intervals move up in place. */
-    for (int q = g->n - 1, k = n - 1; q >= 0; --q) {
-        int blk = g->block[q];
-        g->block[k] = blk;
+    /* The middle third keeps its interval's place and densities, the outer thirds go to the end
+     * (the intervals are ordered by frequency only in grid_unit): nothing is moved. */
+    const int old = g->n;
+    for (int q = 0, k = old; q < old; ++q) {
         if (!g->split[q]) {
-            g->wq[k] = g->wq[q];
-            g->dq[k] = g->dq[q];
-            memmove(g->S + (size_t)k * C, g->S + (size_t)q * C, C * sizeof *g->S);
-            memmove(g->V + (size_t)k * V, g->V + (size_t)q * V, V * sizeof *g->V);
-            k--;
             continue;
         }
+        int blk = g->block[q];
         double w = g->wq[q], d = g->dq[q] / 3.0;
-        memmove(g->S + (size_t)(k - 1) * C, g->S + (size_t)q * C, C * sizeof *g->S);
-        memmove(g->V + (size_t)(k - 1) * V, g->V + (size_t)q * V, V * sizeof *g->V);
-        for (int i = 1; i >= -1; --i, --k) {
+        g->dq[q] = d;
+        for (int i = -1; i <= 1; i += 2, ++k) {
             g->wq[k] = w + i * d;
             g->dq[k] = d;
             g->block[k] = blk;
-            if (i != 0) {
-                grid_take(g, k, r, result_frequency(r, g->wq[k]));
-            }
+            grid_take(g, k, r, result_frequency(r, g->wq[k]));
         }
         /* The change of the interval's contribution to each m0, summed over its block. */
-        const double *L = g->S + (size_t)(k + 1) * C, *M = L + C, *R = M + C;
+        const double *L = g->S + (size_t)(k - 2) * C, *M = g->S + (size_t)q * C, *R = L + C;
         double* sum = change + (size_t)blk * C;
         for (size_t c = 0; c < C; ++c) {
             sum[c] += (L[c] + R[c] - 2.0 * M[c]) * d;
@@ -925,6 +918,11 @@ static int grid_split(Grid* g, const fbSpectralResult* r) {
     return flagged;
 }
 
+/* An interval of the grid, its midpoint first (ordered by cmp_double). */
+typedef struct Interval {
+    double w, d;
+} Interval;
+
 /* The refined grid as unit components. */
 static fbStatus grid_unit(const Grid* g, const Unit* base, Unit* u) {
     memset(u, 0, sizeof *u);
@@ -937,8 +935,20 @@ static fbStatus grid_unit(const Grid* g, const Unit* base, Unit* u) {
         return FB_ERR_NOMEM;
     }
     memcpy(u->beta, base->beta, (size_t)u->nb * sizeof *u->beta);
-    memcpy(u->wq, g->wq, (size_t)g->n * sizeof *u->wq);
-    memcpy(u->dq, g->dq, (size_t)g->n * sizeof *u->dq);
+    /* The intervals in the order of their frequencies. */
+    Interval* iv = malloc((size_t)g->n * sizeof *iv);
+    if (!iv) {
+        return FB_ERR_NOMEM;
+    }
+    for (int q = 0; q < g->n; ++q) {
+        iv[q] = (Interval){g->wq[q], g->dq[q]};
+    }
+    qsort(iv, (size_t)g->n, sizeof *iv, cmp_double);
+    for (int q = 0; q < g->n; ++q) {
+        u->wq[q] = iv[q].w;
+        u->dq[q] = iv[q].d;
+    }
+    free(iv);
     return unit_components(u);
 }
 
