@@ -81,7 +81,8 @@ static fbStatus result_stations(fbSpectralResult* r, const fbBridge* br) {
 }
 
 /* The first model of a refined case, kept so that the later rounds' models take its radiation
- * memory (the same data, dt and memory time: the same numbers) instead of fitting it again. */
+ * memory (the same data, dt and memory time: the same numbers) instead of making it again
+ * (unit_prepare). */
 typedef struct Like {
     fbBridgeSim* bridge;
     fbSim* sim;
@@ -95,16 +96,14 @@ static void like_free(Like* like) {
     memset(like, 0, sizeof *like);
 }
 
-/* The bridge's model and its solution. `like` (may be NULL): its model gives the radiation
- * memory; one made while it holds none is kept in it. */
+/* The bridge's model and its solution. */
 static fbStatus case_bridge(fbCaseDef* d, const fbWaves* waves, const fbSpectralDef* sdef,
-                            Like* like, fbSpectralResult** out, char* msg, size_t msg_size) {
+                            fbSpectralResult** out, char* msg, size_t msg_size) {
     fbBridgeSim* model = NULL;
     fbBridgeStation* st = NULL;
     int ns = 0;
-    fbStatus s = fb_bridge_sim_create_like(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water,
-                                           &d->body, &d->sim, waves, like ? like->bridge : NULL,
-                                           &model, msg, msg_size);
+    fbStatus s = fb_bridge_sim_create(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water,
+                                      &d->body, &d->sim, waves, &model, msg, msg_size);
     if (s == FB_OK) {
         s = case_stations(d, fb_bridge_sim_bridge(model), &st, &ns, msg, msg_size);
     }
@@ -119,28 +118,20 @@ static fbStatus case_bridge(fbCaseDef* d, const fbWaves* waves, const fbSpectral
         }
     }
     free(st);
-    if (s == FB_OK && like && !like->bridge) {
-        like->bridge = model;
-    } else {
-        fb_bridge_sim_destroy(model);
-    }
+    fb_bridge_sim_destroy(model);
     return s;
 }
 
-/* The single pontoon's model and its solution (`like` as for case_bridge). */
-static fbStatus case_sim(fbCaseDef* d, const fbWaves* waves, const fbSpectralDef* sdef, Like* like,
+/* The single pontoon's model and its solution. */
+static fbStatus case_sim(fbCaseDef* d, const fbWaves* waves, const fbSpectralDef* sdef,
                          fbSpectralResult** out, char* msg, size_t msg_size) {
     fbSim* sim = NULL;
-    fbStatus st = fb_sim_create_like(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim,
-                                     waves, like ? like->sim : NULL, &sim, msg, msg_size);
+    fbStatus st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim,
+                                waves, &sim, msg, msg_size);
     if (st == FB_OK) {
         st = fb_spectral_sim(sim, d->model.alpha, sdef, out, msg, msg_size);
     }
-    if (st == FB_OK && like && !like->sim) {
-        like->sim = sim;
-    } else {
-        fb_sim_destroy(sim);
-    }
+    fb_sim_destroy(sim);
     return st;
 }
 
@@ -183,9 +174,9 @@ fbStatus fb_spectral_case(const fbCaseDef* def, const char* case_path, int frequ
     if (st == FB_OK && sdef->refine && case_refinable(d)) {
         st = case_refined(d, frequencies, sdef, out, msg, msg_size);
     } else if (st == FB_OK && d->bridge.bridge.pontoon_count > 0) {
-        st = case_bridge(d, waves, sdef, NULL, out, msg, msg_size);
+        st = case_bridge(d, waves, sdef, out, msg, msg_size);
     } else if (st == FB_OK) {
-        st = case_sim(d, waves, sdef, NULL, out, msg, msg_size);
+        st = case_sim(d, waves, sdef, out, msg, msg_size);
     }
     if (st == FB_OK && resolved) {
         *resolved = *d;
