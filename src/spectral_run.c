@@ -1093,6 +1093,10 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
     if (st == FB_OK) {
         st = grid_unit(&g, &base, &fine);
     }
+    /* The channels' densities have decided the grid: their memory goes to the refined grid's
+     * model (the heap keeps it, cmd_spectral.c) before that is made. */
+    free(g.S);
+    g.S = NULL;
     if (st == FB_OK) {
         st = unit_prepare(d, &fine, 0, &like, &pf, msg, msg_size);
     }
