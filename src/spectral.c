@@ -82,14 +82,16 @@ typedef struct Body {
     fbSimLinear lin;
     const fbDeck* deck;
     int cells;
-    double an0;  /* alpha; the cells' nu from the deck */
-    double R[9]; /* rows: the body axes in the global frame (bridge) */
-    int node;    /* body node (bridge) */
-    cplx* exc;   /* J x 6 wave excitation (body frame) per unit amplitude factor [N, N m] */
-    cplx* u;     /* J x 2 fluid velocity at mid-draft, the same */
-    cplx* rows;  /* J x (cells + 1): each component's cell and origin elevations per unit factor,
-                    or NULL (read from the forcing) */
-    cplx* X;     /* J x 6 motion (body frame) of the last pass */
+    double an0;       /* alpha; the cells' nu from the deck */
+    double R[9];      /* rows: the body axes in the global frame (bridge) */
+    double Gu[8][36]; /* bridge: the equivalent damping's blocks in the global frame per unit
+                         drag across, along, then per unit quadratic damping of each dof */
+    int node;         /* body node (bridge) */
+    cplx* exc;        /* J x 6 wave excitation (body frame) per unit amplitude factor [N, N m] */
+    cplx* u;          /* J x 2 fluid velocity at mid-draft, the same */
+    cplx* rows; /* J x (cells + 1): each component's cell and origin elevations per unit factor,
+                   or NULL (read from the forcing) */
+    cplx* X;    /* J x 6 motion (body frame) of the last pass */
     double sigma[FB_SPECTRAL_SIGMAS];
     double sum[FB_SPECTRAL_SIGMAS]; /* variances gathered in a pass */
     double ceq[2], qeq[6];          /* equivalent drag and quadratic damping */
@@ -278,6 +280,26 @@ static void body_beq(const Body* b, double D[36]) {
     for (int i = 0; i < 6; ++i) {
         D[7 * i] += b->qeq[i];
     }
+}
+
+/* The equivalent damping's blocks per unit coefficient in the global frame (Body.Gu). */
+static void body_unit_blocks(Body* b) {
+    double ceq[2] = {b->ceq[0], b->ceq[1]}, qeq[6];
+    memcpy(qeq, b->qeq, sizeof qeq);
+    for (int u = 0; u < 8; ++u) {
+        double D[36];
+        memset(b->ceq, 0, sizeof b->ceq);
+        memset(b->qeq, 0, sizeof b->qeq);
+        if (u < 2) {
+            b->ceq[u] = 1.0;
+        } else {
+            b->qeq[u - 2] = 1.0;
+        }
+        body_beq(b, D);
+        fb_bridge_rotate_block(b->R, D, b->Gu[u]);
+    }
+    memcpy(b->ceq, ceq, sizeof ceq);
+    memcpy(b->qeq, qeq, sizeof qeq);
 }
 
 /* The load of component j (amplitude factor s) on a pontoon: its excitation plus the drag's,
@@ -579,7 +601,7 @@ static void bridge_impedance_static(const Ctx* c, BridgeWork* k, double w) {
 }
 
 /* The impedance at w: the static part (from the cache when it has it), then each pontoon's
- * linearised drag, i w B_eq (symmetric), in the imaginary band. */
+ * linearised drag, i w B_eq (symmetric, the sum of its unit blocks), in the imaginary band. */
 static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
     const size_t band = (size_t)(k->kd + 1) * (size_t)k->n;
     if (k->z0r) {
@@ -607,13 +629,17 @@ static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
         bridge_impedance_static(c, k, w);
     }
     for (int p = 0; p < c->np; ++p) {
-        double D[36], G[36];
-        body_beq(c->b + p, D);
-        for (int i = 0; i < 36; ++i) {
-            D[i] *= w;
+        const Body* b = c->b + p;
+        double a[8] = {b->ceq[0], b->ceq[1], b->qeq[0], b->qeq[1],
+                       b->qeq[2], b->qeq[3], b->qeq[4], b->qeq[5]};
+        double G[36] = {0.0};
+        for (int u = 0; u < 8; ++u) {
+            double s = w * a[u];
+            for (int i = 0; s != 0.0 && i < 36; ++i) {
+                G[i] += s * b->Gu[u][i];
+            }
         }
-        fb_bridge_rotate_block(c->b[p].R, D, G);
-        fb_beam_band_add_block(k->bridge->beam, k->Zi, c->b[p].node, G);
+        fb_beam_band_add_block(k->bridge->beam, k->Zi, b->node, G);
     }
 }
 
@@ -1519,6 +1545,7 @@ fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
         double R[9] = {sin(h), -cos(h), 0.0, cos(h), sin(h), 0.0, 0.0, 0.0, 1.0};
         memcpy(b->R, R, sizeof R);
         b->node = br->pontoons[p].body_node;
+        body_unit_blocks(b);
     }
     if (st == FB_OK) {
         st = work_create(c, model, &plan->k);
