@@ -11,6 +11,7 @@
 #include "forcing.h"
 #include "internal.h"
 #include "spectral_band.h"
+#include "spectral_plan.h"
 
 typedef double complex cplx;
 
@@ -81,12 +82,16 @@ typedef struct Body {
     fbSimLinear lin;
     const fbDeck* deck;
     int cells;
-    double an0;  /* alpha; the cells' nu from the deck */
-    double R[9]; /* rows: the body axes in the global frame (bridge) */
-    int node;    /* body node (bridge) */
-    cplx* exc;   /* J x 6 wave excitation (body frame) [N, N m] */
-    cplx* u;     /* J x 2 fluid velocity at mid-draft */
-    cplx* X;     /* J x 6 motion (body frame) of the last pass */
+    double an0;       /* alpha; the cells' nu from the deck */
+    double R[9];      /* rows: the body axes in the global frame (bridge) */
+    double Gu[8][36]; /* bridge: the equivalent damping's blocks in the global frame per unit
+                         drag across, along, then per unit quadratic damping of each dof */
+    int node;         /* body node (bridge) */
+    cplx* exc;        /* J x 6 wave excitation (body frame) per unit amplitude factor [N, N m] */
+    cplx* u;          /* J x 2 fluid velocity at mid-draft, the same */
+    cplx* rows; /* J x (cells + 1): each component's cell and origin elevations per unit factor,
+                   or NULL (read from the forcing) */
+    cplx* X;    /* J x 6 motion (body frame) of the last pass */
     double sigma[FB_SPECTRAL_SIGMAS];
     double sum[FB_SPECTRAL_SIGMAS]; /* variances gathered in a pass */
     double ceq[2], qeq[6];          /* equivalent drag and quadratic damping */
@@ -102,6 +107,10 @@ typedef struct Ctx {
     int* start; /* F + 1: each frequency's first place in order */
     int max_group;
     const double* scale; /* per component amplitude factor, or NULL */
+    double* var;         /* F x np x FB_SPECTRAL_SIGMAS: each frequency's part of the variances
+                            the last pass gathered (fbSpectralResult.variance_w) */
+    int nw;              /* distinct frequencies of all components */
+    double* wall;        /* nw, increasing [rad/s] */
     double* rre;         /* scratch rows (forcing rows) */
     double* rim;
 } Ctx;
@@ -110,10 +119,13 @@ static void ctx_free(Ctx* c) {
     for (int p = 0; c->b && p < c->np; ++p) {
         free(c->b[p].exc);
         free(c->b[p].u);
+        free(c->b[p].rows);
         free(c->b[p].X);
     }
     free(c->b);
     free(c->w);
+    free(c->var);
+    free(c->wall);
     free(c->order);
     free(c->start);
     free(c->rre);
@@ -135,8 +147,10 @@ static int pair_cmp(const void* a, const void* b) {
 static fbStatus ctx_groups(Ctx* c) {
     size_t J = (size_t)(c->J > 0 ? c->J : 1);
     Pair* pairs = malloc(J * sizeof *pairs);
-    c->order = malloc(J * sizeof *c->order);
-    c->start = malloc((J + 1) * sizeof *c->start);
+    if (!c->order) {
+        c->order = malloc(J * sizeof *c->order);
+        c->start = malloc((J + 1) * sizeof *c->start);
+    }
     if (!pairs || !c->order || !c->start) {
         free(pairs);
         return FB_ERR_NOMEM;
@@ -166,19 +180,27 @@ static fbStatus ctx_groups(Ctx* c) {
     return FB_OK;
 }
 
-/* A pontoon's unit loads: the excitation and fluid velocity of every component. */
-static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha) {
+/* The most memory the bridge's cached impedances without the drag may take [bytes]. */
+#define Z0_CACHE_MAX (64u << 20)
+
+/* The most memory the cached elevation rows of all pontoons may take [bytes]. */
+#define ROWS_CACHE_MAX (64u << 20)
+
+/* A pontoon's unit loads: the excitation and fluid velocity of every component per unit
+ * amplitude factor, and its elevation rows when `cache_rows`. */
+static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha, int cache_rows) {
     b->sim = sim;
     fb_sim_linear(sim, &b->lin);
     b->deck = fb_sim_deck(sim);
     b->cells = fb_deck_cells(b->deck)->count;
     b->an0 = alpha;
     const fbForcing* f = fb_sim_forcing(sim);
-    size_t J = (size_t)(c->J > 0 ? c->J : 1);
+    size_t J = (size_t)(c->J > 0 ? c->J : 1), nr = (size_t)b->cells + 1;
     b->exc = malloc(J * 6 * sizeof *b->exc);
     b->u = malloc(J * 2 * sizeof *b->u);
+    b->rows = cache_rows ? malloc(J * nr * sizeof *b->rows) : NULL;
     b->X = calloc(J * 6, sizeof *b->X);
-    if (!b->exc || !b->u || !b->X) {
+    if (!b->exc || !b->u || (cache_rows && !b->rows) || !b->X) {
         return FB_ERR_NOMEM;
     }
     for (int j = 0; j < c->J; ++j) {
@@ -189,14 +211,21 @@ static fbStatus body_setup(Ctx* c, Body* b, const fbSim* sim, double alpha) {
         }
         fb_forcing_loads(f, c->rre, er, ur);
         fb_forcing_loads(f, c->rim, ei, ui);
-        double s = c->scale ? c->scale[j] : 1.0;
         for (int d = 0; d < 6; ++d) {
-            b->exc[6 * j + d] = s * (er[d] + I * ei[d]);
+            b->exc[6 * j + d] = er[d] + I * ei[d];
         }
-        b->u[2 * j] = s * (ur[0] + I * ui[0]);
-        b->u[2 * j + 1] = s * (ur[1] + I * ui[1]);
+        b->u[2 * j] = ur[0] + I * ui[0];
+        b->u[2 * j + 1] = ur[1] + I * ui[1];
+        for (size_t q = 0; b->rows && q < nr; ++q) {
+            b->rows[(size_t)j * nr + q] = c->rre[NCH + q] + I * c->rim[NCH + q];
+        }
     }
     return FB_OK;
+}
+
+/* Component j's amplitude factor in a solve. */
+static double ctx_scale(const Ctx* c, int j) {
+    return c->scale ? c->scale[j] : 1.0;
 }
 
 /* The standard deviations to start from: the fluid's velocity (the body at rest), or a
@@ -205,7 +234,7 @@ static void body_sigma_start(const Ctx* c, Body* b, const double* start) {
     double s[2] = {0.0, 0.0};
     for (int j = 0; j < c->J; ++j) {
         for (int k = 0; k < 2; ++k) {
-            double a = cabs(b->u[2 * j + k]);
+            double a = cabs(ctx_scale(c, j) * b->u[2 * j + k]);
             s[k] += 0.5 * a * a;
         }
     }
@@ -253,50 +282,108 @@ static void body_beq(const Body* b, double D[36]) {
     }
 }
 
-/* The load of component j on a pontoon: its excitation plus the drag's, B_eq u. */
-static void body_load(const Body* b, int j, cplx F[6]) {
+/* The equivalent damping's blocks per unit coefficient in the global frame (Body.Gu). */
+static void body_unit_blocks(Body* b) {
+    double ceq[2] = {b->ceq[0], b->ceq[1]}, qeq[6];
+    memcpy(qeq, b->qeq, sizeof qeq);
+    for (int u = 0; u < 8; ++u) {
+        double D[36];
+        memset(b->ceq, 0, sizeof b->ceq);
+        memset(b->qeq, 0, sizeof b->qeq);
+        if (u < 2) {
+            b->ceq[u] = 1.0;
+        } else {
+            b->qeq[u - 2] = 1.0;
+        }
+        body_beq(b, D);
+        fb_bridge_rotate_block(b->R, D, b->Gu[u]);
+    }
+    memcpy(b->ceq, ceq, sizeof ceq);
+    memcpy(b->qeq, qeq, sizeof qeq);
+}
+
+/* The load of component j (amplitude factor s) on a pontoon: its excitation plus the drag's,
+ * B_eq u. */
+static void body_load(const Body* b, int j, double s, cplx F[6]) {
     const double h = b->lin.lever;
     for (int d = 0; d < 6; ++d) {
-        F[d] = b->exc[6 * j + d];
+        F[d] = s * b->exc[6 * j + d];
     }
-    cplx f0 = b->ceq[0] * b->u[2 * j], f1 = b->ceq[1] * b->u[2 * j + 1];
+    cplx u0 = s * b->u[2 * j], u1 = s * b->u[2 * j + 1];
+    cplx f0 = b->ceq[0] * u0, f1 = b->ceq[1] * u1;
     F[0] += f0;
     F[1] += f1;
     F[3] += h * f1;
     F[4] += -h * f0;
 }
 
-/* The frequency-dependent part of the pontoon's impedance beyond M, B, C (with the memory:
- * -w^2 (A(w) - A_inf) + i w B(w)), plus i w B_eq; `k0` subtracts the memory's K(0) dt / 2 the
- * bridge's damping band holds. */
-static void body_extra(const Body* b, double w, int k0, cplx Z[36]) {
+/* The radiation's part of a pontoon's impedance at w (with the memory: -w^2 (A(w) - A_inf) +
+ * i w B(w); zero without); `k0` subtracts the memory's K(0) dt / 2 the bridge's damping band
+ * holds. */
+static void body_radiation(const Body* b, double w, int k0, cplx Z[36]) {
+    if (!b->lin.radiation) {
+        for (int i = 0; i < 36; ++i) {
+            Z[i] = 0.0;
+        }
+        return;
+    }
+    double A[36], B[36];
+    fb_radiation_at(b->lin.radiation, w, A, B);
+    for (int i = 0; i < 36; ++i) {
+        double bk = k0 ? 0.5 * (b->lin.K0[i] + b->lin.K0[6 * (i % 6) + i / 6]) : 0.0;
+        Z[i] = -w * w * (A[i] - b->lin.A_inf[i]) + I * w * (B[i] - bk);
+    }
+}
+
+/* Whether two pontoons have the same radiation part (the same data and memory). */
+static int same_radiation(const Body* a, const Body* b) {
+    return a->lin.radiation == b->lin.radiation &&
+           (!a->lin.radiation || (memcmp(a->lin.A_inf, b->lin.A_inf, sizeof a->lin.A_inf) == 0 &&
+                                  memcmp(a->lin.K0, b->lin.K0, sizeof a->lin.K0) == 0));
+}
+
+/* The frequency-dependent part of the pontoon's impedance beyond M, B, C: its radiation part R
+ * (body_radiation) plus i w B_eq. */
+static void body_extra(const Body* b, double w, const cplx R[36], cplx Z[36]) {
     double D[36];
     body_beq(b, D);
     for (int i = 0; i < 36; ++i) {
-        Z[i] = I * w * D[i];
-    }
-    if (b->lin.radiation) {
-        double A[36], B[36];
-        fb_radiation_at(b->lin.radiation, w, A, B);
-        for (int i = 0; i < 36; ++i) {
-            double bk = k0 ? 0.5 * (b->lin.K0[i] + b->lin.K0[6 * (i % 6) + i / 6]) : 0.0;
-            Z[i] += -w * w * (A[i] - b->lin.A_inf[i]) + I * w * (B[i] - bk);
-        }
+        Z[i] = I * w * D[i] + R[i];
     }
 }
 
 /* Gathers a pontoon's variances of its relative velocities and dof velocities from the motion of
- * component j. */
-static void body_gather(Body* b, int j, double w) {
+ * component j (amplitude factor sj), and the same with the fluid's velocities into v (its
+ * frequency's part). */
+static void body_gather(Body* b, int j, double sj, double w, double v[FB_SPECTRAL_SIGMAS]) {
     const double h = b->lin.lever;
     const cplx* X = b->X + 6 * j;
-    cplx rel0 = b->u[2 * j] - I * w * (X[0] - h * X[4]);
-    cplx rel1 = b->u[2 * j + 1] - I * w * (X[1] + h * X[3]);
-    b->sum[0] += 0.5 * (creal(rel0) * creal(rel0) + cimag(rel0) * cimag(rel0));
-    b->sum[1] += 0.5 * (creal(rel1) * creal(rel1) + cimag(rel1) * cimag(rel1));
+    cplx u0 = sj * b->u[2 * j], u1 = sj * b->u[2 * j + 1];
+    cplx rel0 = u0 - I * w * (X[0] - h * X[4]);
+    cplx rel1 = u1 - I * w * (X[1] + h * X[3]);
+    double s[FB_SPECTRAL_SIGMAS];
+    s[0] = 0.5 * (creal(rel0) * creal(rel0) + cimag(rel0) * cimag(rel0));
+    s[1] = 0.5 * (creal(rel1) * creal(rel1) + cimag(rel1) * cimag(rel1));
     for (int i = 0; i < 6; ++i) {
-        b->sum[2 + i] += 0.5 * w * w * (creal(X[i]) * creal(X[i]) + cimag(X[i]) * cimag(X[i]));
+        s[2 + i] = 0.5 * w * w * (creal(X[i]) * creal(X[i]) + cimag(X[i]) * cimag(X[i]));
     }
+    for (int k = 0; k < 2; ++k) {
+        cplx u = k == 0 ? u0 : u1;
+        s[LINEARISED + k] = 0.5 * (creal(u) * creal(u) + cimag(u) * cimag(u));
+    }
+    for (int i = 0; i < LINEARISED; ++i) {
+        b->sum[i] += s[i];
+    }
+    for (int i = 0; i < FB_SPECTRAL_SIGMAS; ++i) {
+        v[i] += s[i];
+    }
+}
+
+/* Frequency f's part of the variances of pontoon p, zeroed. */
+static double* ctx_var(const Ctx* c, int f, int p) {
+    double* v = c->var + ((size_t)f * (size_t)c->np + (size_t)p) * FB_SPECTRAL_SIGMAS;
+    memset(v, 0, FB_SPECTRAL_SIGMAS * sizeof *v);
+    return v;
 }
 
 /* ---- The single pontoon --------------------------------------------------------------------- */
@@ -353,15 +440,17 @@ static fbStatus sim_pass(Ctx* c, char* msg, size_t msg_size) {
     memset(b->sum, 0, sizeof b->sum);
     for (int f = 0; f < c->F; ++f) {
         double w = c->w[c->order[c->start[f]]];
-        cplx Z[36], E[36];
-        body_extra(b, w, 0, E);
+        cplx Z[36], E[36], R[36];
+        body_radiation(b, w, 0, R);
+        body_extra(b, w, R, E);
         for (int i = 0; i < 36; ++i) {
             Z[i] = -w * w * b->lin.M[i] + I * w * b->lin.B[i] + b->lin.C[i] + E[i];
         }
+        double* v = ctx_var(c, f, 0);
         for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
             int j = c->order[g];
             cplx A[36], F[6], r[6];
-            body_load(b, j, F);
+            body_load(b, j, ctx_scale(c, j), F);
             for (int a = 0; a < nf; ++a) {
                 r[a] = F[free_dof[a]];
                 for (int q = 0; q < nf; ++q) {
@@ -377,7 +466,7 @@ static fbStatus sim_pass(Ctx* c, char* msg, size_t msg_size) {
             for (int a = 0; a < nf; ++a) {
                 X[free_dof[a]] = r[a];
             }
-            body_gather(b, j, w);
+            body_gather(b, j, ctx_scale(c, j), w, v);
         }
     }
     return FB_OK;
@@ -416,7 +505,12 @@ typedef struct BridgeWork {
     double *br, *bi;   /* n x max_group */
     double *b0r, *b0i; /* n: the first right-hand side, for the residual */
     double *vr, *vi;
-    int pivoted; /* frequencies the residual sent to the pivoted LU */
+    double *yr, *yi;        /* n: the residual */
+    double *z0r, *z0i;      /* nw x (kd + 1) n: the impedance without the drag at each frequency of
+                               the components, made when first needed; NULL when it would take more
+                               than Z0_CACHE_MAX */
+    unsigned char* z0_have; /* nw */
+    int pivoted;            /* frequencies the residual sent to the pivoted LU */
 } BridgeWork;
 
 static void work_free(BridgeWork* k) {
@@ -431,6 +525,11 @@ static void work_free(BridgeWork* k) {
     free(k->bi);
     free(k->vr);
     free(k->vi);
+    free(k->yr);
+    free(k->yi);
+    free(k->z0r);
+    free(k->z0i);
+    free(k->z0_have);
 }
 
 static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* k) {
@@ -449,29 +548,47 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     k->bi = malloc(n * (size_t)c->max_group * sizeof *k->bi);
     k->vr = malloc(n * sizeof *k->vr);
     k->vi = malloc(n * sizeof *k->vi);
+    k->yr = malloc(n * sizeof *k->yr);
+    k->yi = malloc(n * sizeof *k->yi);
+    size_t band = (size_t)(k->kd + 1) * n, nw = (size_t)(c->nw > 0 ? c->nw : 1);
+    if (2 * nw * band * sizeof(double) <= Z0_CACHE_MAX) {
+        k->z0r = malloc(nw * band * sizeof *k->z0r);
+        k->z0i = malloc(nw * band * sizeof *k->z0i);
+        k->z0_have = calloc(nw, 1);
+        if (!k->z0r || !k->z0i || !k->z0_have) {
+            return FB_ERR_NOMEM;
+        }
+    }
     k->lr = malloc((size_t)(k->kd + 1) * n * sizeof *k->lr);
     k->li = malloc((size_t)(k->kd + 1) * n * sizeof *k->li);
     k->b0r = malloc(n * sizeof *k->b0r);
     k->b0i = malloc(n * sizeof *k->b0i);
-    return k->br && k->bi && k->vr && k->vi && k->lr && k->li && k->b0r && k->b0i ? FB_OK
-                                                                                  : FB_ERR_NOMEM;
+    return k->br && k->bi && k->vr && k->vi && k->yr && k->yi && k->lr && k->li && k->b0r && k->b0i
+               ? FB_OK
+               : FB_ERR_NOMEM;
 }
 
-/* The impedance at w in the complex band: Z = K - w^2 M + i w C of the bridge's bands plus each
- * pontoon's frequency-dependent and linearised blocks (symmetric: the bands hold lower
+/* The impedance at w without the drag in the complex band: Z = K - w^2 M + i w C of the bridge's
+ * bands plus each pontoon's frequency-dependent blocks (symmetric: the bands hold lower
  * triangles). */
-static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
+static void bridge_impedance_static(const Ctx* c, BridgeWork* k, double w) {
     const fbBeam* beam = k->bridge->beam;
     fb_beam_band_combine(k->Zr, 1.0, fb_bridge_sim_stiffness(k->model), -w * w,
                          fb_bridge_sim_mass(k->model), 0.0, NULL);
     fb_beam_band_combine(k->Zi, w, fb_bridge_sim_damping(k->model), 0.0, NULL, 0.0, NULL);
+    cplx R[36];
     for (int p = 0; p < c->np; ++p) {
-        cplx E[36];
+        if (!c->b[p].lin.radiation) {
+            continue;
+        }
         double re[36], im[36], G[36];
-        body_extra(c->b + p, w, 1, E);
+        /* The radiation part once for the pontoons that share it (the same numbers). */
+        if (p == 0 || !same_radiation(c->b + p, c->b + p - 1)) {
+            body_radiation(c->b + p, w, 1, R);
+        }
         for (int i = 0; i < 6; ++i) {
             for (int j = 0; j < 6; ++j) {
-                cplx s = 0.5 * (E[6 * i + j] + E[6 * j + i]);
+                cplx s = 0.5 * (R[6 * i + j] + R[6 * j + i]);
                 re[6 * i + j] = creal(s);
                 im[6 * i + j] = cimag(s);
             }
@@ -480,6 +597,49 @@ static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
         fb_beam_band_add_block(beam, k->Zr, c->b[p].node, G);
         fb_bridge_rotate_block(c->b[p].R, im, G);
         fb_beam_band_add_block(beam, k->Zi, c->b[p].node, G);
+    }
+}
+
+/* The impedance at w: the static part (from the cache when it has it), then each pontoon's
+ * linearised drag, i w B_eq (symmetric, the sum of its unit blocks), in the imaginary band. */
+static void bridge_impedance(const Ctx* c, BridgeWork* k, double w) {
+    const size_t band = (size_t)(k->kd + 1) * (size_t)k->n;
+    if (k->z0r) {
+        /* The frequency's place among all components' (its solve may hold fewer). */
+        int lo = 0, hi = c->nw - 1;
+        while (lo < hi) {
+            int mid = (lo + hi) / 2;
+            if (c->wall[mid] < w) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        double *zr = k->z0r + (size_t)lo * band, *zi = k->z0i + (size_t)lo * band;
+        if (!k->z0_have[lo]) {
+            bridge_impedance_static(c, k, w);
+            memcpy(zr, k->Zr->ab, band * sizeof *zr);
+            memcpy(zi, k->Zi->ab, band * sizeof *zi);
+            k->z0_have[lo] = 1;
+        } else {
+            memcpy(k->Zr->ab, zr, band * sizeof *zr);
+            memcpy(k->Zi->ab, zi, band * sizeof *zi);
+        }
+    } else {
+        bridge_impedance_static(c, k, w);
+    }
+    for (int p = 0; p < c->np; ++p) {
+        const Body* b = c->b + p;
+        double a[8] = {b->ceq[0], b->ceq[1], b->qeq[0], b->qeq[1],
+                       b->qeq[2], b->qeq[3], b->qeq[4], b->qeq[5]};
+        double G[36] = {0.0};
+        for (int u = 0; u < 8; ++u) {
+            double s = w * a[u];
+            for (int i = 0; s != 0.0 && i < 36; ++i) {
+                G[i] += s * b->Gu[u][i];
+            }
+        }
+        fb_beam_band_add_block(k->bridge->beam, k->Zi, b->node, G);
     }
 }
 
@@ -509,7 +669,7 @@ static void bridge_load(const Ctx* c, BridgeWork* k, int j, int g, int m) {
     for (int p = 0; p < c->np; ++p) {
         cplx F[6];
         double fr[6], fi[6], gr[6], gi[6];
-        body_load(c->b + p, j, F);
+        body_load(c->b + p, j, ctx_scale(c, j), F);
         for (int d = 0; d < 6; ++d) {
             fr[d] = creal(F[d]);
             fi[d] = cimag(F[d]);
@@ -546,21 +706,37 @@ static void bridge_motions(Ctx* c, BridgeWork* k, int j, int g, int m) {
 }
 
 /* |Z x - b| / |b| of the first right-hand side (Z the lower symmetric band, x its solution). */
-static double bridge_residual(const BridgeWork* k, int m) {
+static double bridge_residual(BridgeWork* k, int m) {
     const int n = k->n, kd = k->kd, ld = kd + 1;
     const double *zr = k->Zr->ab, *zi = k->Zi->ab;
+    double *xr = k->vr, *xi = k->vi, *yr = k->yr, *yi = k->yi;
+    for (int i = 0; i < n; ++i) {
+        xr[i] = k->br[(size_t)i * (size_t)m];
+        xi[i] = k->bi[(size_t)i * (size_t)m];
+        yr[i] = -k->b0r[i];
+        yi[i] = -k->b0i[i];
+    }
+    /* y = Z x - b column by column: the column below the diagonal (and the diagonal) times x_j,
+     * and its transpose (the symmetric upper part) dotted with x. */
+    for (int j = 0; j < n; ++j) {
+        const double* cr = zr + (size_t)ld * (size_t)j;
+        const double* ci = zi + (size_t)ld * (size_t)j;
+        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        double ar = xr[j], ai = xi[j], sr = 0.0, si = 0.0;
+        for (int t = 0; t <= km; ++t) {
+            yr[j + t] += cr[t] * ar - ci[t] * ai;
+            yi[j + t] += cr[t] * ai + ci[t] * ar;
+        }
+        for (int t = 1; t <= km; ++t) {
+            sr += cr[t] * xr[j + t] - ci[t] * xi[j + t];
+            si += cr[t] * xi[j + t] + ci[t] * xr[j + t];
+        }
+        yr[j] += sr;
+        yi[j] += si;
+    }
     double rr = 0.0, bb = 0.0;
     for (int i = 0; i < n; ++i) {
-        double sr = -k->b0r[i], si = -k->b0i[i];
-        int lo = i - kd > 0 ? i - kd : 0, hi = i + kd < n - 1 ? i + kd : n - 1;
-        for (int j = lo; j <= hi; ++j) {
-            size_t e = j <= i ? (size_t)(i - j) + (size_t)ld * (size_t)j
-                              : (size_t)(j - i) + (size_t)ld * (size_t)i;
-            double xr = k->br[(size_t)j * (size_t)m], xi = k->bi[(size_t)j * (size_t)m];
-            sr += zr[e] * xr - zi[e] * xi;
-            si += zr[e] * xi + zi[e] * xr;
-        }
-        rr += sr * sr + si * si;
+        rr += yr[i] * yr[i] + yi[i] * yi[i];
         bb += k->b0r[i] * k->b0r[i] + k->b0i[i] * k->b0i[i];
     }
     return bb > 0.0 ? sqrt(rr / bb) : sqrt(rr);
@@ -618,6 +794,9 @@ static fbStatus bridge_pass(Ctx* c, BridgeWork* k, BridgeVisit visit, void* user
             return fb_fail(FB_ERR_NUMERIC, msg, msg_size,
                            "spectral: the bridge's system is singular at %g rad/s", w);
         }
+        for (int p = 0; p < c->np; ++p) {
+            ctx_var(c, f, p);
+        }
         for (int g = 0; g < ng; ++g) {
             int j = c->order[g0 + g];
             bridge_motions(c, k, j, g, ng);
@@ -625,7 +804,8 @@ static fbStatus bridge_pass(Ctx* c, BridgeWork* k, BridgeVisit visit, void* user
                 visit(user, j, k);
             }
             for (int p = 0; p < c->np; ++p) {
-                body_gather(c->b + p, j, w);
+                body_gather(c->b + p, j, ctx_scale(c, j), w,
+                            c->var + ((size_t)f * (size_t)c->np + (size_t)p) * FB_SPECTRAL_SIGMAS);
             }
         }
     }
@@ -800,6 +980,9 @@ static fbStatus iterate(Ctx* c, BridgeWork* k, const fbSpectralDef* def, BridgeV
             Body* b = c->b + p;
             for (int s = 0; s < LINEARISED; ++s) {
                 double next = sqrt(b->sum[s]);
+                if (def->sigma_scale) {
+                    next *= def->sigma_scale[FB_SPECTRAL_SIGMAS * p + s];
+                }
                 if (sigma_used(b, s)) {
                     double d = fabs(next - b->sigma[s]) / fmax(next, 1e-300);
                     worst = next > 0.0 ? fmax(worst, d) : worst;
@@ -864,6 +1047,7 @@ void fb_spectral_result_destroy(fbSpectralResult* r) {
     free(r->cell_count);
     free(r->cell_channel);
     free(r->sigma);
+    free(r->variance_w);
     free(r->pontoon_s);
     free(r);
 }
@@ -894,8 +1078,10 @@ static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out
     r->cell_count = calloc((size_t)c->np, sizeof *r->cell_count);
     r->cell_channel = calloc((size_t)c->np, sizeof *r->cell_channel);
     r->sigma = calloc((size_t)c->np * FB_SPECTRAL_SIGMAS, sizeof *r->sigma);
+    size_t nv = F * (size_t)c->np * FB_SPECTRAL_SIGMAS;
+    r->variance_w = malloc(nv * sizeof *r->variance_w);
     if (!r->w || !r->dw || !r->channels || !r->S || !r->cell_count || !r->cell_channel ||
-        !r->sigma) {
+        !r->sigma || !r->variance_w) {
         fb_spectral_result_destroy(r);
         return FB_ERR_NOMEM;
     }
@@ -907,6 +1093,7 @@ static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out
         double hi = f + 1 < c->F ? r->w[f + 1] - r->w[f] : -1.0;
         r->dw[f] = lo > 0.0 && hi > 0.0 ? 0.5 * (lo + hi) : lo > 0.0 ? lo : hi > 0.0 ? hi : 1.0;
     }
+    memcpy(r->variance_w, c->var, nv * sizeof *r->variance_w);
     for (int p = 0; p < c->np; ++p) {
         memcpy(r->sigma + FB_SPECTRAL_SIGMAS * p, c->b[p].sigma, sizeof c->b[p].sigma);
         r->cell_count[p] = c->b[p].cells;
@@ -959,10 +1146,17 @@ static fbStatus acc_create(Acc* a, fbSpectralResult* r, int coherent) {
 
 /* A pontoon's rows of component j (elevations after the channels), the amplitude factor applied. */
 static void body_rows(const Ctx* c, const Body* b, int j, cplx* rows) {
+    double s = c->scale ? c->scale[j] : 1.0;
+    if (b->rows) {
+        const size_t nr = (size_t)b->cells + 1;
+        for (size_t q = 0; q < nr; ++q) {
+            rows[NCH + q] = s * b->rows[(size_t)j * nr + q];
+        }
+        return;
+    }
     const fbForcing* f = fb_sim_forcing(b->sim);
     int n = fb_forcing_row_count(f);
     fb_forcing_component(f, j, c->rre, c->rim);
-    double s = c->scale ? c->scale[j] : 1.0;
     for (int q = 0; q < n; ++q) {
         rows[q] = s * (c->rre[q] + I * c->rim[q]);
     }
@@ -987,13 +1181,13 @@ static void body_cell_means(fbSpectralResult* r, const Body* b, const double x[6
     }
 }
 
-/* Shared set-up: the components of a model's wave field, the scratch rows. */
-static fbStatus ctx_create(Ctx* c, const fbSim* first, int np, const fbSpectralDef* def) {
+/* Shared set-up: the components of a model's wave field, the scratch rows, the frequency groups
+ * with every component (the most any solve has). */
+static fbStatus ctx_create(Ctx* c, const fbSim* first, int np) {
     memset(c, 0, sizeof *c);
     const fbForcing* f = fb_sim_forcing(first);
     c->np = np;
     c->J = fb_forcing_component_count(f);
-    c->scale = def->amplitude;
     int rows = fb_forcing_row_count(f);
     size_t J = (size_t)(c->J > 0 ? c->J : 1);
     c->b = calloc((size_t)np, sizeof *c->b);
@@ -1006,7 +1200,30 @@ static fbStatus ctx_create(Ctx* c, const fbSim* first, int np, const fbSpectralD
     for (int j = 0; j < c->J; ++j) {
         c->w[j] = fb_forcing_component(f, j, c->rre, c->rim);
     }
+    fbStatus st = ctx_groups(c);
+    if (st == FB_OK) {
+        size_t F = (size_t)(c->F > 0 ? c->F : 1);
+        c->var = calloc(F * (size_t)np * FB_SPECTRAL_SIGMAS, sizeof *c->var);
+        c->wall = malloc(F * sizeof *c->wall);
+        st = c->var && c->wall ? FB_OK : FB_ERR_NOMEM;
+    }
+    for (int q = 0; st == FB_OK && q < c->F; ++q) {
+        c->wall[q] = c->w[c->order[c->start[q]]];
+    }
+    c->nw = c->F;
+    return st;
+}
+
+/* A solve's components: those of a non-zero amplitude factor, grouped. */
+static fbStatus ctx_select(Ctx* c, const double* scale) {
+    c->scale = scale;
     return ctx_groups(c);
+}
+
+/* Whether the pontoons' elevation rows fit the cache. */
+static int rows_cached(const Ctx* c, const fbSim* first) {
+    size_t cells = (size_t)fb_deck_cells(fb_sim_deck(first))->count + 1;
+    return (size_t)c->J * cells * (size_t)c->np * sizeof(cplx) <= ROWS_CACHE_MAX;
 }
 
 /* ---- One pontoon ----------------------------------------------------------------------------- */
@@ -1072,7 +1289,7 @@ static fbStatus sim_collect(const Ctx* c, fbSpectralResult* r, int coherent) {
             for (int d = 0; d < 3; ++d) {
                 result_add(&acc, SIM_ACC3 + d, f, -w * w * X[2 + d]);
             }
-            result_add(&acc, SIM_FZ_EXC, f, b->exc[6 * j + 2]);
+            result_add(&acc, SIM_FZ_EXC, f, ctx_scale(c, j) * b->exc[6 * j + 2]);
             body_add_cells(&acc, b, rows, j, f, SIM_CELLS);
         }
         acc_flush(&acc, f);
@@ -1086,42 +1303,6 @@ static fbStatus sim_collect(const Ctx* c, fbSpectralResult* r, int coherent) {
     }
     body_cell_means(r, b, x, SIM_CELLS);
     return FB_OK;
-}
-
-fbStatus fb_spectral_sim(const fbSim* sim, double alpha, const fbSpectralDef* def,
-                         fbSpectralResult** out, char* msg, size_t msg_size) {
-    *out = NULL;
-    if (fb_sim_flow_cells(sim)) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "model.deck: the frequency domain has the cell model only (not swe)");
-    }
-    /* The unit loads, the fixed point, the channels. */
-    Ctx c;
-    fbStatus st = ctx_create(&c, sim, 1, def);
-    if (st == FB_OK) {
-        st = body_setup(&c, c.b, sim, alpha);
-    }
-    int iterations = 0;
-    double change = 0.0;
-    if (st == FB_OK) {
-        st = iterate(&c, NULL, def, NULL, NULL, &iterations, &change, msg, msg_size);
-    }
-    fbSpectralResult* r = NULL;
-    if (st == FB_OK) {
-        st = result_create(&c, SIM_CELLS + c.b->cells, &r);
-    }
-    if (st == FB_OK) {
-        st = sim_collect(&c, r, def->coherent);
-    }
-    if (st == FB_OK) {
-        r->iterations = iterations;
-        r->change = change;
-        *out = r;
-    } else {
-        fb_spectral_result_destroy(r);
-    }
-    ctx_free(&c);
-    return st;
 }
 
 /* ---- The bridge ------------------------------------------------------------------------------ */
@@ -1293,9 +1474,58 @@ static fbStatus bridge_collect(const Ctx* c, const Stations* s, fbSpectralResult
     return FB_OK;
 }
 
-fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBridgeStation* stations,
-                            int station_count, const fbSpectralDef* def, fbSpectralResult** out,
-                            char* msg, size_t msg_size) {
+/* ---- Plans: a model's unit loads kept for many solves -----------------------------------------
+ */
+
+struct fbSpectralPlan {
+    Ctx c;
+    const fbBridgeSim* model; /* NULL: one pontoon */
+    BridgeWork k;
+    Stations s;
+    int iterations; /* of the last fb_spectral_plan_iterate */
+    double change;
+};
+
+void fb_spectral_plan_destroy(fbSpectralPlan* plan) {
+    if (!plan) {
+        return;
+    }
+    free(plan->s.Y);
+    free(plan->s.lo);
+    free(plan->s.map);
+    work_free(&plan->k);
+    ctx_free(&plan->c);
+    free(plan);
+}
+
+fbStatus fb_spectral_plan_sim(const fbSim* sim, double alpha, fbSpectralPlan** out, char* msg,
+                              size_t msg_size) {
+    *out = NULL;
+    if (fb_sim_flow_cells(sim)) {
+        return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                       "model.deck: the frequency domain has the cell model only (not swe)");
+    }
+    fbSpectralPlan* plan = calloc(1, sizeof *plan);
+    if (!plan) {
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency domain");
+    }
+    fbStatus st = ctx_create(&plan->c, sim, 1);
+    if (st == FB_OK) {
+        st = body_setup(&plan->c, plan->c.b, sim, alpha, rows_cached(&plan->c, sim));
+    }
+    if (st != FB_OK) {
+        fb_spectral_plan_destroy(plan);
+        return st == FB_ERR_NOMEM
+                   ? fb_fail(st, msg, msg_size, "out of memory for the frequency domain")
+                   : st;
+    }
+    *out = plan;
+    return FB_OK;
+}
+
+fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
+                                 const fbBridgeStation* stations, int station_count,
+                                 fbSpectralPlan** out, char* msg, size_t msg_size) {
     *out = NULL;
     const fbBridge* br = fb_bridge_sim_bridge(model);
     const int np = fb_bridge_sim_pontoon_count(model);
@@ -1307,61 +1537,129 @@ fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBrid
                            p + 1);
         }
     }
-    Ctx c;
-    BridgeWork k;
-    memset(&k, 0, sizeof k);
-    Stations s = {stations, station_count, 0, NULL, NULL, NULL};
-    fbStatus st = ctx_create(&c, fb_bridge_sim_pontoon(model, 0), np, def);
+    fbSpectralPlan* plan = calloc(1, sizeof *plan);
+    if (!plan) {
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency domain");
+    }
+    plan->model = model;
+    plan->s = (Stations){stations, station_count, 0, NULL, NULL, NULL};
+    Ctx* c = &plan->c;
+    fbStatus st = ctx_create(c, fb_bridge_sim_pontoon(model, 0), np);
+    int cache = st == FB_OK && rows_cached(c, fb_bridge_sim_pontoon(model, 0));
     for (int p = 0; st == FB_OK && p < np; ++p) {
-        Body* b = c.b + p;
-        st = body_setup(&c, b, fb_bridge_sim_pontoon(model, p), alpha);
+        Body* b = c->b + p;
+        st = body_setup(c, b, fb_bridge_sim_pontoon(model, p), alpha, cache);
         double h = br->pontoons[p].heading * FB_PI / 180.0;
         double R[9] = {sin(h), -cos(h), 0.0, cos(h), sin(h), 0.0, 0.0, 0.0, 1.0};
         memcpy(b->R, R, sizeof R);
         b->node = br->pontoons[p].body_node;
+        body_unit_blocks(b);
     }
     if (st == FB_OK) {
-        st = work_create(&c, model, &k);
+        st = work_create(c, model, &plan->k);
     }
     if (st == FB_OK) {
-        st = stations_map(&s, br, k.n, k.kd);
+        st = stations_map(&plan->s, br, plan->k.n, plan->k.kd);
     }
     if (st == FB_OK && station_count > 0) {
-        s.Y = malloc((size_t)(c.J > 0 ? c.J : 1) * (size_t)station_count * 4 * sizeof *s.Y);
-        st = s.Y ? FB_OK : FB_ERR_NOMEM;
+        plan->s.Y =
+            malloc((size_t)(c->J > 0 ? c->J : 1) * (size_t)station_count * 4 * sizeof *plan->s.Y);
+        st = plan->s.Y ? FB_OK : FB_ERR_NOMEM;
     }
-    int iterations = 0;
-    double change = 0.0;
+    if (st != FB_OK) {
+        fb_spectral_plan_destroy(plan);
+        return st == FB_ERR_NOMEM
+                   ? fb_fail(st, msg, msg_size, "out of memory for the frequency domain")
+                   : st;
+    }
+    *out = plan;
+    return FB_OK;
+}
+
+fbStatus fb_spectral_plan_iterate(fbSpectralPlan* plan, const fbSpectralDef* def, double* sigma,
+                                  double* change, char* msg, size_t msg_size) {
+    Ctx* c = &plan->c;
+    Stations* s = &plan->s;
+    /* The components of the solve, the fixed point. */
+    fbStatus st = ctx_select(c, def->amplitude);
+    plan->iterations = 0;
+    plan->change = 0.0;
     if (st == FB_OK) {
-        st = iterate(&c, &k, def, station_count > 0 ? stations_visit : NULL, &s, &iterations,
-                     &change, msg, msg_size);
+        st = plan->model ? iterate(c, &plan->k, def, s->count > 0 ? stations_visit : NULL, s,
+                                   &plan->iterations, &plan->change, msg, msg_size)
+                         : iterate(c, NULL, def, NULL, NULL, &plan->iterations, &plan->change, msg,
+                                   msg_size);
+    }
+    for (int p = 0; sigma && p < c->np; ++p) {
+        memcpy(sigma + FB_SPECTRAL_SIGMAS * p, c->b[p].sigma, sizeof c->b[p].sigma);
+    }
+    if (change) {
+        *change = plan->change;
+    }
+    return st;
+}
+
+fbStatus fb_spectral_plan_result(fbSpectralPlan* plan, const fbSpectralDef* def,
+                                 fbSpectralResult** out, char* msg, size_t msg_size) {
+    *out = NULL;
+    Ctx* c = &plan->c;
+    Stations* s = &plan->s;
+    int cells = 0;
+    for (int p = 0; p < c->np; ++p) {
+        cells += c->b[p].cells;
     }
     fbSpectralResult* r = NULL;
-    if (st == FB_OK) {
-        int cells = 0;
-        for (int p = 0; p < np; ++p) {
-            cells += c.b[p].cells;
+    fbStatus st =
+        result_create(c, plan->model ? 7 * c->np + 4 * s->count + cells : SIM_CELLS + cells, &r);
+    if (st == FB_OK && plan->model) {
+        bridge_channel_names(r, c, s->count);
+        st = bridge_collect(c, s, r, def->coherent);
+        if (st == FB_OK) {
+            st = bridge_mean(c, plan->model, s, r);
         }
-        st = result_create(&c, 7 * np + 4 * station_count + cells, &r);
+    } else if (st == FB_OK) {
+        st = sim_collect(c, r, def->coherent);
     }
-    if (st == FB_OK) {
-        bridge_channel_names(r, &c, station_count);
-        st = bridge_collect(&c, &s, r, def->coherent);
-    }
-    if (st == FB_OK) {
-        st = bridge_mean(&c, model, &s, r);
-    }
-    if (st == FB_OK) {
-        r->iterations = iterations;
-        r->change = change;
-        *out = r;
-    } else {
+    if (st != FB_OK) {
         fb_spectral_result_destroy(r);
+        return st == FB_ERR_NOMEM
+                   ? fb_fail(st, msg, msg_size, "out of memory for the frequency domain's result")
+                   : st;
     }
-    free(s.Y);
-    free(s.lo);
-    free(s.map);
-    work_free(&k);
-    ctx_free(&c);
+    r->iterations = plan->iterations;
+    r->change = plan->change;
+    *out = r;
+    return FB_OK;
+}
+
+fbStatus fb_spectral_plan_solve(fbSpectralPlan* plan, const fbSpectralDef* def,
+                                fbSpectralResult** out, char* msg, size_t msg_size) {
+    *out = NULL;
+    fbStatus st = fb_spectral_plan_iterate(plan, def, NULL, NULL, msg, msg_size);
+    return st == FB_OK ? fb_spectral_plan_result(plan, def, out, msg, msg_size) : st;
+}
+
+fbStatus fb_spectral_sim(const fbSim* sim, double alpha, const fbSpectralDef* def,
+                         fbSpectralResult** out, char* msg, size_t msg_size) {
+    fbSpectralPlan* plan = NULL;
+    fbStatus st = fb_spectral_plan_sim(sim, alpha, &plan, msg, msg_size);
+    if (st == FB_OK) {
+        st = fb_spectral_plan_solve(plan, def, out, msg, msg_size);
+    }
+    fb_spectral_plan_destroy(plan);
+    return st;
+}
+
+fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBridgeStation* stations,
+                            int station_count, const fbSpectralDef* def, fbSpectralResult** out,
+                            char* msg, size_t msg_size) {
+    *out = NULL;
+    fbSpectralPlan* plan = NULL;
+    fbStatus st =
+        fb_spectral_plan_bridge(model, alpha, stations, station_count, &plan, msg, msg_size);
+    if (st == FB_OK) {
+        st = fb_spectral_plan_solve(plan, def, out, msg, msg_size);
+    }
+    fb_spectral_plan_destroy(plan);
     return st;
 }

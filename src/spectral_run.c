@@ -10,7 +10,10 @@
 #include <freeboard/run.h>
 #include "bridge_run_private.h"
 
+#include "bridge_private.h"
+#include "forcing.h"
 #include "internal.h"
+#include "spectral_plan.h"
 
 /* The girder stations of a bridge case: its list, or one at each pontoon's girder node. */
 static fbStatus case_stations(const fbCaseDef* d, const fbBridge* bridge, fbBridgeStation** out,
@@ -56,6 +59,14 @@ static void case_resolve(fbCaseDef* d) {
     }
     d->waves.ramp = d->sim.ramp;
     d->sim.deck = FB_DECK_OFF;
+    /* The frequency domain takes A(w), B(w) from the table (the memory's own form); the time
+     * domain's state-space fit of the memory is not needed: the convolution's model has the same
+     * A_inf, and the instantaneous part K0 it puts into the bridge's damping band is taken out
+     * again (the same numbers to rounding). */
+    if (d->body.radiation_memory == FB_MEMORY_STATE_SPACE ||
+        d->body.radiation_memory == FB_MEMORY_STATE_SPACE_ONLY) {
+        d->body.radiation_memory = FB_MEMORY_CONVOLUTION;
+    }
 }
 
 /* The pontoons' arc lengths into a bridge's result. */
@@ -68,6 +79,22 @@ static fbStatus result_stations(fbSpectralResult* r, const fbBridge* br) {
         r->pontoon_s[p] = br->pontoons[p].station;
     }
     return FB_OK;
+}
+
+/* The first model of a refined case, kept so that the later rounds' models take its radiation
+ * memory (the same data, dt and memory time: the same numbers) instead of making it again
+ * (unit_prepare). */
+typedef struct Like {
+    fbBridgeSim* bridge;
+    fbSim* sim;
+    fbWaves* waves; /* the kept model's */
+} Like;
+
+static void like_free(Like* like) {
+    fb_bridge_sim_destroy(like->bridge);
+    fb_sim_destroy(like->sim);
+    fb_waves_destroy(like->waves);
+    memset(like, 0, sizeof *like);
 }
 
 /* The bridge's model and its solution. */
@@ -94,6 +121,19 @@ static fbStatus case_bridge(fbCaseDef* d, const fbWaves* waves, const fbSpectral
     free(st);
     fb_bridge_sim_destroy(model);
     return s;
+}
+
+/* The single pontoon's model and its solution. */
+static fbStatus case_sim(fbCaseDef* d, const fbWaves* waves, const fbSpectralDef* sdef,
+                         fbSpectralResult** out, char* msg, size_t msg_size) {
+    fbSim* sim = NULL;
+    fbStatus st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim,
+                                waves, &sim, msg, msg_size);
+    if (st == FB_OK) {
+        st = fb_spectral_sim(sim, d->model.alpha, sdef, out, msg, msg_size);
+    }
+    fb_sim_destroy(sim);
+    return st;
 }
 
 static int case_refinable(const fbCaseDef* d);
@@ -137,16 +177,11 @@ fbStatus fb_spectral_case(const fbCaseDef* def, const char* case_path, int frequ
     } else if (st == FB_OK && d->bridge.bridge.pontoon_count > 0) {
         st = case_bridge(d, waves, sdef, out, msg, msg_size);
     } else if (st == FB_OK) {
-        fbSim* sim = NULL;
-        st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim, waves,
-                           &sim, msg, msg_size);
-        if (st == FB_OK) {
-            st = fb_spectral_sim(sim, d->model.alpha, sdef, out, msg, msg_size);
-        }
-        fb_sim_destroy(sim);
+        st = case_sim(d, waves, sdef, out, msg, msg_size);
     }
     if (st == FB_OK && resolved) {
         *resolved = *d;
+        resolved->body.radiation_memory = def->body.radiation_memory; /* as the case asks */
     }
     fb_run_files_free(&files);
     fb_waves_destroy(waves);
@@ -417,6 +452,13 @@ static fbStatus sea_states_reused(fbCaseDef* cases, int count, const char* case_
         st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim, waves,
                            &sim, msg, msg_size);
     }
+    /* The plan: every unit component's loads once, each sea state weighting them. */
+    fbSpectralPlan* plan = NULL;
+    if (st == FB_OK) {
+        st = bridge ? fb_spectral_plan_bridge(bridge, d->model.alpha, stations, ns, &plan, msg,
+                                              msg_size)
+                    : fb_spectral_plan_sim(sim, d->model.alpha, &plan, msg, msg_size);
+    }
     double* a = st == FB_OK ? malloc((size_t)u.nf * (size_t)u.nb * sizeof *a) : NULL;
     if (st == FB_OK && !a) {
         st = FB_ERR_NOMEM;
@@ -444,9 +486,7 @@ static fbStatus sea_states_reused(fbCaseDef* cases, int count, const char* case_
         sd.sigma_start = prev ? prev->sigma : NULL; /* the neighbour's fixed point */
         fbSpectralResult* r = NULL;
         if (st == FB_OK) {
-            st = bridge ? fb_spectral_bridge(bridge, d->model.alpha, stations, ns, &sd, &r, msg,
-                                             msg_size)
-                        : fb_spectral_sim(sim, d->model.alpha, &sd, &r, msg, msg_size);
+            st = fb_spectral_plan_solve(plan, &sd, &r, msg, msg_size);
         }
         if (st == FB_OK && bridge) {
             st = result_stations(r, fb_bridge_sim_bridge(bridge));
@@ -461,6 +501,7 @@ static fbStatus sea_states_reused(fbCaseDef* cases, int count, const char* case_
     fb_spectral_result_destroy(prev);
     free(order);
     free(a);
+    fb_spectral_plan_destroy(plan);
     free(stations);
     fb_sim_destroy(sim);
     fb_bridge_sim_destroy(bridge);
@@ -543,35 +584,120 @@ static int case_refinable(const fbCaseDef* d) {
     return waves;
 }
 
-/* The case's model on the unit components of u and its solution weighted by its sea (the
- * weakest components cut as the time domain's band cuts them, or all kept). */
-static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sdef, int cut,
-                           fbSpectralResult** out, char* msg, size_t msg_size) {
-    fbWaves* waves = NULL;
-    double* a = malloc((size_t)u->nf * (size_t)u->nb * sizeof *a);
-    fbStatus st = a ? FB_OK : FB_ERR_NOMEM;
+/* The case's model on the unit components of a grid, its plan and the sea's weights, for one
+ * solve or several (the refined grid's passes). */
+typedef struct Prepared {
+    fbWaves* waves;
+    fbBridgeSim* bridge;
+    fbSim* sim;
+    int owned; /* 0: the model and its waves are the Like's */
+    fbBridgeStation* stations;
+    int ns;
+    fbSpectralPlan* plan;
+    double* a; /* the amplitude factors */
+} Prepared;
+
+static void prepared_free(Prepared* p) {
+    fb_spectral_plan_destroy(p->plan);
+    free(p->stations);
+    free(p->a);
+    if (p->owned) {
+        fb_bridge_sim_destroy(p->bridge);
+        fb_sim_destroy(p->sim);
+        fb_waves_destroy(p->waves);
+    }
+    memset(p, 0, sizeof *p);
+}
+
+/* The model of u's components weighted by the case's sea (the weakest components cut as the time
+ * domain's band cuts them, or all kept). `like` (may be NULL): its model gives the radiation
+ * memory; one made while it holds none is kept in it. */
+static fbStatus unit_prepare(fbCaseDef* d, const Unit* u, int cut, Like* like, Prepared* p,
+                             char* msg, size_t msg_size) {
+    memset(p, 0, sizeof *p);
+    p->owned = 1;
+    p->a = malloc((size_t)u->nf * (size_t)u->nb * sizeof *p->a);
+    fbStatus st = p->a ? FB_OK : FB_ERR_NOMEM;
     if (st == FB_OK) {
         st = fb_waves_create_unit(&d->waves, d->water.gravity, d->sim.ramp, u->nf * u->nb, u->w,
-                                  u->b, &waves, msg, msg_size);
+                                  u->b, &p->waves, msg, msg_size);
     }
     if (st == FB_OK) {
-        st = unit_amplitudes(u, d, cut, a, msg, msg_size);
+        st = unit_amplitudes(u, d, cut, p->a, msg, msg_size);
     }
-    fbSpectralDef sd = *sdef;
-    sd.amplitude = a;
     if (st == FB_OK && d->bridge.bridge.pontoon_count > 0) {
-        st = case_bridge(d, waves, &sd, out, msg, msg_size);
-    } else if (st == FB_OK) {
-        fbSim* sim = NULL;
-        st = fb_sim_create(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim, waves,
-                           &sim, msg, msg_size);
+        st = fb_bridge_sim_create_like(&d->bridge, &d->pontoon, &d->deck, &d->model, &d->water,
+                                       &d->body, &d->sim, p->waves, like ? like->bridge : NULL,
+                                       &p->bridge, msg, msg_size);
         if (st == FB_OK) {
-            st = fb_spectral_sim(sim, d->model.alpha, &sd, out, msg, msg_size);
+            st = case_stations(d, fb_bridge_sim_bridge(p->bridge), &p->stations, &p->ns, msg,
+                               msg_size);
         }
-        fb_sim_destroy(sim);
+        if (st == FB_OK) {
+            st = fb_spectral_plan_bridge(p->bridge, d->model.alpha, p->stations, p->ns, &p->plan,
+                                         msg, msg_size);
+        }
+    } else if (st == FB_OK) {
+        st = fb_sim_create_like(&d->pontoon, &d->deck, &d->model, &d->water, &d->body, &d->sim,
+                                p->waves, like ? like->sim : NULL, &p->sim, msg, msg_size);
+        if (st == FB_OK) {
+            st = fb_spectral_plan_sim(p->sim, d->model.alpha, &p->plan, msg, msg_size);
+        }
     }
-    fb_waves_destroy(waves);
-    free(a);
+    if (st == FB_OK && like && !like->bridge && !like->sim) {
+        /* Kept: the model and its waves live as long as the Like. */
+        like->bridge = p->bridge;
+        like->sim = p->sim;
+        like->waves = p->waves;
+        p->owned = 0;
+    }
+    if (st != FB_OK) {
+        prepared_free(p);
+    }
+    return st;
+}
+
+/* One solve of a prepared model with its sea's weights. */
+static fbStatus prepared_solve(const Prepared* p, const fbSpectralDef* sdef, fbSpectralResult** out,
+                               char* msg, size_t msg_size) {
+    fbSpectralDef sd = *sdef;
+    sd.amplitude = p->a;
+    fbStatus st = fb_spectral_plan_solve(p->plan, &sd, out, msg, msg_size);
+    if (st == FB_OK && p->bridge) {
+        st = result_stations(*out, fb_bridge_sim_bridge(p->bridge));
+        if (st != FB_OK) {
+            fb_spectral_result_destroy(*out);
+            *out = NULL;
+        }
+    }
+    return st;
+}
+
+/* The result of a prepared model's last fb_spectral_plan_iterate. */
+static fbStatus prepared_result(const Prepared* p, const fbSpectralDef* sdef,
+                                fbSpectralResult** out, char* msg, size_t msg_size) {
+    fbSpectralDef sd = *sdef;
+    sd.amplitude = p->a;
+    fbStatus st = fb_spectral_plan_result(p->plan, &sd, out, msg, msg_size);
+    if (st == FB_OK && p->bridge) {
+        st = result_stations(*out, fb_bridge_sim_bridge(p->bridge));
+        if (st != FB_OK) {
+            fb_spectral_result_destroy(*out);
+            *out = NULL;
+        }
+    }
+    return st;
+}
+
+/* The case's model on the unit components of u and its solution (unit_prepare's arguments). */
+static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sdef, int cut,
+                           Like* like, fbSpectralResult** out, char* msg, size_t msg_size) {
+    Prepared p;
+    fbStatus st = unit_prepare(d, u, cut, like, &p, msg, msg_size);
+    if (st == FB_OK) {
+        st = prepared_solve(&p, sdef, out, msg, msg_size);
+    }
+    prepared_free(&p);
     return st;
 }
 
@@ -580,6 +706,8 @@ static fbStatus unit_solve(fbCaseDef* d, const Unit* u, const fbSpectralDef* sde
 typedef struct Grid {
     int n, cap, channels;
     double *wq, *dq, *S; /* S: n x channels */
+    int nv;              /* pontoons x FB_SPECTRAL_SIGMAS */
+    double* V;           /* n x nv: the densities of the linearisation's variances */
     unsigned char* split;
     int* block;          /* n: the block of the first grid an interval lies in */
     int blocks;          /* REFINE_BLOCKS, or fewer intervals */
@@ -593,6 +721,7 @@ static void grid_free(Grid* g) {
     free(g->wq);
     free(g->dq);
     free(g->S);
+    free(g->V);
     free(g->split);
     free(g->block);
     free(g->block_width);
@@ -610,11 +739,13 @@ static fbStatus grid_reserve(Grid* g, int n) {
     g->dq = dq ? dq : g->dq;
     double* S = realloc(g->S, (size_t)cap * (size_t)g->channels * sizeof *S);
     g->S = S ? S : g->S;
+    double* V = realloc(g->V, (size_t)cap * (size_t)g->nv * sizeof *V);
+    g->V = V ? V : g->V;
     unsigned char* split = realloc(g->split, (size_t)cap);
     g->split = split ? split : g->split;
     int* block = realloc(g->block, (size_t)cap * sizeof *block);
     g->block = block ? block : g->block;
-    if (!wq || !dq || !S || !split || !block) {
+    if (!wq || !dq || !S || !V || !split || !block) {
         return FB_ERR_NOMEM;
     }
     g->cap = cap;
@@ -629,6 +760,10 @@ static void grid_take(Grid* g, int q, const fbSpectralResult* r, int f) {
         S[c] = f < 0
                    ? 0.0
                    : r->S[(size_t)c * (size_t)r->frequency_count + (size_t)f] * r->dw[f] / g->dq[q];
+    }
+    double* V = g->V + (size_t)q * (size_t)g->nv;
+    for (int i = 0; i < g->nv; ++i) {
+        V[i] = f < 0 ? 0.0 : r->variance_w[(size_t)f * (size_t)g->nv + (size_t)i] / g->dq[q];
     }
 }
 
@@ -665,6 +800,7 @@ static void grid_moments(Grid* g) {
 static fbStatus grid_start(Grid* g, const Unit* u, const fbSpectralResult* r) {
     memset(g, 0, sizeof *g);
     g->channels = r->channel_count;
+    g->nv = r->pontoon_count * FB_SPECTRAL_SIGMAS;
     g->blocks = u->nf < REFINE_BLOCKS ? u->nf : REFINE_BLOCKS;
     g->m0 = malloc((size_t)g->channels * sizeof *g->m0);
     g->block_width = calloc((size_t)g->blocks, sizeof *g->block_width);
@@ -726,29 +862,24 @@ static int grid_split(Grid* g, const fbSpectralResult* r) {
         free(change);
         return -1;
     }
-    /* From the end backwards, so that the intervals move up in place. */
-    for (int q = g->n - 1, k = n - 1; q >= 0; --q) {
-        int blk = g->block[q];
-        g->block[k] = blk;
+    /* The middle third keeps its interval's place and densities, the outer thirds go to the end
+     * (the intervals are ordered by frequency only in grid_unit): nothing is moved. */
+    const int old = g->n;
+    for (int q = 0, k = old; q < old; ++q) {
         if (!g->split[q]) {
-            g->wq[k] = g->wq[q];
-            g->dq[k] = g->dq[q];
-            memmove(g->S + (size_t)k * C, g->S + (size_t)q * C, C * sizeof *g->S);
-            k--;
             continue;
         }
+        int blk = g->block[q];
         double w = g->wq[q], d = g->dq[q] / 3.0;
-        memmove(g->S + (size_t)(k - 1) * C, g->S + (size_t)q * C, C * sizeof *g->S);
-        for (int i = 1; i >= -1; --i, --k) {
+        g->dq[q] = d;
+        for (int i = -1; i <= 1; i += 2, ++k) {
             g->wq[k] = w + i * d;
             g->dq[k] = d;
             g->block[k] = blk;
-            if (i != 0) {
-                grid_take(g, k, r, result_frequency(r, g->wq[k]));
-            }
+            grid_take(g, k, r, result_frequency(r, g->wq[k]));
         }
         /* The change of the interval's contribution to each m0, summed over its block. */
-        const double *L = g->S + (size_t)(k + 1) * C, *M = L + C, *R = M + C;
+        const double *L = g->S + (size_t)(k - 2) * C, *M = g->S + (size_t)q * C, *R = L + C;
         double* sum = change + (size_t)blk * C;
         for (size_t c = 0; c < C; ++c) {
             sum[c] += (L[c] + R[c] - 2.0 * M[c]) * d;
@@ -779,6 +910,11 @@ static int grid_split(Grid* g, const fbSpectralResult* r) {
     return flagged;
 }
 
+/* An interval of the grid, its midpoint first (ordered by cmp_double). */
+typedef struct Interval {
+    double w, d;
+} Interval;
+
 /* The refined grid as unit components. */
 static fbStatus grid_unit(const Grid* g, const Unit* base, Unit* u) {
     memset(u, 0, sizeof *u);
@@ -791,14 +927,26 @@ static fbStatus grid_unit(const Grid* g, const Unit* base, Unit* u) {
         return FB_ERR_NOMEM;
     }
     memcpy(u->beta, base->beta, (size_t)u->nb * sizeof *u->beta);
-    memcpy(u->wq, g->wq, (size_t)g->n * sizeof *u->wq);
-    memcpy(u->dq, g->dq, (size_t)g->n * sizeof *u->dq);
+    /* The intervals in the order of their frequencies. */
+    Interval* iv = malloc((size_t)g->n * sizeof *iv);
+    if (!iv) {
+        return FB_ERR_NOMEM;
+    }
+    for (int q = 0; q < g->n; ++q) {
+        iv[q] = (Interval){g->wq[q], g->dq[q]};
+    }
+    qsort(iv, (size_t)g->n, sizeof *iv, cmp_double);
+    for (int q = 0; q < g->n; ++q) {
+        u->wq[q] = iv[q].w;
+        u->dq[q] = iv[q].d;
+    }
+    free(iv);
     return unit_components(u);
 }
 
 /* The rounds of splitting with the linearisation of `sigma` held. */
 static fbStatus grid_refine(fbCaseDef* d, Grid* g, const Unit* base, const fbSpectralDef* sdef,
-                            const double* sigma, char* msg, size_t msg_size) {
+                            const double* sigma, Like* like, char* msg, size_t msg_size) {
     fbSpectralDef sd = *sdef;
     sd.sigma_start = sigma;
     sd.fixed = 1;
@@ -812,7 +960,7 @@ static fbStatus grid_refine(fbCaseDef* d, Grid* g, const Unit* base, const fbSpe
         fbSpectralResult* r = NULL;
         st = grid_new_unit(g, base, &u);
         if (st == FB_OK) {
-            st = unit_solve(d, &u, &sd, 0, &r, msg, msg_size);
+            st = unit_solve(d, &u, &sd, 0, like, &r, msg, msg_size);
         }
         if (st == FB_OK) {
             flagged = grid_split(g, r);
@@ -826,17 +974,114 @@ static fbStatus grid_refine(fbCaseDef* d, Grid* g, const Unit* base, const fbSpe
     return st;
 }
 
+/* The standard deviations of the linearisation on the refined grid (the square roots of its
+ * variances). */
+static void grid_sigma(const Grid* g, double* sigma) {
+    for (int i = 0; i < g->nv; ++i) {
+        double v = 0.0;
+        for (int q = 0; q < g->n; ++q) {
+            v += g->V[(size_t)q * (size_t)g->nv + (size_t)i] * g->dq[q];
+        }
+        sigma[i] = sqrt(v);
+    }
+}
+
+/* The final grid's fixed point by defect correction (docs/theory.md, "The directional sea"): the
+ * first grid's fixed point with its standard deviations scaled by rho (the refined grid's over
+ * the first grid's at the same linearisation) predicts the refined grid's; one pass of the
+ * refined grid with that linearisation is the answer when its standard deviations change by no
+ * more than the tolerance, else rho is corrected by that pass and the prediction made again. */
+#define CORRECTIONS 3
+
+static fbStatus refined_fixed_point(const Prepared* base, const Prepared* fine,
+                                    const fbSpectralDef* sdef, const fbSpectralResult* first,
+                                    double* rho, fbSpectralResult** out, int* passes, char* msg,
+                                    size_t msg_size) {
+    const size_t nv = (size_t)first->pontoon_count * FB_SPECTRAL_SIGMAS;
+    double* sigma = malloc(2 * nv * sizeof *sigma);
+    if (!sigma) {
+        return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the linearisation");
+    }
+    double* next = sigma + nv; /* a check's standard deviations */
+    memcpy(sigma, first->sigma, nv * sizeof *sigma);
+    fbStatus st = FB_OK;
+    for (int k = 0; st == FB_OK && k < CORRECTIONS; ++k) {
+        /* The prediction: the first grid's fixed point, corrected (a tighter tolerance, so that
+         * the prediction's own error does not decide the check). */
+        fbSpectralDef sd = *sdef;
+        sd.sigma_start = sigma;
+        sd.sigma_scale = rho;
+        sd.tolerance = 0.1 * sdef->tolerance;
+        fbSpectralResult* c = NULL;
+        st = prepared_solve(base, &sd, &c, msg, msg_size);
+        if (st != FB_OK) {
+            break;
+        }
+        *passes += c->iterations;
+        memcpy(sigma, c->sigma, nv * sizeof *sigma);
+        fb_spectral_result_destroy(c);
+        /* The check: one pass of the refined grid with the predicted linearisation (its
+         * channels only when it holds). */
+        sd = *sdef;
+        sd.sigma_start = sigma;
+        sd.fixed = 1;
+        sd.amplitude = fine->a;
+        double change = 0.0;
+        st = fb_spectral_plan_iterate(fine->plan, &sd, next, &change, msg, msg_size);
+        if (st != FB_OK) {
+            break;
+        }
+        *passes += 1;
+        if (change <= sdef->tolerance) {
+            free(sigma);
+            return prepared_result(fine, &sd, out, msg, msg_size);
+        }
+        /* rho corrected by the pass: its standard deviations over the first grid's there
+         * (sigma / rho, the prediction unscaled). The next start is the pass's, with the first
+         * grid's fluid velocities (so that it is not scaled again). */
+        for (size_t i = 0; i < nv; ++i) {
+            double c0 = rho[i] > 0.0 ? sigma[i] / rho[i] : 0.0;
+            rho[i] = next[i] > 0.0 && c0 > 0.0 ? next[i] / c0 : 1.0;
+            sigma[i] = i % FB_SPECTRAL_SIGMAS < FB_SPECTRAL_SIGMAS - 2 ? next[i] : first->sigma[i];
+        }
+    }
+    /* Not there: the refined grid iterated to its own fixed point from the last pass. */
+    if (st == FB_OK) {
+        fbSpectralDef sd = *sdef;
+        sd.sigma_start = sigma;
+        st = prepared_solve(fine, &sd, out, msg, msg_size);
+        if (st == FB_OK) {
+            *passes += (*out)->iterations;
+        }
+    }
+    free(sigma);
+    return st;
+}
+
 static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef* sdef,
                              fbSpectralResult** out, char* msg, size_t msg_size) {
     Unit base, fine;
     memset(&fine, 0, sizeof fine);
     Grid g;
     memset(&g, 0, sizeof g);
+    Like like;
+    memset(&like, 0, sizeof like);
     fbSpectralResult* first = NULL;
+    double* rho = NULL;
+    Prepared pb, pf; /* the first grid's and the refined grid's models */
+    memset(&pb, 0, sizeof pb);
+    memset(&pf, 0, sizeof pf);
     /* The first grid to its fixed point, its refinement, the final grid to its own. */
     fbStatus st = unit_make(d, 1, frequencies, &base, msg, msg_size);
     if (st == FB_OK) {
-        st = unit_solve(d, &base, sdef, 0, &first, msg, msg_size);
+        st = unit_prepare(d, &base, 0, &like, &pb, msg, msg_size);
+    }
+    if (st == FB_OK) {
+        /* Converged tighter than asked, so that the refinement's linearisation and the first
+         * grid's last pass agree (the prediction below takes both). */
+        fbSpectralDef sd = *sdef;
+        sd.tolerance = 0.01 * sdef->tolerance;
+        st = prepared_solve(&pb, &sd, &first, msg, msg_size);
     }
     if (st == FB_OK) {
         st = grid_start(&g, &base, first) == FB_OK
@@ -844,20 +1089,40 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
                  : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the frequency grid");
     }
     if (st == FB_OK) {
-        st = grid_refine(d, &g, &base, sdef, first->sigma, msg, msg_size);
+        st = grid_refine(d, &g, &base, sdef, first->sigma, &like, msg, msg_size);
     }
     if (st == FB_OK) {
         st = grid_unit(&g, &base, &fine);
     }
+    /* The channels' densities have decided the grid: their memory goes to the refined grid's
+     * model (the heap keeps it, cmd_spectral.c) before that is made. */
+    free(g.S);
+    g.S = NULL;
     if (st == FB_OK) {
-        fbSpectralDef sd = *sdef;
-        sd.sigma_start = first->sigma;
-        st = unit_solve(d, &fine, &sd, 0, out, msg, msg_size);
+        st = unit_prepare(d, &fine, 0, &like, &pf, msg, msg_size);
     }
     if (st == FB_OK) {
-        (*out)->iterations += first->iterations;
+        rho = malloc((size_t)g.nv * sizeof *rho);
+        st = rho ? FB_OK : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the grid");
     }
+    int passes = 0;
+    if (st == FB_OK) {
+        /* rho of the refinement's linearisation (the first grid's fixed point). */
+        grid_sigma(&g, rho);
+        for (int i = 0; i < g.nv; ++i) {
+            double c = first->sigma[i];
+            rho[i] = rho[i] > 0.0 && c > 0.0 ? rho[i] / c : 1.0;
+        }
+        st = refined_fixed_point(&pb, &pf, sdef, first, rho, out, &passes, msg, msg_size);
+    }
+    if (st == FB_OK) {
+        (*out)->iterations = first->iterations + passes;
+    }
+    free(rho);
     fb_spectral_result_destroy(first);
+    prepared_free(&pf);
+    prepared_free(&pb);
+    like_free(&like);
     grid_free(&g);
     unit_free(&fine);
     unit_free(&base);
