@@ -62,6 +62,14 @@ struct fbSwe {
     int *cut_i, *cut_j;     /* the high cell's column and row */
     unsigned char* cut_dir; /* 0 x face, 1 y face */
     double* cut_closed;     /* len - ap [m] */
+    /* The edge cell of each probe: its column and row (the cell that takes the inflow). */
+    int *probe_ci, *probe_cj;
+    /* Compact lists for the loads, in the cell numbering's order: the cells with bottom (their
+     * centres and bottom areas), and among them the fluid cells (index, centre, capacity). */
+    int geo_count, wet_count;
+    double *geo_x, *geo_y, *geo_area;
+    int* wet_idx;
+    double *wet_x, *wet_y, *wet_cap;
 };
 
 struct fbSweState {
@@ -349,6 +357,15 @@ void fb_swe_destroy(fbSwe* s) {
     free(s->px);
     free(s->py);
     free(s->pan);
+    free(s->probe_ci);
+    free(s->probe_cj);
+    free(s->geo_x);
+    free(s->geo_y);
+    free(s->geo_area);
+    free(s->wet_idx);
+    free(s->wet_x);
+    free(s->wet_y);
+    free(s->wet_cap);
     free(s);
 }
 
@@ -372,8 +389,19 @@ static fbStatus alloc_grid(fbSwe* s) {
     s->px = malloc((nxf + nyf) * sizeof *s->px);
     s->py = malloc((nxf + nyf) * sizeof *s->py);
     s->pan = malloc((nxf + nyf) * sizeof *s->pan);
+    s->probe_ci = malloc((nxf + nyf) * sizeof *s->probe_ci);
+    s->probe_cj = malloc((nxf + nyf) * sizeof *s->probe_cj);
+    s->geo_x = malloc((size_t)n * sizeof *s->geo_x);
+    s->geo_y = malloc((size_t)n * sizeof *s->geo_y);
+    s->geo_area = malloc((size_t)n * sizeof *s->geo_area);
+    s->wet_idx = malloc((size_t)n * sizeof *s->wet_idx);
+    s->wet_x = malloc((size_t)n * sizeof *s->wet_x);
+    s->wet_y = malloc((size_t)n * sizeof *s->wet_y);
+    s->wet_cap = malloc((size_t)n * sizeof *s->wet_cap);
     if (!s->fluid || !s->inner || !s->cap || !s->inv_cap || !s->kappa || !s->xtype || !s->xap ||
-        !s->xprobe || !s->ytype || !s->yap || !s->yprobe || !s->px || !s->py || !s->pan) {
+        !s->xprobe || !s->ytype || !s->yap || !s->yprobe || !s->px || !s->py || !s->pan ||
+        !s->probe_ci || !s->probe_cj || !s->geo_x || !s->geo_y || !s->geo_area || !s->wet_idx ||
+        !s->wet_x || !s->wet_y || !s->wet_cap) {
         return FB_ERR_NOMEM;
     }
     for (size_t f = 0; f < nxf; ++f) {
@@ -474,6 +502,8 @@ static void build_faces(fbSwe* s, const fbPontoonDef* p, const fbDeckModelDef* m
                 ap[f] = len * w;
                 int k = s->probe_count++;
                 probe[f] = k;
+                s->probe_ci[k] = a % nx;
+                s->probe_cj[k] = a / nx;
                 s->px[k] = fx;
                 s->py[k] = fy;
                 /* nu as the cell model takes it (deck.c): constant, the tables by the probe's
@@ -591,6 +621,23 @@ static void build_capacities(fbSwe* s) {
         s->kappa[i] = s->cap[i] / area;
         s->deck_area += s->cap[i];
         s->fluid_count += s->fluid[i];
+    }
+    s->geo_count = s->wet_count = 0;
+    for (int i = 0; i < s->n; ++i) {
+        if (c->bottom_area[i] <= 0.0) {
+            continue;
+        }
+        int g = s->geo_count++;
+        s->geo_x[g] = c->x[i];
+        s->geo_y[g] = c->y[i];
+        s->geo_area[g] = c->bottom_area[i];
+        if (s->fluid[i]) {
+            int w = s->wet_count++;
+            s->wet_idx[w] = i;
+            s->wet_x[w] = c->x[i];
+            s->wet_y[w] = c->y[i];
+            s->wet_cap[w] = s->cap[i];
+        }
     }
 }
 
@@ -1350,18 +1397,29 @@ static int set_ranges(const fbSwe* s, fbSweState* st) {
     return any;
 }
 
-/* Wet extents of every row by a full scan: cells deeper than h_film (thinner films are left in
- * place until wetter cells come within reach; their water stays counted). */
+/* Wet extents of every row: cells deeper than h_film (thinner films are left in place until
+ * wetter cells come within reach; their water stays counted). The first from the left, the last
+ * from the right. */
 static void scan_wet(const fbSwe* s, fbSweState* st) {
+    const int nx = s->nx;
+    const double hfilm = s->def.h_film;
     for (int j = 0; j < s->ny; ++j) {
-        st->wmin[j] = INT_MAX;
-        st->wmax[j] = -1;
-        for (int i = 0; i < s->nx; ++i) {
-            if (st->h[i + s->nx * j] > s->def.h_film) {
-                st->wmin[j] = i < st->wmin[j] ? i : st->wmin[j];
-                st->wmax[j] = i;
-            }
+        const double* row = st->h + (size_t)nx * j;
+        int first = 0;
+        while (first < nx && !(row[first] > hfilm)) {
+            ++first;
         }
+        if (first == nx) {
+            st->wmin[j] = INT_MAX;
+            st->wmax[j] = -1;
+            continue;
+        }
+        int last = nx - 1;
+        while (!(row[last] > hfilm)) {
+            --last;
+        }
+        st->wmin[j] = first;
+        st->wmax[j] = last;
     }
 }
 
@@ -1380,23 +1438,13 @@ static void scan_edges(const fbSwe* s, fbSweState* st, const fbDeckInput* in,
     int fl;
     forcing_at(s, st, in, ex, 0.0, &f0, &fl);
     forcing_at(s, st, in, ex, 1.0, &f1, &fl);
-    for (int dir = 0; dir < 2; ++dir) {
-        int fnx = dir == 0 ? s->nx + 1 : s->nx, fny = dir == 0 ? s->ny : s->ny + 1;
-        const unsigned char* type = dir == 0 ? s->xtype : s->ytype;
-        const int* probe = dir == 0 ? s->xprobe : s->yprobe;
-        for (int j = 0; j < fny; ++j) {
-            for (int i = 0; i < fnx; ++i) {
-                int fidx = i + fnx * j, k = probe[fidx];
-                if (k < 0 || (outside_depth(s, &f0, k) <= 0.0 && outside_depth(s, &f1, k) <= 0.0)) {
-                    continue;
-                }
-                int lowside = type[fidx] == FACE_EDGE_LO;
-                int ci = dir == 0 ? (lowside ? i - 1 : i) : i;
-                int cj = dir == 0 ? j : (lowside ? j - 1 : j);
-                st->emin[cj] = ci < st->emin[cj] ? ci : st->emin[cj];
-                st->emax[cj] = ci > st->emax[cj] ? ci : st->emax[cj];
-            }
+    for (int k = 0; k < s->probe_count; ++k) {
+        if (outside_depth(s, &f0, k) <= 0.0 && outside_depth(s, &f1, k) <= 0.0) {
+            continue;
         }
+        int ci = s->probe_ci[k], cj = s->probe_cj[k];
+        st->emin[cj] = ci < st->emin[cj] ? ci : st->emin[cj];
+        st->emax[cj] = ci > st->emax[cj] ? ci : st->emax[cj];
     }
 }
 
@@ -1432,6 +1480,7 @@ static int finish_substep(const fbSwe* s, fbSweState* st) {
     int ok = 1;
     for (int j = 0; j < s->ny; ++j) {
         int wmin = INT_MAX, wmax = -1;
+        double nonfinite = 0.0;
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
             int k = i + s->nx * j;
             double hk = st->h[k];
@@ -1446,8 +1495,10 @@ static int finish_substep(const fbSwe* s, fbSweState* st) {
                 wmin = i < wmin ? i : wmin;
                 wmax = i;
             }
-            ok = ok && isfinite(hk) && isfinite(st->hu[k]) && isfinite(st->hv[k]);
+            /* x - x is 0 for a finite x and NaN otherwise: one test for the row at its end. */
+            nonfinite += (hk - hk) + (st->hu[k] - st->hu[k]) + (st->hv[k] - st->hv[k]);
         }
+        ok = ok && nonfinite == 0.0;
         if (st->lo[j] <= st->hi[j]) {
             st->wmin[j] = wmin;
             st->wmax[j] = wmax;
@@ -1658,55 +1709,75 @@ static void symmetrise(double m[3][3]) {
 }
 
 void fb_swe_loads(const fbSwe* s, const fbSweState* st, const fbDeckInput* in, fbDeckLoads* out) {
-    const fbCells* c = s->cells;
     const double eta3 = in->eta[0], eta4 = in->eta[1], eta5 = in->eta[2];
     const double acc3 = in->acc[0], acc4 = in->acc[1], acc5 = in->acc[2];
-    const double rho = s->rho, g = s->g, hdry = s->def.h_dry;
+    const double rho = s->rho, g = s->g, hdry = s->def.h_dry, hfilm = s->def.h_film;
     memset(out, 0, sizeof *out);
     double chi_max = -INFINITY, clearance_min = INFINITY;
     double kw = 0.0, kwy = 0.0, kwx = 0.0; /* sums for the free-surface tangent */
     double K[3][3] = {{0}};
 
-    for (int i = 0; i < s->n; ++i) {
-        double x = c->x[i], y = c->y[i];
-        double zp = eta3 + y * eta4 - x * eta5;
-        if (c->bottom_area[i] <= 0.0) {
-            continue;
-        }
-        /* Geometry: deck clearance, bottom out of the water (eq. 12), as fb_deck_loads. */
+    /* Geometry over the cells with bottom: deck clearance, bottom out of the water (eq. 12),
+     * as fb_deck_loads. The clearances first (no branch); the emerged cells, which a pontoon
+     * afloat rarely has, in a second pass only when the highest bottom point is out. */
+    const double* restrict gx = s->geo_x;
+    const double* restrict gy = s->geo_y;
+    int submerged = 0;
+    double zp_max = -INFINITY;
+    for (int k = 0; k < s->geo_count; ++k) {
+        double zp = eta3 + gy[k] * eta4 - gx[k] * eta5;
         double clearance = s->s0 + zp;
         clearance_min = clearance < clearance_min ? clearance : clearance_min;
-        out->submerged_cells += clearance < 0.0;
-        double rise = zp - s->draft;
-        if (rise > 0.0) {
-            double fr = rho * g * c->bottom_area[i] * rise;
-            ++out->emerged_cells;
-            out->dFz += fr;
-            out->dMx += y * fr;
-            out->dMy -= x * fr;
-            add_outer(out->corr_tangent, rho * g * c->bottom_area[i], y, -x);
+        submerged += clearance < 0.0;
+        zp_max = zp > zp_max ? zp : zp_max;
+    }
+    out->submerged_cells = submerged;
+    if (zp_max - s->draft > 0.0) {
+        for (int k = 0; k < s->geo_count; ++k) {
+            double x = gx[k], y = gy[k];
+            double rise = eta3 + y * eta4 - x * eta5 - s->draft;
+            if (rise > 0.0) {
+                double fr = rho * g * s->geo_area[k] * rise;
+                ++out->emerged_cells;
+                out->dFz += fr;
+                out->dMx += y * fr;
+                out->dMy -= x * fr;
+                add_outer(out->corr_tangent, rho * g * s->geo_area[k], y, -x);
+            }
         }
+    }
 
-        /* The water: pressure rho (g + zdd_p) h over the cell's capacity, eq. 6. */
-        double h = st->h[i];
-        if (!s->fluid[i] || h <= 0.0) {
+    /* The water: pressure rho (g + zdd_p) h over the cell's capacity, eq. 6, over the fluid
+     * cells that hold water. */
+    const double* restrict hh = st->h;
+    const int* restrict widx = s->wet_idx;
+    const double* restrict wx = s->wet_x;
+    const double* restrict wy = s->wet_y;
+    const double* restrict wcap = s->wet_cap;
+    int wet = 0, cut = 0;
+    double hmax = 0.0, mass = 0.0, mx = 0.0, my = 0.0, mxx = 0.0, myy = 0.0, mxy = 0.0;
+    double fzs = 0.0, mxs = 0.0, mys = 0.0, I[3][3] = {{0}};
+    for (int k = 0; k < s->wet_count; ++k) {
+        double h = hh[widx[k]];
+        if (h <= 0.0) {
             continue;
         }
-        double a = s->cap[i], m = rho * h * a, geff = g + acc3 + y * acc4 - x * acc5;
-        out->wet_cells += h > s->def.h_film;
-        out->H_max = h > out->H_max ? h : out->H_max;
-        out->mass += m;
-        out->mass_x += m * x;
-        out->mass_y += m * y;
-        out->mass_xx += m * x * x;
-        out->mass_yy += m * y * y;
-        out->mass_xy += m * x * y;
+        double x = wx[k], y = wy[k];
+        double a = wcap[k], m = rho * h * a, geff = g + acc3 + y * acc4 - x * acc5;
+        wet += h > hfilm;
+        hmax = h > hmax ? h : hmax;
+        mass += m;
+        mx += m * x;
+        my += m * y;
+        mxx += m * x * x;
+        myy += m * y * y;
+        mxy += m * x * y;
         if (geff >= 0.0) {
             double fz = -m * geff;
-            out->Fz += fz;
-            out->Mx += y * fz;
-            out->My -= x * fz;
-            add_outer(out->inertia, m, y, -x);
+            fzs += fz;
+            mxs += y * fz;
+            mys -= x * fz;
+            add_outer(I, m, y, -x);
             if (h > hdry) {
                 double w = rho * geff * a;
                 kw += w;
@@ -1715,9 +1786,22 @@ void fb_swe_loads(const fbSwe* s, const fbSweState* st, const fbDeckInput* in, f
                 add_outer(K, w, y, -x);
             }
         } else {
-            out->cut_cells += h > s->def.h_film;
+            cut += h > hfilm;
         }
     }
+    out->wet_cells = wet;
+    out->cut_cells = cut;
+    out->H_max = hmax;
+    out->mass = mass;
+    out->mass_x = mx;
+    out->mass_y = my;
+    out->mass_xx = mxx;
+    out->mass_yy = myy;
+    out->mass_xy = mxy;
+    out->Fz = fzs;
+    out->Mx = mxs;
+    out->My = mys;
+    memcpy(out->inertia, I, sizeof I);
 
     /* Upwell at the edge probes, eq. 3. */
     for (int k = 0; k < s->probe_count; ++k) {
