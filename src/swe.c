@@ -14,6 +14,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The clearance pass of the loads as a vector loop where the compiler takes OpenMP's simd
+ * directive (-fopenmp-simd, CMakeLists.txt): minima, maxima and an integer count, whose result
+ * does not depend on the order of the cells. */
+#ifdef FB_SWE_SIMD
+#define FB_SWE_SIMD_REDUCE                                                                         \
+    _Pragma("omp simd reduction(min : clearance_min) reduction(max : zp_max) reduction(+ : "       \
+            "submerged)")
+#else
+#define FB_SWE_SIMD_REDUCE
+#endif
+
 /* Face types: no fluid either side, between two fluid cells, deck edge or wall with the fluid
  * cell on the low (-x or -y) or the high side. */
 enum {
@@ -1019,12 +1030,13 @@ static void reconstruct(const fbSwe* s, fbSweState* st, const double* h, const d
             double hk = h[k], ek = pe[k], uk = pu[k], vk = pv[k];
             double shx = 0, sex = 0, sux = 0, svx = 0, shy = 0, sey = 0, suy = 0, svy = 0;
             if (second) {
-                int w = (m & 1u) && i - 1 >= lo, e = (m & 2u) && i + 1 <= hi;
-                int so = (m & 4u) && i >= slo && i <= shi, no = (m & 8u) && i >= nlo && i <= nhi;
+                /* 0 or 1 without short-circuits (bitwise and of comparisons). */
+                int w = (int)(m & 1u) & (i > lo), e = (int)((m >> 1) & 1u) & (i < hi);
+                int so = (int)((m >> 2) & 1u) & (i >= slo) & (i <= shi);
+                int no = (int)((m >> 3) & 1u) & (i >= nlo) & (i <= nhi);
                 /* A closed or inactive side takes the cell itself (a zero difference): index
-                 * selects and no loads under conditions, so the loop has no branches. */
-                int kw = w ? k - 1 : k, ke = e ? k + 1 : k, ks = so ? k - nx : k;
-                int kn = no ? k + nx : k;
+                 * arithmetic and no loads under conditions, so the loop has no branches. */
+                int kw = k - w, ke = k + e, ks = k - so * nx, kn = k + no * nx;
                 shx = minmod(hk - h[kw], h[ke] - hk);
                 sex = minmod(ek - pe[kw], pe[ke] - ek);
                 sux = minmod(uk - pu[kw], pu[ke] - uk);
@@ -1474,6 +1486,47 @@ static int stage_update(const fbSwe* s, const fbSweState* st, const double* h0, 
     return 1;
 }
 
+/* The update u = u + dt r / cap of a single-stage sub-step over the active cells, in place: the
+ * depths into h1 first (0 if one would turn negative beyond rounding; the state is then
+ * untouched), then the state. The same arithmetic as stage_update followed by commit. */
+static int update_in_place(const fbSwe* s, fbSweState* st, double dt) {
+    const int nx = s->nx;
+    const double* restrict rm = st->rm1;
+    const double* restrict rx = st->rx1;
+    const double* restrict ry = st->ry1;
+    const double* restrict icap = s->inv_cap;
+    double* restrict h = st->h;
+    double* restrict hu = st->hu;
+    double* restrict hv = st->hv;
+    double* restrict h1 = st->h1;
+    for (int j = 0; j < s->ny; ++j) {
+        for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
+            int k = i + nx * j;
+            if (!s->fluid[k]) {
+                continue;
+            }
+            double hn = h[k] + icap[k] * dt * rm[k];
+            if (hn < 0.0 && hn < -1e-12 * (1.0 + h[k])) {
+                return 0;
+            }
+            h1[k] = hn;
+        }
+    }
+    for (int j = 0; j < s->ny; ++j) {
+        for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
+            int k = i + nx * j;
+            if (!s->fluid[k]) {
+                continue;
+            }
+            double ic = icap[k] * dt;
+            h[k] = h1[k];
+            hu[k] += ic * rx[k];
+            hv[k] += ic * ry[k];
+        }
+    }
+    return 1;
+}
+
 /* Clips rounding-level negative depths (their volume is booked as inflow), stops thin films,
  * and records the wet extent of every row. Returns 0 if a value is not finite. */
 static int finish_substep(const fbSwe* s, fbSweState* st) {
@@ -1570,13 +1623,11 @@ static fbStatus hancock_substep(const fbSwe* s, fbSweState* st, double dt, doubl
             ++st->rejected;
             continue;
         }
-        if (!stage_update(s, st, st->h, st->hu, st->hv, st->rm1, st->rx1, st->ry1, h, st->h1,
-                          st->hu1, st->hv1)) {
+        if (!update_in_place(s, st, h)) {
             h *= 0.5;
             ++st->rejected;
             continue;
         }
-        commit(s, st);
         *taken = h;
         return FB_OK;
     }
@@ -1724,9 +1775,11 @@ void fb_swe_loads(const fbSwe* s, const fbSweState* st, const fbDeckInput* in, f
     const double* restrict gy = s->geo_y;
     int submerged = 0;
     double zp_max = -INFINITY;
+    const double s0 = s->s0;
+    FB_SWE_SIMD_REDUCE
     for (int k = 0; k < s->geo_count; ++k) {
         double zp = eta3 + gy[k] * eta4 - gx[k] * eta5;
-        double clearance = s->s0 + zp;
+        double clearance = s0 + zp;
         clearance_min = clearance < clearance_min ? clearance : clearance_min;
         submerged += clearance < 0.0;
         zp_max = zp > zp_max ? zp : zp_max;
