@@ -15,15 +15,16 @@
 #include <string.h>
 
 /* The clearance pass of the loads as a vector loop where the compiler takes OpenMP's simd
- * directive (-fopenmp-simd, CMakeLists.txt): minima, maxima and an integer count, whose result
- * does not depend on the order of the cells. */
+ * directive (-fopenmp-simd -DFB_SWE_SIMD, CMakeLists.txt): minima, maxima and an integer count,
+ * whose result does not depend on the order of the cells. */
+/* clang-format off */
 #ifdef FB_SWE_SIMD
-#define FB_SWE_SIMD_REDUCE                                                                         \
-    _Pragma("omp simd reduction(min : clearance_min) reduction(max : zp_max) reduction(+ : "       \
-            "submerged)")
+#define FB_SWE_SIMD_REDUCE \
+    _Pragma("omp simd reduction(min:clearance_min) reduction(max:zp_max) reduction(+:submerged)")
 #else
 #define FB_SWE_SIMD_REDUCE
 #endif
+/* clang-format on */
 
 /* Face types: no fluid either side, between two fluid cells, deck edge or wall with the fluid
  * cell on the low (-x or -y) or the high side. */
