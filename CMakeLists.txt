@@ -115,11 +115,6 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set_source_files_properties(src/vmath.c PROPERTIES COMPILE_OPTIONS
     "-O3;-ffast-math;-fopenmp-simd;-DFB_VMATH_SIMD")
 endif()
-# The shallow-water model's order-free reductions (src/swe.c) as vector loops: OpenMP's simd
-# directive only (no threads, no change to the arithmetic).
-if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(src/swe.c PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-DFB_SWE_SIMD")
-endif()
 
 # Where the library finds its data (src/datadir.c): beside itself as installed, else the source
 # tree's data/ (an uninstalled build), else the install prefix's.

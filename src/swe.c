@@ -14,18 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The clearance pass of the loads as a vector loop where the compiler takes OpenMP's simd
- * directive (-fopenmp-simd -DFB_SWE_SIMD, CMakeLists.txt): minima, maxima and an integer count,
- * whose result does not depend on the order of the cells. */
-/* clang-format off */
-#ifdef FB_SWE_SIMD
-#define FB_SWE_SIMD_REDUCE \
-    _Pragma("omp simd reduction(min:clearance_min) reduction(max:zp_max) reduction(+:submerged)")
-#else
-#define FB_SWE_SIMD_REDUCE
-#endif
-/* clang-format on */
-
 /* Face types: no fluid either side, between two fluid cells, deck edge or wall with the fluid
  * cell on the low (-x or -y) or the high side. */
 enum {
@@ -1777,7 +1765,6 @@ void fb_swe_loads(const fbSwe* s, const fbSweState* st, const fbDeckInput* in, f
     int submerged = 0;
     double zp_max = -INFINITY;
     const double s0 = s->s0;
-    FB_SWE_SIMD_REDUCE
     for (int k = 0; k < s->geo_count; ++k) {
         double zp = eta3 + gy[k] * eta4 - gx[k] * eta5;
         double clearance = s0 + zp;
