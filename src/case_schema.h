@@ -8,6 +8,7 @@
 #define FREEBOARD_CASE_SCHEMA_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include <freeboard/case.h>
 
@@ -119,6 +120,12 @@ const char* fb_case_format_number(double value, char* buf, size_t size);
 /** The allowed values of a NUMBER or INT key in words for comments: "> 0", "> 0 and <= 5",
  * "1 to 100000", "any value". Returns buf. */
 const char* fb_case_range_text(const fbKeySpec* spec, char* buf, size_t size);
+
+/** Writes the key table of docs/cli.md from the schema (tests/tools/keys_table.c): a markdown
+ * table, one row per key ("pontoon.length", list items as "pontoon.columns[].x") with its unit,
+ * allowed values, default (fb_case_def_default; a list item's: a new item's) and meaning.
+ * FB_ERR_IO if the stream fails. */
+fbStatus fb_case_write_key_table(FILE* stream);
 
 /** Sets one key of a case by its dotted path ("waves.seed", "model.alpha") from a YAML value
  * node, with the loader's tables, reading and checks (fb_case_set, sweep files). Messages are

@@ -9,6 +9,7 @@
 
 #include <assert.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "case_schema.h"
@@ -321,6 +322,177 @@ fbStatus fb_case_write(FILE* stream, const fbCaseDef* def, int comments) {
     }
     write_table(&w, fb_case_schema(), def, &defaults, 0);
 
+    if (fflush(stream) != 0 || ferror(stream)) {
+        return FB_ERR_IO;
+    }
+    return FB_OK;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * The key table of docs/cli.md
+ */
+
+/* Writes `text` as one table cell: lines joined by spaces, an indented line (an example, "  -
+ * {x: 1}") as code, '|' escaped. */
+static void write_cell(FILE* stream, const char* text) {
+    const char* c = text;
+    while (c != NULL && *c != '\0') {
+        const char* end = strchr(c, '\n');
+        size_t n = end != NULL ? (size_t)(end - c) : strlen(c);
+        int code = n > 2 && c[0] == ' ' && c[1] == ' ';
+        if (c != text) {
+            fputc(' ', stream);
+        }
+        if (code) {
+            c += 2;
+            n -= 2;
+            fputc('`', stream);
+        }
+        for (size_t i = 0; i < n; i++) {
+            if (c[i] == '|') {
+                fputs("\\|", stream);
+            } else {
+                fputc(c[i], stream);
+            }
+        }
+        if (code) {
+            fputc('`', stream);
+        }
+        c += n;
+        if (*c == '\n') {
+            c++;
+        }
+    }
+}
+
+/* The default of a number for the table: its text as the writer gives it, or, when that takes
+ * more than 8 digits (a product of the estimates, 21312059999999.996), six significant digits
+ * marked as rounded. */
+static void default_number(double v, char* buf, size_t size) {
+    char exact[64];
+    fb_case_format_number(v, exact, sizeof exact);
+    int digits = 0;
+    for (const char* c = exact; *c != '\0' && *c != 'e'; c++) {
+        digits += *c >= '0' && *c <= '9';
+    }
+    if (digits > 8) {
+        snprintf(buf, size, "~%.6g", v);
+    } else {
+        snprintf(buf, size, "%s", exact);
+    }
+}
+
+/* Writes the allowed values of a key into buf (empty when the schema states none). */
+static void key_range_cell(const fbKeySpec* spec, char* buf, size_t size) {
+    size_t n = 0;
+    buf[0] = '\0';
+    switch (spec->kind) {
+        case FB_KEY_NUMBER:
+        case FB_KEY_INT:
+            fb_case_range_text(spec, buf, size);
+            break;
+        case FB_KEY_CHOICE:
+            for (int i = 0; i < spec->choice_count && n < size; i++) {
+                int k = snprintf(buf + n, size - n, "%s`%s`", i ? ", " : "", spec->choices[i]);
+                n += k > 0 ? (size_t)k : 0;
+            }
+            break;
+        case FB_KEY_SPECIAL:
+            /* A vector (the one special without a text): its length and its items' range. */
+            if (spec->special->range_text[0] == '\0' && spec->max_count > 0) {
+                char each[96];
+                fb_case_range_text(spec, each, sizeof each);
+                snprintf(buf, size, "%d numbers%s%s", spec->max_count,
+                         strcmp(each, "any value") == 0 ? "" : ", each ",
+                         strcmp(each, "any value") == 0 ? "" : each);
+            } else {
+                snprintf(buf, size, "%s", spec->special->range_text);
+            }
+            break;
+        case FB_KEY_TEXT:
+            snprintf(buf, size, "text of 1 to %zu characters", spec->text_size - 1);
+            break;
+        case FB_KEY_LIST:
+            snprintf(buf, size, "up to %d items", spec->max_count);
+            break;
+        case FB_KEY_TABLE:
+            break;
+    }
+}
+
+/* Writes one row per key of `table` (the struct at `defaults` holding its defaults, NULL for
+ * none), keys named `prefix` + name; a table's keys follow as rows of their own. */
+static void write_key_rows(FILE* stream, const fbKeyTable* table, const void* defaults,
+                           const char* prefix, int in_item) {
+    char path[160], range[512], def[8192];
+    for (int k = 0; k < table->key_count; k++) {
+        const fbKeySpec* spec = &table->keys[k];
+        const void* field = defaults != NULL ? (const char*)defaults + spec->offset : NULL;
+        snprintf(path, sizeof path, "%s%s", prefix, spec->name);
+        if (spec->kind == FB_KEY_TABLE) {
+            char sub[176];
+            snprintf(sub, sizeof sub, "%s.", path);
+            write_key_rows(stream, spec->table, field, sub, in_item);
+            continue;
+        }
+        key_range_cell(spec, range, sizeof range);
+        def[0] = '\0';
+        if (in_item && spec->required) {
+            snprintf(def, sizeof def, "required");
+        } else if (spec->kind == FB_KEY_LIST) {
+            snprintf(def, sizeof def, "[]");
+        } else if (spec->kind == FB_KEY_NUMBER && defaults != NULL) {
+            double v;
+            memcpy(&v, field, sizeof v);
+            default_number(v, def, sizeof def);
+        } else if (defaults != NULL && !format_value(spec, defaults, def, sizeof def)) {
+            snprintf(def, sizeof def, "(absent)");
+        }
+        fprintf(stream, "| `%s` | ", path);
+        write_cell(stream, spec->unit);
+        fputs(" | ", stream);
+        write_cell(stream, range);
+        fputs(" | ", stream);
+        if (strcmp(def, "required") == 0) {
+            fputs(def, stream);
+        } else if (def[0] != '\0') {
+            fputc('`', stream);
+            write_cell(stream, def);
+            fputc('`', stream);
+        }
+        fputs(" | ", stream);
+        write_cell(stream, spec->help);
+        if (spec->required && !in_item && spec->applies_text != NULL) {
+            fputs(" (required with ", stream);
+            write_cell(stream, spec->applies_text);
+            fputc(')', stream);
+        } else if (spec->required && !in_item) {
+            fprintf(stream, " (required when `%.*s` is given)", (int)strlen(prefix) - 1, prefix);
+        } else if (spec->applies_text != NULL) {
+            fputs(" (only with ", stream);
+            write_cell(stream, spec->applies_text);
+            fputc(')', stream);
+        }
+        fputs(" |\n", stream);
+        /* A list's items: their keys as rows "list[].key", defaults those of a new item. */
+        if (spec->kind == FB_KEY_LIST) {
+            void* item = calloc(1, spec->stride);
+            if (item != NULL && spec->item_init != NULL) {
+                spec->item_init(item);
+            }
+            char sub[176];
+            snprintf(sub, sizeof sub, "%s[].", path);
+            write_key_rows(stream, spec->table, item, sub, 1);
+            free(item);
+        }
+    }
+}
+
+fbStatus fb_case_write_key_table(FILE* stream) {
+    fbCaseDef defaults = fb_case_def_default();
+    assert(stream != NULL);
+    fputs("| key | unit | range | default | meaning |\n|---|---|---|---|---|\n", stream);
+    write_key_rows(stream, fb_case_schema(), &defaults, "", 0);
     if (fflush(stream) != 0 || ferror(stream)) {
         return FB_ERR_IO;
     }

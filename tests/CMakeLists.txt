@@ -36,3 +36,11 @@ if(FB_BUILD_APPS AND NOT FB_SANITIZE)
   set_tests_properties(python PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FREEBOARD_LIBRARY=$<TARGET_FILE:freeboard>;FREEBOARD_CLI=$<TARGET_FILE:freeboard_cli>")
 endif()
+
+# The key table of docs/cli.md is generated from the case schema (tests/tools/keys_table.c):
+# keys_doc fails when the doc's block is not what the tool prints.
+add_executable(keys_table tools/keys_table.c)
+target_link_libraries(keys_table PRIVATE freeboard_static PkgConfig::FB_YAML m)
+target_include_directories(keys_table PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME keys_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/keys_doc.sh
+  $<TARGET_FILE:keys_table> ${PROJECT_SOURCE_DIR}/docs/cli.md)
