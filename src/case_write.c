@@ -446,14 +446,14 @@ static void write_key_rows(FILE* stream, const fbKeyTable* table, const void* de
             memcpy(&v, field, sizeof v);
             default_number(v, def, sizeof def);
         } else if (defaults != NULL && !format_value(spec, defaults, def, sizeof def)) {
-            snprintf(def, sizeof def, "(absent)");
+            snprintf(def, sizeof def, "absent");
         }
         fprintf(stream, "| `%s` | ", path);
         write_cell(stream, spec->unit);
         fputs(" | ", stream);
         write_cell(stream, range);
         fputs(" | ", stream);
-        if (strcmp(def, "required") == 0) {
+        if (strcmp(def, "required") == 0 || strcmp(def, "absent") == 0) {
             fputs(def, stream);
         } else if (def[0] != '\0') {
             fputc('`', stream);
