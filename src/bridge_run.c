@@ -566,15 +566,8 @@ static void write_pontoons(FILE* f, const fbBridgeRun* run, const fbBridgeRunSta
         const double* flow = s->deck_flow + 3 * p;
         if (!isnan(flow[0])) {
             /* The shallow-water deck's balance: inflow - outflow - water on deck at the end. */
-            fprintf(f, ", \"deck_flow\": {\"water\": ");
-            fb_json_number(f, flow[0]);
-            fprintf(f, ", \"inflow\": ");
-            fb_json_number(f, flow[1]);
-            fprintf(f, ", \"outflow\": ");
-            fb_json_number(f, flow[2]);
-            fprintf(f, ", \"balance\": ");
-            fb_json_number(f, flow[1] - flow[2] - flow[0]);
-            fprintf(f, "}");
+            fprintf(f, ", ");
+            fb_summary_write_deck_flow(f, flow[0], flow[1], flow[2]);
         }
         fprintf(f, ", \"exceedance\": ");
         fb_summary_write_exceedance(f, &s->deck[p]);

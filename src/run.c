@@ -757,15 +757,8 @@ fbStatus fb_run_write_summary(FILE* f, const fbCaseDef* def, const fbRunStats* r
             r->unconverged, r->cut_steps);
     if (r->has_flow) {
         /* The shallow-water model's water balance: inflow - outflow = water on deck. */
-        fprintf(f, ",\n  \"deck_flow\": {\"water\": ");
-        fb_json_number(f, r->flow_water);
-        fprintf(f, ", \"inflow\": ");
-        fb_json_number(f, r->flow_in);
-        fprintf(f, ", \"outflow\": ");
-        fb_json_number(f, r->flow_out);
-        fprintf(f, ", \"balance\": ");
-        fb_json_number(f, r->flow_in - r->flow_out - r->flow_water);
-        fprintf(f, "}");
+        fprintf(f, ",\n  ");
+        fb_summary_write_deck_flow(f, r->flow_water, r->flow_in, r->flow_out);
     }
     fb_run_write_radiation(f, r->sim, "  ");
     json_upcrossings(f, r, "  ");

@@ -10,6 +10,18 @@ void fb_summary_write_head(FILE* f, const fbCaseDef* def) {
     fb_json_number(f, def->sim.duration);
 }
 
+void fb_summary_write_deck_flow(FILE* f, double water, double inflow, double outflow) {
+    fprintf(f, "\"deck_flow\": {\"water\": ");
+    fb_json_number(f, water);
+    fprintf(f, ", \"inflow\": ");
+    fb_json_number(f, inflow);
+    fprintf(f, ", \"outflow\": ");
+    fb_json_number(f, outflow);
+    fprintf(f, ", \"balance\": ");
+    fb_json_number(f, inflow - outflow - water);
+    fprintf(f, "}");
+}
+
 void fb_summary_write_channel(FILE* f, const char* name, const fbChannelStats* c) {
     fprintf(f, "\"%s\": {\"min\": ", name);
     fb_json_number(f, c->min);

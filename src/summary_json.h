@@ -23,6 +23,10 @@ void fb_summary_write_channel(FILE* f, const char* name, const fbChannelStats* c
  * times null without an event. */
 void fb_summary_write_exceedance(FILE* f, const fbDeckStats* deck);
 
+/* A shallow-water deck's water balance, `"deck_flow": {"water", "inflow", "outflow",
+ * "balance"}` with balance = inflow - outflow - water on deck at the end [kg]. */
+void fb_summary_write_deck_flow(FILE* f, double water, double inflow, double outflow);
+
 /* Parses a summary's text (`name` for messages) and refuses a key given twice. Returns the
  * parser's status with "name:line:column: sentence" in msg; free *root with fb_yaml_free. */
 fbStatus fb_summary_parse(const char* text, size_t length, const char* name, fbYamlNode** root,
