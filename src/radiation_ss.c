@@ -602,6 +602,34 @@ static void passivity_scale(const fbRadiationFit* fit, const Work* wk, double s[
     }
 }
 
+/* Most threads of the fits and of the passivity check. */
+#define MAX_THREADS 8
+
+/* fbStateSpaceDef.threads within 1 .. MAX_THREADS. */
+static int thread_count(int asked) {
+    return asked < 1 ? 1 : asked > MAX_THREADS ? MAX_THREADS : asked;
+}
+
+/* Runs fn on the n jobs at `jobs` (`size` bytes each): job 0 in the caller's thread, the others
+ * in threads of their own; a job whose thread cannot start runs in the caller's after. Each
+ * job has its own part and work arrays, so the order of the parts does not matter. */
+static void run_parts(void* jobs, size_t size, int n, void* (*fn)(void*)) {
+    pthread_t id[MAX_THREADS];
+    int started[MAX_THREADS] = {0};
+    char* job = jobs;
+    for (int t = 1; t < n; ++t) {
+        started[t] = pthread_create(id + t, NULL, fn, job + (size_t)t * size) == 0;
+    }
+    fn(job);
+    for (int t = 1; t < n; ++t) {
+        if (started[t]) {
+            pthread_join(id[t], NULL);
+        } else {
+            fn(job + (size_t)t * size);
+        }
+    }
+}
+
 /* A part of the passivity check: grid points k0, k0 + step, ... of its grid. */
 typedef struct GridJob {
     const fbRadiationFit* fit;
@@ -633,29 +661,18 @@ static void* grid_part(void* user) {
  * point, so that the result is the same for any number. */
 static double passivity(const fbRadiationFit* fit, const int* mask, const Work* wk,
                         const double s[6], double* where) {
-    enum { MAX_THREADS = 8 };
     int count = PASSIVITY_GRID + wk->nf;
-    int threads = wk->threads < 1 ? 1 : wk->threads > MAX_THREADS ? MAX_THREADS : wk->threads;
     GridJob job[MAX_THREADS];
-    pthread_t id[MAX_THREADS];
-    int started[MAX_THREADS] = {0};
+    double* work[MAX_THREADS] = {wk->work};
+    int threads = 1; /* as many as have work arrays (the result is the same for any number) */
+    while (threads < thread_count(wk->threads) &&
+           (work[threads] = malloc((size_t)wk->lwork * sizeof(double))) != NULL) {
+        ++threads;
+    }
     for (int t = 0; t < threads; ++t) {
-        job[t] = (GridJob){fit, mask, s, wk->grid, t, threads, count, wk->lwork, NULL, 0.0, -1};
-        job[t].work = t == 0 ? wk->work : malloc((size_t)wk->lwork * sizeof *job[t].work);
-        started[t] = t > 0 && job[t].work && pthread_create(id + t, NULL, grid_part, job + t) == 0;
+        job[t] = (GridJob){fit, mask, s, wk->grid, t, threads, count, wk->lwork, work[t], 0.0, -1};
     }
-    grid_part(job);
-    for (int t = 1; t < threads; ++t) {
-        if (started[t]) {
-            pthread_join(id[t], NULL);
-        } else {
-            /* A thread that could not start (or had no memory): its part here. */
-            double* own = job[t].work;
-            job[t].work = wk->work;
-            grid_part(job + t);
-            job[t].work = own;
-        }
-    }
+    run_parts(job, sizeof job[0], threads, grid_part);
     double lo = INFINITY;
     int lo_k = -1;
     for (int t = 0; t < threads; ++t) {
@@ -664,7 +681,7 @@ static double passivity(const fbRadiationFit* fit, const int* mask, const Work* 
             lo_k = job[t].lo_k;
         }
         if (t > 0) {
-            free(job[t].work);
+            free(work[t]);
         }
     }
     *where = lo_k >= 0 ? wk->grid[lo_k] : 0.0;
@@ -1084,36 +1101,23 @@ static void* fit_pairs_part(void* user) {
  * (job[0] is the caller's, its work arrays kept for the passivity step). */
 static fbStatus fit_all_pairs(fbRadiationFit* fit, const fbRadiation* rad,
                               const fbStateSpaceDef* def, const double* norm, Work* wk) {
-    enum { MAX_THREADS = 8 };
-    int threads = def->threads < 1 ? 1 : def->threads > MAX_THREADS ? MAX_THREADS : def->threads;
-    threads = threads > fit->pair_count ? (fit->pair_count > 0 ? fit->pair_count : 1) : threads;
+    int most = thread_count(def->threads);
+    most = most < fit->pair_count ? most : (fit->pair_count > 0 ? fit->pair_count : 1);
     PairJob job[MAX_THREADS];
-    pthread_t id[MAX_THREADS];
-    int started[MAX_THREADS] = {0};
-    fbStatus st = FB_OK;
+    job[0].wk = *wk;
+    int threads = 1; /* as many as have work arrays (the fits are the same for any number) */
+    while (threads < most && work_create(&job[threads].wk, rad)) {
+        ++threads;
+    }
+    if (threads < most) {
+        work_free(&job[threads].wk); /* the arrays of the one that failed */
+    }
     for (int t = 0; t < threads; ++t) {
-        job[t] = (PairJob){fit, rad, def, norm, t, threads, {0}, FB_OK};
-        if (t == 0) {
-            job[0].wk = *wk;
-        } else if (!work_create(&job[t].wk, rad)) {
-            job[t].st = FB_ERR_NOMEM;
-        }
+        Work w = job[t].wk;
+        job[t] = (PairJob){fit, rad, def, norm, t, threads, w, FB_OK};
     }
-    for (int t = 1; t < threads; ++t) {
-        started[t] =
-            job[t].st == FB_OK && pthread_create(id + t, NULL, fit_pairs_part, job + t) == 0;
-    }
-    /* The caller's part, and the part of a thread that could not start. */
-    fit_pairs_part(job);
-    for (int t = 1; t < threads; ++t) {
-        if (started[t]) {
-            pthread_join(id[t], NULL);
-        } else if (job[t].st == FB_OK) {
-            job[t].wk = *wk;
-            fit_pairs_part(job + t);
-            memset(&job[t].wk, 0, sizeof job[t].wk);
-        }
-    }
+    run_parts(job, sizeof job[0], threads, fit_pairs_part);
+    fbStatus st = FB_OK;
     for (int t = 0; t < threads; ++t) {
         st = st == FB_OK ? job[t].st : st;
         if (t > 0) {
