@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "forcing.h"
-#include "galpha.h"
+#include "integrator.h"
 #include "bridge_private.h"
 #include "internal.h"
 
@@ -60,11 +60,11 @@ struct fbBridgeSim {
 };
 
 struct fbBridgeSimState {
-    long step;
+    fbIntegrator in; /* the reduced motion x, v, a at t_n, the steps (integrator.h) */
+    double* vectors; /* what `in` points into */
     double t;
-    /* Reduced vectors (n values each). */
-    double *x, *v, *a, *a_prev, *a1, *x1, *v1, *xf, *vf, *amid, *F, *R, *tmp;
-    double* lin; /* the residual's linear part M a_m + C v_f + K x_f, updated by J0 da */
+    double *F, *tmp; /* reduced loads and scratch (n values each) */
+    double* lin;     /* the residual's linear part M a_m + C v_f + K x_f, updated by J0 da */
     /* The iteration matrix with the decks' water mass and tangents, and the blocks it holds. */
     fbBeamBand* Jw;
     fbBeamBandLdl* Jwl; /* Jw's factor as L1 D L1^T */
@@ -95,8 +95,8 @@ struct fbBridgeSimState {
     fbSimDeckState** ds; /* np: each body's deck model state (the water on a swe deck) */
     double* body_xa;     /* np x 12: each body's motion and acceleration at t_n (body frame) */
     int hold;            /* 1: the structure held still (fb_bridge_sim_state_hold) */
-    int iterations;
-    long unconverged, factorisations;
+    int jkind;           /* the iteration matrix of the step's last solve (JW_*) */
+    long factorisations;
 };
 
 #define NCH FB_FORCING_MAX_CHANNELS
@@ -767,11 +767,9 @@ void fb_bridge_sim_state_destroy(fbBridgeSimState* s) {
     if (!s) {
         return;
     }
-    double* vecs[] = {s->x,          s->v,        s->a,         s->a_prev,     s->a1,
-                      s->x1,         s->v1,       s->xf,        s->vf,         s->amid,
-                      s->F,          s->R,        s->tmp,       s->lin,        s->jw_blocks,
-                      s->cur_blocks, s->zeta_now, s->zeta_prev, s->zeta_alpha, s->ch_now,
-                      s->ch_prev,    s->ch_alpha};
+    double* vecs[] = {s->vectors,    s->F,          s->tmp,      s->lin,
+                      s->jw_blocks,  s->cur_blocks, s->zeta_now, s->zeta_prev,
+                      s->zeta_alpha, s->ch_now,     s->ch_prev,  s->ch_alpha};
     for (size_t i = 0; i < sizeof vecs / sizeof vecs[0]; ++i) {
         free(vecs[i]);
     }
@@ -813,7 +811,6 @@ void fb_bridge_sim_state_destroy(fbBridgeSimState* s) {
 static void body_loads(const fbBridgeSim* m, fbBridgeSimState* s, const double* zeta,
                        const double* ch, const double* x, const double* v, const double* a,
                        double* F, double* blocks, double dm, double dx, int in_step) {
-    const int implicit = m->run.deck == FB_DECK_IMPLICIT;
     memset(F, 0, (size_t)m->n * sizeof F[0]);
     for (int p = 0; p < m->np; ++p) {
         const double* R = m->R + 9 * p;
@@ -822,26 +819,13 @@ static void body_loads(const fbBridgeSim* m, fbBridgeSimState* s, const double* 
         pontoon_motion(m, p, v, vb);
         pontoon_motion(m, p, a, ab);
         fbBodyLoads* L = s->loads + p;
-        fb_sim_body_loads(m->body[p], zeta + m->zoff[p], ch + NCH * p, xb, vb, ab,
-                          implicit && !in_step, L);
-        double mass_scale = dm;
-        if (implicit && in_step) {
-            /* The body's deck model at the alpha point, from the step's start. */
-            const double* xa = s->body_xa + 12 * p;
-            fbDeckLoads* D = &L->deck;
-            mass_scale = fb_sim_deck_step_loads(m->body[p], s->ds[p], zeta + m->zoff[p],
-                                                s->zeta_now + m->zoff[p], xa, xa + 6, s->deck + p,
-                                                xb, ab, dm, D);
-            L->F[2] += D->Fz + D->dFz;
-            L->F[3] += D->Mx + D->dMx;
-            L->F[4] += D->My + D->dMy;
-        }
-        if (m->run.deck == FB_DECK_LAGGED) {
-            /* The previous step's deck loads, as an applied load. */
-            const fbDeckLoads* D = s->deck + p;
-            L->F[2] += D->Fz + D->dFz;
-            L->F[3] += D->Mx + D->dMx;
-            L->F[4] += D->My + D->dMy;
+        /* In a step the body's deck model at the alpha point, from the step's start. */
+        const double* xa = s->body_xa + 12 * p;
+        const fbBodyStep step = {s->ds[p], s->zeta_now + m->zoff[p], xa, xa + 6, s->deck + p, dm};
+        const double mass_scale = fb_sim_body_loads(m->body[p], zeta + m->zoff[p], ch + NCH * p, xb,
+                                                    vb, ab, in_step ? &step : NULL, s->deck + p, L);
+        if (m->run.deck != FB_DECK_OFF) {
+            fb_body_loads_add_deck(L->F, &L->deck);
         }
         /* The radiation memory: the history force at the alpha point, and the part of K0 v_f
          * the symmetric damping band leaves out. */
@@ -882,8 +866,8 @@ static fbStatus end_deck_loads(const fbBridgeSim* m, fbBridgeSimState* s, int st
                                size_t msg_size) {
     for (int p = 0; p < m->np; ++p) {
         double xb[6], ab[6];
-        pontoon_motion(m, p, s->x, xb);
-        pontoon_motion(m, p, s->a, ab);
+        pontoon_motion(m, p, s->in.x, xb);
+        pontoon_motion(m, p, s->in.a, ab);
         const double* zeta = s->zeta_now + m->zoff[p];
         if (!step_end) {
             fb_sim_deck_loads_now(m->body[p], s->ds[p], zeta, xb, ab, s->deck + p);
@@ -906,12 +890,16 @@ fbStatus fb_bridge_sim_state_create(const fbBridgeSim* m, fbBridgeSimState** out
         return FB_ERR_NOMEM;
     }
     const size_t n = (size_t)m->n, np = (size_t)m->np, nz = (size_t)m->zoff[m->np];
-    double** vecs[] = {&s->x,  &s->v,  &s->a,    &s->a_prev, &s->a1, &s->x1,  &s->v1,
-                       &s->xf, &s->vf, &s->amid, &s->F,      &s->R,  &s->tmp, &s->lin};
-    int ok = 1;
+    double** vecs[] = {&s->F, &s->tmp, &s->lin};
+    s->vectors = calloc(FB_INTEGRATOR_VECTORS * n, sizeof(double));
+    int ok = s->vectors != NULL;
     for (size_t i = 0; i < sizeof vecs / sizeof vecs[0]; ++i) {
         *vecs[i] = calloc(n, sizeof(double));
         ok = ok && *vecs[i];
+    }
+    if (ok) {
+        fb_integrator_bind(&s->in, m->n, &m->ga, m->run.max_iterations, m->run.tolerance * m->g,
+                           s->vectors);
     }
     s->jw_blocks = calloc(np * 9, sizeof(double));
     s->cur_blocks = calloc(np * 9, sizeof(double));
@@ -953,7 +941,6 @@ fbStatus fb_bridge_sim_state_create(const fbBridgeSim* m, fbBridgeSimState** out
     }
 
     /* At rest at t = -ramp with the waves of step 0. */
-    s->step = 0;
     s->t = -m->first_output * m->run.dt;
     for (int p = 0; p < m->np; ++p) {
         fb_forcing_at(fb_sim_forcing(m->body[p]), s->cursor[p], 0, s->ch_now + NCH * p,
@@ -968,16 +955,16 @@ void fb_bridge_sim_state_set(const fbBridgeSim* m, fbBridgeSimState* s, const do
                              const double* v) {
     const size_t bytes = (size_t)m->n * sizeof(double);
     if (u) {
-        memcpy(s->x, u, bytes);
+        memcpy(s->in.x, u, bytes);
     } else {
-        memset(s->x, 0, bytes);
+        memset(s->in.x, 0, bytes);
     }
     if (v) {
-        memcpy(s->v, v, bytes);
+        memcpy(s->in.v, v, bytes);
     } else {
-        memset(s->v, 0, bytes);
+        memset(s->in.v, 0, bytes);
     }
-    memset(s->a, 0, bytes);
+    memset(s->in.a, 0, bytes);
 
     /* The radiation memory starts afresh: earlier velocities count as zero (as at the start of
      * a run), the ring's first row holds each body's velocity now. */
@@ -991,7 +978,7 @@ void fb_bridge_sim_state_set(const fbBridgeSim* m, fbBridgeSimState* s, const do
         s->filled[p] = 1;
         if (m->mem_rows[p] > 0) {
             double ug[6], vb[6];
-            fb_beam_node_motion(beam, s->v, m->bridge->pontoons[p].body_node, ug);
+            fb_beam_node_motion(beam, s->in.v, m->bridge->pontoons[p].body_node, ug);
             to_body(m->R + 9 * p, ug, vb);
             for (int j = 0; j < 6; ++j) {
                 s->ring[m->mem_off[p] + (size_t)j * (size_t)m->mem_rows[p]] = vb[j];
@@ -1001,18 +988,19 @@ void fb_bridge_sim_state_set(const fbBridgeSim* m, fbBridgeSimState* s, const do
 
     /* M a = F(x, v, 0) - C v - K x; the deck's water inertia is left out. */
     if (m->Mf) {
-        body_loads(m, s, s->zeta_now, s->ch_now, s->x, s->v, s->a, s->F, NULL, 0.0, 0.0, 0);
-        fb_beam_band_multiply(m->C, s->v, s->tmp);
+        body_loads(m, s, s->zeta_now, s->ch_now, s->in.x, s->in.v, s->in.a, s->F, NULL, 0.0, 0.0,
+                   0);
+        fb_beam_band_multiply(m->C, s->in.v, s->tmp);
         for (int i = 0; i < m->n; ++i) {
-            s->a[i] = s->F[i] - s->tmp[i];
+            s->in.a[i] = s->F[i] - s->tmp[i];
         }
-        fb_beam_band_multiply(m->K, s->x, s->tmp);
+        fb_beam_band_multiply(m->K, s->in.x, s->tmp);
         for (int i = 0; i < m->n; ++i) {
-            s->a[i] -= s->tmp[i];
+            s->in.a[i] -= s->tmp[i];
         }
-        fb_beam_band_solve(m->Mf, s->a, 1);
+        fb_beam_band_solve(m->Mf, s->in.a, 1);
     }
-    memcpy(s->a_prev, s->a, bytes);
+    memcpy(s->in.a_prev, s->in.a, bytes);
     end_deck_loads(m, s, 0, NULL, 0);
 }
 
@@ -1211,36 +1199,6 @@ static void iteration_solve(const fbBridgeSim* m, fbBridgeSimState* s, int kind,
     }
 }
 
-/* The trial state of an iteration from a_{n+1} = a1: x_f, v_f, a_m (through x_{n+1}, v_{n+1}),
- * over vectors of n values that do not overlap (restrict parameters, so the loop runs in
- * vectors). */
-static void trial_state(const fbBridgeSim* m, fbBridgeSimState* s) {
-    fb_galpha_trial(&m->ga, m->n, s->x, s->v, s->a, s->a1, s->xf, s->vf, s->amid);
-}
-
-/* a1 += da and the largest |da_i| (as fmax: a NaN in da is passed over), the maximum taken in
- * four independent runs (the same value in any order). */
-static double correct(int n, const double* restrict da, double* restrict a1) {
-    double c[4] = {0.0, 0.0, 0.0, 0.0};
-    int i = 0;
-    for (; i + 4 <= n; i += 4) {
-        for (int k = 0; k < 4; ++k) {
-            a1[i + k] += da[i + k];
-            const double d = fabs(da[i + k]);
-            c[k] = d > c[k] ? d : c[k];
-        }
-    }
-    for (; i < n; ++i) {
-        a1[i] += da[i];
-        const double d = fabs(da[i]);
-        c[0] = d > c[0] ? d : c[0];
-    }
-    for (int k = 1; k < 4; ++k) {
-        c[0] = c[k] > c[0] ? c[k] : c[0];
-    }
-    return c[0];
-}
-
 /* lin += dlin, r = F - lin (distinct vectors of n values). */
 static void residual(int n, const double* restrict F, const double* restrict dlin,
                      double* restrict lin, double* restrict r) {
@@ -1249,6 +1207,82 @@ static void residual(int n, const double* restrict F, const double* restrict dli
         r[i] = F[i] - lin[i];
     }
 }
+
+/* A step's context for the integrator's functions (integrator.h). */
+typedef struct BridgeStep {
+    const fbBridgeSim* m;
+    fbBridgeSimState* s;
+} BridgeStep;
+
+/* The residual's right-hand side -R = F(x_f, v_f, a_m) - (M a_m + C v_f + K x_f), with the wet
+ * decks' blocks of the iteration matrix. The linear part is formed in the first iteration; x_f,
+ * v_f and a_m are linear in a_{n+1} with the slopes of J0, so later iterations add J0 da (the
+ * last correction, in->r), one product for three (docs/theory.md, "The bridge's step, fast").
+ * Held: the structure held still, the loads evaluated (the decks' water advanced) at rest. */
+static int bridge_residual(void* ctx, fbIntegrator* in, int it) {
+    const BridgeStep* c = ctx;
+    const fbBridgeSim* m = c->m;
+    fbBridgeSimState* s = c->s;
+    const int n = in->n;
+    double dm, dv, dx;
+    fb_galpha_slopes(&m->ga, &dm, &dv, &dx);
+    (void)dv; /* the damping's slope is in J0 */
+    const int implicit = m->run.deck == FB_DECK_IMPLICIT;
+    body_loads(m, s, s->zeta_alpha, s->ch_alpha, in->xf, in->vf, in->amid, s->F,
+               implicit ? s->cur_blocks : NULL, dm, dx, 1);
+    if (s->hold) {
+        return FB_RESIDUAL_HELD;
+    }
+    if (it == 1) {
+        fb_beam_band_diag_multiply(m->Md, in->amid, s->lin);
+        fb_beam_band_diag_multiply(m->Cd, in->vf, s->tmp);
+        for (int i = 0; i < n; ++i) {
+            s->lin[i] += s->tmp[i];
+        }
+        fb_beam_band_diag_multiply(m->Kd, in->xf, s->tmp);
+    } else {
+        fb_beam_band_diag_multiply(m->J0d, in->r, s->tmp);
+    }
+    residual(n, s->F, s->tmp, s->lin, in->r);
+    return FB_RESIDUAL_SOLVE;
+}
+
+/* r = J^-1 r with the iteration matrix: chosen in the first iteration, and again when the
+ * iterations stop contracting (the decks' tangents have moved on). */
+static fbStatus bridge_solve(void* ctx, fbIntegrator* in, int it, char* msg, size_t msg_size) {
+    (void)msg;
+    (void)msg_size;
+    const BridgeStep* c = ctx;
+    if (c->m->run.deck == FB_DECK_IMPLICIT && (it == 1 || it % 4 == 0)) {
+        c->s->jkind = iteration_matrix(c->m, c->s);
+    }
+    iteration_solve(c->m, c->s, c->s->jkind, in->r);
+    return FB_OK;
+}
+
+/* The memory rings take each body's new velocity (body frame). */
+static void bridge_accepted(void* ctx, const fbIntegrator* in) {
+    const BridgeStep* c = ctx;
+    const fbBridgeSim* m = c->m;
+    fbBridgeSimState* s = c->s;
+    for (int p = 0; p < m->np; ++p) {
+        const int rows = m->mem_rows[p];
+        if (rows == 0) {
+            continue;
+        }
+        double ug[6], vb[6];
+        fb_beam_node_motion(m->bridge->beam, in->v1, m->bridge->pontoons[p].body_node, ug);
+        to_body(m->R + 9 * p, ug, vb);
+        double* ring = s->ring + m->mem_off[p];
+        for (int j = 0; j < 6; ++j) {
+            ring[(size_t)j * (size_t)rows + (size_t)s->newest[p]] = vb[j];
+        }
+        fb_sim_memory_advance(m->body[p], ring, s->newest[p]);
+        memcpy(s->hist_prev + 6 * p, s->hist + 6 * p, 6 * sizeof(double));
+    }
+}
+
+static const fbIntegratorOps bridge_ops = {bridge_residual, bridge_solve, bridge_accepted};
 
 fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg, size_t msg_size) {
     const double dt = m->run.dt, af = m->ga.af;
@@ -1263,7 +1297,7 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
     s->ch_prev = s->ch_now;
     s->ch_now = swap;
     for (int p = 0; p < m->np; ++p) {
-        fb_forcing_at(fb_sim_forcing(m->body[p]), s->cursor[p], s->step + 1, s->ch_now + NCH * p,
+        fb_forcing_at(fb_sim_forcing(m->body[p]), s->cursor[p], s->in.step + 1, s->ch_now + NCH * p,
                       s->zeta_now + m->zoff[p]);
     }
     fb_galpha_at_alpha(af, NCH * m->np, s->ch_now, s->ch_prev, s->ch_alpha);
@@ -1288,106 +1322,33 @@ fbStatus fb_bridge_sim_step(const fbBridgeSim* m, fbBridgeSimState* s, char* msg
 
     /* Each body's deck model starts the step from its motion at t_n. */
     for (int p = 0; p < m->np; ++p) {
-        pontoon_motion(m, p, s->x, s->body_xa + 12 * p);
-        pontoon_motion(m, p, s->a, s->body_xa + 12 * p + 6);
+        pontoon_motion(m, p, s->in.x, s->body_xa + 12 * p);
+        pontoon_motion(m, p, s->in.a, s->body_xa + 12 * p + 6);
         fb_sim_deck_step_begin(s->ds[p]);
     }
 
-    /* Newton iterations on the new acceleration, predicted from the last two. */
-    fb_galpha_predict(n, s->step, s->a, s->a_prev, s->a1);
-    double dm, dv, dx;
-    fb_galpha_slopes(&m->ga, &dm, &dv, &dx);
-    (void)dv; /* the damping's slope is in J0 */
-    const int implicit = m->run.deck == FB_DECK_IMPLICIT;
-    int J = JW_LINEAR;
-    int it = 0, converged = 0;
-    for (it = 1; it <= m->run.max_iterations; ++it) {
-        trial_state(m, s);
-
-        /* The residual's right-hand side -R = F(x_f, v_f, a_m) - (M a_m + C v_f + K x_f). The
-         * linear part is formed in the first iteration; x_f, v_f and a_m are linear in a_{n+1}
-         * with the slopes of J0, so later iterations add J0 da, one product for three
-         * (docs/theory.md, "The bridge's step, fast"). */
-        body_loads(m, s, s->zeta_alpha, s->ch_alpha, s->xf, s->vf, s->amid, s->F,
-                   implicit ? s->cur_blocks : NULL, dm, dx, 1);
-        if (s->hold) {
-            /* The structure held still: a_{n+1} = 0, the loads evaluated (the decks' water
-             * advanced) at rest. */
-            memset(s->a1, 0, (size_t)n * sizeof s->a1[0]);
-            converged = 1;
-            break;
-        }
-        if (it == 1) {
-            fb_beam_band_diag_multiply(m->Md, s->amid, s->lin);
-            fb_beam_band_diag_multiply(m->Cd, s->vf, s->tmp);
-            for (int i = 0; i < n; ++i) {
-                s->lin[i] += s->tmp[i];
-            }
-            fb_beam_band_diag_multiply(m->Kd, s->xf, s->tmp);
-        } else {
-            fb_beam_band_diag_multiply(m->J0d, s->R, s->tmp); /* s->R holds the last da */
-        }
-        residual(n, s->F, s->tmp, s->lin, s->R);
-
-        /* The iteration matrix: chosen in the first iteration, and again when the iterations
-         * stop contracting (the decks' tangents have moved on). */
-        if (implicit && (it == 1 || it % 4 == 0)) {
-            J = iteration_matrix(m, s);
-        }
-        iteration_solve(m, s, J, s->R);
-        const double change = correct(n, s->R, s->a1);
-        if (!(change == change)) {
-            break;
-        }
-        if (change <= m->run.tolerance * m->g) {
-            converged = 1;
-            break;
-        }
+    /* The step: Newton iterations on the new acceleration (integrator.h), modified Newton on
+     * the band. */
+    s->jkind = JW_LINEAR;
+    BridgeStep c = {m, s};
+    fbStatus st = fb_integrator_step(&s->in, &bridge_ops, &c, msg, msg_size);
+    if (st != FB_OK) {
+        return st;
     }
-    if (!converged) {
-        ++s->unconverged;
-    }
-
-    /* Accept the step. */
-    fb_galpha_accept(&m->ga, n, s->x, s->v, s->a, s->a1, s->x1, s->v1);
-    const size_t bytes = (size_t)n * sizeof(double);
-    memcpy(s->a_prev, s->a, bytes);
-
-    /* The memory rings take each body's new velocity (body frame). */
-    for (int p = 0; p < m->np; ++p) {
-        const int rows = m->mem_rows[p];
-        if (rows == 0) {
-            continue;
-        }
-        double ug[6], vb[6];
-        fb_beam_node_motion(m->bridge->beam, s->v1, m->bridge->pontoons[p].body_node, ug);
-        to_body(m->R + 9 * p, ug, vb);
-        double* ring = s->ring + m->mem_off[p];
-        for (int j = 0; j < 6; ++j) {
-            ring[(size_t)j * (size_t)rows + (size_t)s->newest[p]] = vb[j];
-        }
-        fb_sim_memory_advance(m->body[p], ring, s->newest[p]);
-        memcpy(s->hist_prev + 6 * p, s->hist + 6 * p, 6 * sizeof(double));
-    }
-    memcpy(s->x, s->x1, bytes);
-    memcpy(s->v, s->v1, bytes);
-    memcpy(s->a, s->a1, bytes);
-    s->iterations = it > m->run.max_iterations ? m->run.max_iterations : it;
-    s->step += 1;
-    s->t = (s->step - m->first_output) * dt;
-    fbStatus st = end_deck_loads(m, s, 1, msg, msg_size);
+    s->t = (s->in.step - m->first_output) * dt;
+    st = end_deck_loads(m, s, 1, msg, msg_size);
     if (st != FB_OK) {
         return st;
     }
 
     /* Non-finite or runaway states end the run with the time named. */
     for (int i = 0; i < n; ++i) {
-        if (!isfinite(s->x[i]) || !isfinite(s->v[i]) || fabs(s->x[i]) > 1e3) {
+        if (!isfinite(s->in.x[i]) || !isfinite(s->in.v[i]) || fabs(s->in.x[i]) > 1e3) {
             if (msg && msg_size) {
                 snprintf(msg, msg_size,
                          "t = %.6g s: the bridge's motion became %s (%g at reduced dof %d); the "
                          "run is unstable (reduce simulation.dt or check the case)",
-                         s->t, isfinite(s->x[i]) ? "too large" : "non-finite", s->x[i], i);
+                         s->t, isfinite(s->in.x[i]) ? "too large" : "non-finite", s->in.x[i], i);
             }
             return FB_ERR_NUMERIC;
         }
@@ -1400,15 +1361,15 @@ double fb_bridge_sim_time(const fbBridgeSimState* s) {
 }
 
 const double* fb_bridge_sim_displacement(const fbBridgeSimState* s) {
-    return s->x;
+    return s->in.x;
 }
 
 const double* fb_bridge_sim_velocity(const fbBridgeSimState* s) {
-    return s->v;
+    return s->in.v;
 }
 
 const double* fb_bridge_sim_acceleration(const fbBridgeSimState* s) {
-    return s->a;
+    return s->in.a;
 }
 
 void fb_bridge_sim_sample(const fbBridgeSim* m, const fbBridgeSimState* s, int p,
@@ -1420,20 +1381,20 @@ void fb_bridge_sim_sample(const fbBridgeSim* m, const fbBridgeSimState* s, int p
     memset(out, 0, sizeof *out);
     out->t = s->t;
     out->zeta = s->zeta_now[m->zoff[p] + m->ncell[p]];
-    fb_beam_node_motion(beam, s->x, node, ug);
+    fb_beam_node_motion(beam, s->in.x, node, ug);
     to_body(R, ug, out->eta);
-    fb_beam_node_motion(beam, s->v, node, ug);
+    fb_beam_node_motion(beam, s->in.v, node, ug);
     to_body(R, ug, out->eta_dot);
-    fb_beam_node_motion(beam, s->a, node, ug);
+    fb_beam_node_motion(beam, s->in.a, node, ug);
     to_body(R, ug, out->eta_acc);
     out->deck = s->deck[p];
     memcpy(out->exc, s->loads[p].exc, sizeof out->exc);
     memcpy(out->visc, s->loads[p].visc, sizeof out->visc);
-    out->iterations = s->iterations;
+    out->iterations = s->in.iterations;
 }
 
 long fb_bridge_sim_unconverged_steps(const fbBridgeSimState* s) {
-    return s->unconverged;
+    return s->in.unconverged;
 }
 
 long fb_bridge_sim_factorisations(const fbBridgeSimState* s) {
@@ -1453,10 +1414,10 @@ void fb_bridge_sim_state_hold(const fbBridgeSim* m, fbBridgeSimState* s, int on)
     s->hold = on;
     if (on) {
         const size_t bytes = (size_t)m->n * sizeof(double);
-        memset(s->x, 0, bytes);
-        memset(s->v, 0, bytes);
-        memset(s->a, 0, bytes);
-        memset(s->a_prev, 0, bytes);
+        memset(s->in.x, 0, bytes);
+        memset(s->in.v, 0, bytes);
+        memset(s->in.a, 0, bytes);
+        memset(s->in.a_prev, 0, bytes);
         end_deck_loads(m, s, 0, NULL, 0);
     }
 }
@@ -1471,7 +1432,7 @@ int fb_bridge_sim_flow_depth(const fbBridgeSim* m, const fbBridgeSimState* s, in
 }
 
 double fb_bridge_sim_energy(const fbBridgeSim* m, const fbBridgeSimState* s) {
-    return 0.5 * (band_quad(m->M, s->v) + band_quad(m->K, s->x));
+    return 0.5 * (band_quad(m->M, s->in.v) + band_quad(m->K, s->in.x));
 }
 
 /* ---- Girder stations ---------------------------------------------------------------------- */

@@ -91,12 +91,6 @@ fbStatus fb_sim_create_body(const fbPontoonDef* pontoon, const fbDeckDef* deck,
 const fbForcing* fb_sim_forcing(const fbSim* sim);
 int fb_sim_probe_count(const fbSim* sim);
 
-/* The loads at body-frame motion x, velocity v, acceleration a with the cell elevations `zeta`
- * and forcing channels `ch` (fb_forcing_at): those of rhs_loads in sim.c without the radiation
- * memory; with_deck 0 leaves the deck loads out. Never allocates. */
-void fb_sim_body_loads(const fbSim* sim, const double* zeta, const double* ch, const double x[6],
-                       const double v[6], const double a[6], int with_deck, fbBodyLoads* out);
-
 /* ---- A body's deck model in the steps of a solver (the pontoon's, sim.c; the bridge's) ----
  * Every body has one, whichever its deck model (model.deck: the cell model has no state of its
  * own, the shallow-water model the water on deck), so a solver steps every body the same way:
@@ -139,6 +133,38 @@ fbStatus fb_sim_deck_step_end(const fbSim* sim, fbSimDeckState* state, const dou
 /* The deck loads of the state as it is (the water now on a flowing deck) at motion x, a. */
 void fb_sim_deck_loads_now(const fbSim* sim, const fbSimDeckState* state, const double* zeta,
                            const double x[6], const double a[6], fbDeckLoads* out);
+
+/* What a body's deck model needs of a step (fb_sim_body_loads in a Newton iteration): its state,
+ * the elevations at t_{n+1}, the body's motion and acceleration and the deck loads at t_n, and
+ * the integrator's slope of a_m in a_{n+1} (fb_galpha_slopes). */
+typedef struct fbBodyStep {
+    fbSimDeckState* ds;
+    const double* zeta_end;
+    const double* x_n;
+    const double* a_n;
+    const fbDeckLoads* deck_n;
+    double dm;
+} fbBodyStep;
+
+/* The one model of a body's loads, for the single pontoon's step (sim.c) and every pontoon of a
+ * bridge: at body-frame motion x, velocity v, acceleration a with the elevations `zeta` and the
+ * forcing channels `ch` (fb_forcing_at), the excitation, the viscous loads with their tangent
+ * and the static force (out->F, without the radiation memory, which is the solver's), and the
+ * deck's loads by the model's coupling (out->deck; not in out->F, so that a solver adds them in
+ * the order of its sums): implicit within a step (`step` non-NULL) the deck model's at the alpha
+ * point (fb_sim_deck_step_loads), implicit outside a step the cell model's at the state, lagged
+ * the loads `lagged` (the last step's), off none. Returns the scale of the deck's water mass in
+ * the iteration matrix (fb_sim_deck_step_loads; 1 outside a step). Never allocates. */
+double fb_sim_body_loads(const fbSim* sim, const double* zeta, const double* ch, const double x[6],
+                         const double v[6], const double a[6], const fbBodyStep* step,
+                         const fbDeckLoads* lagged, fbBodyLoads* out);
+
+/* F[2..4] += the deck's loads and restoring correction (heave, roll, pitch). */
+static inline void fb_body_loads_add_deck(double F[6], const fbDeckLoads* deck) {
+    F[2] += deck->Fz + deck->dFz;
+    F[3] += deck->Mx + deck->dMx;
+    F[4] += deck->My + deck->dMy;
+}
 
 /* A flowing deck's water balance (fb_sim_deck_flow) and depth per flow cell (fb_sim_flow_depth);
  * 0 with the cell model. */

@@ -11,7 +11,7 @@
 #include <freeboard/swe.h>
 
 #include "forcing.h"
-#include "galpha.h"
+#include "integrator.h"
 #include "internal.h"
 
 /* ---- Definitions ------------------------------------------------------------------------ */
@@ -110,14 +110,13 @@ struct fbSim {
 
 /* The evolving state of one run. */
 struct fbSimState {
-    long step;
+    fbIntegrator in; /* the motion x, v, a at t_n (6 values each), the steps (integrator.h) */
+    double vectors[FB_INTEGRATOR_VECTORS * 6]; /* what `in` points into */
+    double J[36];                              /* the last iteration's Jacobian */
     double t;
-    double x[6], v[6], a[6];
-    double a_prev[6]; /* acceleration of the step before, for the predictor */
     fbDeckLoads deck; /* deck loads at (t, x, a) */
     double exc[6], visc[6];
-    int iterations;
-    long unconverged, cut_steps;
+    long cut_steps;
     double* zeta_now;      /* cells + 1 (origin): elevation at t */
     double* zeta_prev;     /* at the previous step */
     double* zeta_alpha;    /* at the alpha point */
@@ -1009,6 +1008,17 @@ static int solve_dense(int n, double* J, double* r) {
     return n == 6 ? solve_dense_n(6, J, r) : solve_dense_n(n, J, r);
 }
 
+/* J[heave..pitch][heave..pitch] += scale inertia - dx (tangent + correction's tangent): the
+ * deck's part of -dF/da_{n+1}. */
+static void deck_jacobian(const fbDeckLoads* deck, double scale, double dx, double J[36]) {
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            J[6 * (2 + i) + 2 + j] +=
+                scale * deck->inertia[i][j] - dx * (deck->tangent[i][j] + deck->corr_tangent[i][j]);
+        }
+    }
+}
+
 /* The water-on-deck loads and correction as 6-vectors, with their matrices. */
 static void deck_loads6(const fbSim* s, const double* zeta, const double x[6], const double a[6],
                         fbDeckLoads* L) {
@@ -1184,14 +1194,12 @@ static void rhs_loads(const fbSim* s, SimState* st, const double* zeta, const do
                       const double x[6], const double v[6], const double a[6], double F[6],
                       fbDeckLoads* deck, double* J, double da_mass, double da_damp,
                       double da_stiff) {
-    double u[2], exc[6];
-    fb_forcing_loads(s->forcing, ch, exc, u);
-    double visc[6], dvisc[36];
-    viscous_loads(s, v, u, visc, J ? dvisc : NULL);
-    for (int i = 0; i < 6; ++i) {
-        F[i] = exc[i] + visc[i] + s->F_static[i];
-    }
-    memcpy(st->exc, exc, sizeof exc);
+    /* The body's loads (in a step, J non-NULL, with its deck model's at the alpha point). */
+    fbBodyLoads B;
+    const fbBodyStep step = {st->ds, st->zeta_now, st->in.x, st->in.a, &st->deck, da_mass};
+    const double scale = fb_sim_body_loads(s, zeta, ch, x, v, a, J ? &step : NULL, &st->lagged, &B);
+    memcpy(F, B.F, sizeof B.F);
+    memcpy(st->exc, B.exc, sizeof B.exc);
 
     /* Radiation memory at the alpha point: (1 - af) F(t_{n+1}) + af F(t_n), where F(t_{n+1}) =
      * -(earlier velocities' part + K(0) dt/2 v_{n+1}); v_{n+1} from the alpha-point velocity. */
@@ -1199,7 +1207,7 @@ static void rhs_loads(const fbSim* s, SimState* st, const double* zeta, const do
         double af = s->ga.af;
         double v1[6];
         for (int i = 0; i < 6; ++i) {
-            v1[i] = af < 1.0 ? (v[i] - af * st->v[i]) / (1.0 - af) : v[i];
+            v1[i] = af < 1.0 ? (v[i] - af * st->in.v[i]) / (1.0 - af) : v[i];
         }
         for (int i = 0; i < 6; ++i) {
             double inst = 0.0;
@@ -1215,47 +1223,27 @@ static void rhs_loads(const fbSim* s, SimState* st, const double* zeta, const do
             }
         }
     }
-    memcpy(st->visc, visc, sizeof visc);
+    memcpy(st->visc, B.visc, sizeof B.visc);
 
-    /* Water on deck and the restoring correction, by coupling; a flowing deck's water mass
-     * and tangent enter the iteration matrix before the drag's (the order of the sums). */
-    memset(deck, 0, sizeof *deck);
-    int flow = s->swe && s->def.deck == FB_DECK_IMPLICIT && J;
+    /* Water on deck and the restoring correction; -dF/da_{n+1} of the deck: its inertia with
+     * the deck model's scale, its stiffness through x_{n+1}. A flowing deck's water mass and
+     * tangent enter the iteration matrix before the drag's, a cell deck's after (the order of
+     * the sums). */
+    *deck = B.deck;
+    const int implicit = s->def.deck == FB_DECK_IMPLICIT && J;
+    const int flow = implicit && s->swe;
     if (flow) {
-        double w1 = fb_sim_deck_step_loads(s, st->ds, zeta, st->zeta_now, st->x, st->a, &st->deck,
-                                           x, a, da_mass, deck);
-        /* d a_{n+1}: the inertia enters with (1 - af), the stiffness through x_{n+1}. */
-        for (int i = 0; i < 3; ++i) {
-            for (int j = 0; j < 3; ++j) {
-                J[6 * (2 + i) + 2 + j] +=
-                    w1 * deck->inertia[i][j] -
-                    da_stiff * (deck->tangent[i][j] + deck->corr_tangent[i][j]);
-            }
-        }
-    } else if (s->def.deck == FB_DECK_IMPLICIT) {
-        deck_loads6(s, zeta, x, a, deck);
-    } else if (s->def.deck == FB_DECK_LAGGED) {
-        *deck = st->lagged;
+        deck_jacobian(deck, scale, da_stiff, J);
     }
     if (s->def.deck != FB_DECK_OFF) {
-        F[2] += deck->Fz + deck->dFz;
-        F[3] += deck->Mx + deck->dMx;
-        F[4] += deck->My + deck->dMy;
+        fb_body_loads_add_deck(F, deck);
     }
-
-    /* Jacobian of -F with respect to the new acceleration. */
     if (J) {
         for (int i = 0; i < 36; ++i) {
-            J[i] += da_damp * dvisc[i];
+            J[i] += da_damp * B.dvisc[i];
         }
-        if (s->def.deck == FB_DECK_IMPLICIT && !flow) {
-            for (int i = 0; i < 3; ++i) {
-                for (int j = 0; j < 3; ++j) {
-                    J[6 * (2 + i) + 2 + j] +=
-                        da_mass * deck->inertia[i][j] -
-                        da_stiff * (deck->tangent[i][j] + deck->corr_tangent[i][j]);
-                }
-            }
+        if (implicit && !flow) {
+            deck_jacobian(deck, scale, da_stiff, J);
         }
     }
 }
@@ -1268,6 +1256,8 @@ fbStatus fb_sim_state_create(const fbSim* sim, fbSimState** out) {
     if (!st) {
         return FB_ERR_NOMEM;
     }
+    fb_integrator_bind(&st->in, 6, &sim->ga, sim->def.max_iterations, sim->def.tolerance * sim->g,
+                       st->vectors);
     int n = fb_deck_cells(sim->deck)->count + 1 + sim->probes;
     int nch = fb_forcing_channel_count(sim->forcing);
     st->zeta_now = calloc((size_t)n, sizeof *st->zeta_now);
@@ -1294,16 +1284,15 @@ fbStatus fb_sim_state_create(const fbSim* sim, fbSimState** out) {
     }
 
     /* Initial state at t = -ramp: held dofs stay at their initial value. */
-    st->step = 0;
     st->t = -sim->first_output * sim->def.dt;
     for (int i = 0; i < 6; ++i) {
-        st->x[i] = sim->def.eta0[i];
-        st->v[i] = sim->def.dofs[i] ? sim->def.eta_dot0[i] : 0.0;
+        st->in.x[i] = sim->def.eta0[i];
+        st->in.v[i] = sim->def.dofs[i] ? sim->def.eta_dot0[i] : 0.0;
     }
     fb_forcing_at(sim->forcing, st->cursor, 0, st->channels_now, st->zeta_now);
     if (st->history) {
         for (int j = 0; j < 6; ++j) {
-            st->history[(size_t)j * (size_t)sim->memory->count] = st->v[j];
+            st->history[(size_t)j * (size_t)sim->memory->count] = st->in.v[j];
         }
         st->newest = 0;
         st->filled = 1;
@@ -1313,8 +1302,8 @@ fbStatus fb_sim_state_create(const fbSim* sim, fbSimState** out) {
     for (int it = 0; it < sim->def.max_iterations; ++it) {
         double F[6], r[6], J[36];
         fbDeckLoads L;
-        rhs_loads(sim, st, st->zeta_now, st->channels_now, st->x, st->v, st->a, F, &L, NULL, 0, 0,
-                  0);
+        rhs_loads(sim, st, st->zeta_now, st->channels_now, st->in.x, st->in.v, st->in.a, F, &L,
+                  NULL, 0, 0, 0);
         int n_free = sim->free_count;
         double Jr[36], rr[6];
         memcpy(J, sim->M, sizeof J);
@@ -1328,8 +1317,8 @@ fbStatus fb_sim_state_create(const fbSim* sim, fbSimState** out) {
         for (int i = 0; i < 6; ++i) {
             double sum = F[i];
             for (int j = 0; j < 6; ++j) {
-                sum -= sim->B[6 * i + j] * st->v[j] + sim->C[6 * i + j] * st->x[j] +
-                       sim->M[6 * i + j] * st->a[j];
+                sum -= sim->B[6 * i + j] * st->in.v[j] + sim->C[6 * i + j] * st->in.x[j] +
+                       sim->M[6 * i + j] * st->in.a[j];
             }
             r[i] = sum; /* residual of M a = F: correction solves (M + I) da = r */
         }
@@ -1344,7 +1333,7 @@ fbStatus fb_sim_state_create(const fbSim* sim, fbSimState** out) {
         }
         double change = 0.0;
         for (int p = 0; p < n_free; ++p) {
-            st->a[sim->free_dof[p]] += rr[p];
+            st->in.a[sim->free_dof[p]] += rr[p];
             change = fmax(change, fabs(rr[p]));
         }
         st->deck = L;
@@ -1353,7 +1342,7 @@ fbStatus fb_sim_state_create(const fbSim* sim, fbSimState** out) {
         }
     }
     /* The deck's loads at the start (a flowing deck is dry: the correction only). */
-    fb_sim_deck_loads_now(sim, st->ds, st->zeta_now, st->x, st->a, &st->deck);
+    fb_sim_deck_loads_now(sim, st->ds, st->zeta_now, st->in.x, st->in.a, &st->deck);
     st->lagged = st->deck;
     *out = st;
     return FB_OK;
@@ -1380,12 +1369,94 @@ const double* fb_sim_cell_zeta(const fbSimState* state) {
 }
 
 long fb_sim_unconverged_steps(const fbSimState* state) {
-    return (state)->unconverged;
+    return state->in.unconverged;
 }
 
 long fb_sim_cut_cell_steps(const fbSimState* state) {
     return (state)->cut_steps;
 }
+
+/* A step's context for the integrator's functions (integrator.h). */
+typedef struct SimStep {
+    const fbSim* s;
+    SimState* st;
+    const double* ch_alpha; /* the channels at the alpha point */
+} SimStep;
+
+/* -R = F(x_f, v_f, a_m) - (M a_m + B v_f + C x_f) and its Jacobian J (st->J), the full tangent
+ * of every load; held when no dof is free. */
+static int sim_residual(void* ctx, fbIntegrator* in, int it) {
+    (void)it;
+    const SimStep* c = ctx;
+    const fbSim* s = c->s;
+    SimState* st = c->st;
+    double dm, dv, dx;
+    fb_galpha_slopes(&s->ga, &dm, &dv, &dx);
+    double F[6], *J = st->J;
+    fbDeckLoads L;
+    for (int i = 0; i < 36; ++i) {
+        J[i] = dm * s->M[i] + dv * s->B[i] + dx * s->C[i];
+    }
+    const double *xf = in->xf, *vf = in->vf, *amid = in->amid;
+    rhs_loads(s, st, st->zeta_alpha, c->ch_alpha, xf, vf, amid, F, &L, J, dm, dv, dx);
+    for (int i = 0; i < 6; ++i) {
+        double sum = -F[i];
+        for (int j = 0; j < 6; ++j) {
+            sum += s->M[6 * i + j] * amid[j] + s->B[6 * i + j] * vf[j] + s->C[6 * i + j] * xf[j];
+        }
+        in->r[i] = -sum;
+    }
+    return s->free_count == 0 ? FB_RESIDUAL_HELD : FB_RESIDUAL_SOLVE;
+}
+
+/* r = J^-1 r over the free dofs (Gaussian elimination), zero at the held ones. */
+static fbStatus sim_solve(void* ctx, fbIntegrator* in, int it, char* msg, size_t msg_size) {
+    (void)it;
+    const SimStep* c = ctx;
+    const fbSim* s = c->s;
+    const int n = s->free_count;
+    double Jr[36], rr[6];
+    for (int p = 0; p < n; ++p) {
+        rr[p] = in->r[s->free_dof[p]];
+        for (int q = 0; q < n; ++q) {
+            Jr[p * n + q] = c->st->J[6 * s->free_dof[p] + s->free_dof[q]];
+        }
+    }
+    if (!solve_dense(n, Jr, rr)) {
+        return fb_fail(FB_ERR_NUMERIC, msg, msg_size,
+                       "t = %.6g s: the iteration matrix is singular", c->st->t + s->def.dt);
+    }
+    memset(in->r, 0, 6 * sizeof in->r[0]);
+    for (int p = 0; p < n; ++p) {
+        in->r[s->free_dof[p]] = rr[p];
+    }
+    return FB_OK;
+}
+
+/* The accepted step's velocity into the radiation memory's ring, and the memory force at the
+ * new time (the next step's force at t_n). */
+static void sim_accepted(void* ctx, const fbIntegrator* in) {
+    const SimStep* c = ctx;
+    const fbSim* s = c->s;
+    SimState* st = c->st;
+    if (!st->history) {
+        return;
+    }
+    const double* v1 = in->v1;
+    for (int j = 0; j < 6; ++j) {
+        st->history[(size_t)j * (size_t)s->memory->count + (size_t)st->newest] = v1[j];
+    }
+    memory_advance(s, st->history, st->newest);
+    for (int i = 0; i < 6; ++i) {
+        double inst = 0.0;
+        for (int j = 0; j < 6; ++j) {
+            inst += s->K0[6 * i + j] * v1[j];
+        }
+        st->mem_prev[i] = -(st->mem_hist[i] + inst);
+    }
+}
+
+static const fbIntegratorOps sim_ops = {sim_residual, sim_solve, sim_accepted};
 
 fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_size) {
     SimState* st = state;
@@ -1400,7 +1471,7 @@ fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_si
     swap = st->channels_prev;
     st->channels_prev = st->channels_now;
     st->channels_now = swap;
-    fb_forcing_at(s->forcing, st->cursor, st->step + 1, st->channels_now, st->zeta_now);
+    fb_forcing_at(s->forcing, st->cursor, st->in.step + 1, st->channels_now, st->zeta_now);
     double ch_alpha[FB_FORCING_MAX_CHANNELS];
     fb_galpha_at_alpha(af, nch, st->channels_now, st->channels_prev, ch_alpha);
     fb_galpha_at_alpha(af, ncell + 1, st->zeta_now, st->zeta_prev, st->zeta_alpha);
@@ -1420,103 +1491,17 @@ fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_si
         st->lagged = st->deck;
     }
 
-    /* Newton iterations on the new acceleration; prediction: extrapolated from the last two. */
-    double a1[6], x1[6], v1[6], xf[6], vf[6], amid[6];
-    fb_galpha_predict(6, st->step, st->a, st->a_prev, a1);
-    double dm, dv, dx;
-    fb_galpha_slopes(&s->ga, &dm, &dv, &dx);
-    int it = 0, converged = 0;
-    fbDeckLoads L;
-    for (it = 1; it <= s->def.max_iterations; ++it) {
-        for (int i = 0; i < 6; ++i) {
-            if (!s->def.dofs[i]) {
-                a1[i] = 0.0; /* held dofs */
-            }
-        }
-        fb_galpha_trial(&s->ga, 6, st->x, st->v, st->a, a1, xf, vf, amid);
-
-        /* Residual R = M a_m + B v_f + C x_f - F(x_f, v_f, a_m) and its Jacobian. */
-        double F[6], R[6], J[36];
-        for (int i = 0; i < 36; ++i) {
-            J[i] = dm * s->M[i] + dv * s->B[i] + dx * s->C[i];
-        }
-        rhs_loads(s, st, st->zeta_alpha, ch_alpha, xf, vf, amid, F, &L, J, dm, dv, dx);
-        for (int i = 0; i < 6; ++i) {
-            double sum = -F[i];
-            for (int j = 0; j < 6; ++j) {
-                sum +=
-                    s->M[6 * i + j] * amid[j] + s->B[6 * i + j] * vf[j] + s->C[6 * i + j] * xf[j];
-            }
-            R[i] = sum;
-        }
-
-        /* Newton update of the free dofs. */
-        int n = s->free_count;
-        double Jr[36], rr[6];
-        for (int p = 0; p < n; ++p) {
-            rr[p] = -R[s->free_dof[p]];
-            for (int q = 0; q < n; ++q) {
-                Jr[p * n + q] = J[6 * s->free_dof[p] + s->free_dof[q]];
-            }
-        }
-        if (n == 0) {
-            converged = 1;
-            break;
-        }
-        if (!solve_dense(n, Jr, rr)) {
-            if (msg && msg_size) {
-                snprintf(msg, msg_size, "t = %.6g s: the iteration matrix is singular", st->t + dt);
-            }
-            return FB_ERR_NUMERIC;
-        }
-        double change = 0.0;
-        for (int p = 0; p < n; ++p) {
-            a1[s->free_dof[p]] += rr[p];
-            change = fmax(change, fabs(rr[p]));
-        }
-        if (!(change == change)) {
-            break;
-        }
-        if (change <= s->def.tolerance * s->g) {
-            converged = 1;
-            break;
-        }
+    /* The step: Newton iterations on the new acceleration (integrator.h). */
+    SimStep c = {s, st, ch_alpha};
+    fbStatus status = fb_integrator_step(&st->in, &sim_ops, &c, msg, msg_size);
+    if (status != FB_OK) {
+        return status;
     }
-    if (!converged) {
-        ++st->unconverged;
-    }
-
-    /* Accept the step. */
-    for (int i = 0; i < 6; ++i) {
-        if (!s->def.dofs[i]) {
-            a1[i] = 0.0;
-        }
-    }
-    fb_galpha_accept(&s->ga, 6, st->x, st->v, st->a, a1, x1, v1);
-    if (st->history) {
-        for (int j = 0; j < 6; ++j) {
-            st->history[(size_t)j * (size_t)s->memory->count + (size_t)st->newest] = v1[j];
-        }
-        memory_advance(s, st->history, st->newest);
-        for (int i = 0; i < 6; ++i) {
-            double inst = 0.0;
-            for (int j = 0; j < 6; ++j) {
-                inst += s->K0[6 * i + j] * v1[j];
-            }
-            st->mem_prev[i] = -(st->mem_hist[i] + inst);
-        }
-    }
-    memcpy(st->a_prev, st->a, sizeof st->a);
-    memcpy(st->x, x1, sizeof x1);
-    memcpy(st->v, v1, sizeof v1);
-    memcpy(st->a, a1, sizeof a1);
-    st->iterations = it > s->def.max_iterations ? s->def.max_iterations : it;
-    st->step += 1;
-    st->t = (st->step - s->first_output) * dt;
+    st->t = (st->in.step - s->first_output) * dt;
 
     /* The deck at the end of the step: what is written out (and lagged into the next step). */
-    fbStatus ds = fb_sim_deck_step_end(s, st->ds, st->zeta_now, st->x, st->a, st->t, &st->deck, msg,
-                                       msg_size);
+    fbStatus ds = fb_sim_deck_step_end(s, st->ds, st->zeta_now, st->in.x, st->in.a, st->t,
+                                       &st->deck, msg, msg_size);
     if (ds != FB_OK) {
         return ds;
     }
@@ -1525,12 +1510,13 @@ fbStatus fb_sim_step(const fbSim* s, fbSimState* state, char* msg, size_t msg_si
     /* Non-finite or runaway states end the run with the time named. */
     for (int i = 0; i < 6; ++i) {
         double lim = i < 3 ? 1e3 : 10.0;
-        if (!isfinite(st->x[i]) || !isfinite(st->v[i]) || fabs(st->x[i]) > lim) {
+        if (!isfinite(st->in.x[i]) || !isfinite(st->in.v[i]) || fabs(st->in.x[i]) > lim) {
             if (msg && msg_size) {
                 snprintf(msg, msg_size,
                          "t = %.6g s: the motion of dof %d became %s (%g); the run is unstable "
                          "(reduce simulation.dt or check the case)",
-                         st->t, i + 1, isfinite(st->x[i]) ? "too large" : "non-finite", st->x[i]);
+                         st->t, i + 1, isfinite(st->in.x[i]) ? "too large" : "non-finite",
+                         st->in.x[i]);
             }
             return FB_ERR_NUMERIC;
         }
@@ -1543,13 +1529,13 @@ void fb_sim_sample(const fbSim* s, const fbSimState* state, fbSimSample* out) {
     const int ncell = fb_deck_cells(s->deck)->count;
     out->t = st->t;
     out->zeta = st->zeta_now[ncell];
-    memcpy(out->eta, st->x, sizeof out->eta);
-    memcpy(out->eta_dot, st->v, sizeof out->eta_dot);
-    memcpy(out->eta_acc, st->a, sizeof out->eta_acc);
+    memcpy(out->eta, st->in.x, sizeof out->eta);
+    memcpy(out->eta_dot, st->in.v, sizeof out->eta_dot);
+    memcpy(out->eta_acc, st->in.a, sizeof out->eta_acc);
     out->deck = st->deck; /* computed on the motion; not applied when the deck is off */
     memcpy(out->exc, st->exc, sizeof out->exc);
     memcpy(out->visc, st->visc, sizeof out->visc);
-    out->iterations = st->iterations;
+    out->iterations = st->in.iterations;
 }
 
 /* ---- One body's loads for the bridge solver (forcing.h) -------------------------------- */
@@ -1562,9 +1548,9 @@ int fb_sim_probe_count(const fbSim* sim) {
     return sim->probes;
 }
 
-void fb_sim_body_loads(const fbSim* s, const double* zeta, const double* ch, const double x[6],
-                       const double v[6], const double a[6], int with_deck, fbBodyLoads* out) {
-    /* Excitation, viscous loads and the static force, as rhs_loads without the memory. */
+double fb_sim_body_loads(const fbSim* s, const double* zeta, const double* ch, const double x[6],
+                         const double v[6], const double a[6], const fbBodyStep* step,
+                         const fbDeckLoads* lagged, fbBodyLoads* out) {
     double u[2];
     fb_forcing_loads(s->forcing, ch, out->exc, u);
     viscous_loads(s, v, u, out->visc, out->dvisc);
@@ -1572,14 +1558,18 @@ void fb_sim_body_loads(const fbSim* s, const double* zeta, const double* ch, con
         out->F[i] = out->exc[i] + out->visc[i] + s->F_static[i];
     }
 
-    /* The water on deck and the restoring correction with their matrices. */
+    /* The water on deck and the restoring correction with their matrices, by coupling. */
     memset(&out->deck, 0, sizeof out->deck);
-    if (with_deck) {
+    double scale = 1.0;
+    if (s->def.deck == FB_DECK_IMPLICIT && step) {
+        scale = fb_sim_deck_step_loads(s, step->ds, zeta, step->zeta_end, step->x_n, step->a_n,
+                                       step->deck_n, x, a, step->dm, &out->deck);
+    } else if (s->def.deck == FB_DECK_IMPLICIT) {
         deck_loads6(s, zeta, x, a, &out->deck);
-        out->F[2] += out->deck.Fz + out->deck.dFz;
-        out->F[3] += out->deck.Mx + out->deck.dMx;
-        out->F[4] += out->deck.My + out->deck.dMy;
+    } else if (s->def.deck == FB_DECK_LAGGED) {
+        out->deck = *lagged;
     }
+    return scale;
 }
 
 int fb_sim_memory_rows(const fbSim* sim) {
