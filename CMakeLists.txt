@@ -33,11 +33,11 @@ if(NOT FB_CORE_ONLY)
   # variables pkg-config sets apart from a consumer's own.
   pkg_check_modules(FB_YAML REQUIRED IMPORTED_TARGET yaml-0.1)
   pkg_check_modules(FB_FFTW REQUIRED IMPORTED_TARGET fftw3)
-  # NetCDF-4 for the time series (src/series.c) and the sweep's results.nc.
+  # NetCDF-4 for the time series (src/io/series.c) and the sweep's results.nc.
   pkg_check_modules(FB_NETCDF REQUIRED IMPORTED_TARGET netcdf)
-  # LAPACK for the beam model's band factorisation and eigen-solve (src/beam.c).
+  # LAPACK for the beam model's band factorisation and eigen-solve (src/structure/beam.c).
   find_package(LAPACK REQUIRED)
-  # Threads: the series writer's background thread (src/series.c).
+  # Threads: the series writer's background thread (src/io/series.c).
   find_package(Threads REQUIRED)
   # LAPACK::LAPACK, not ${LAPACK_LIBRARIES}: the exported static target then names the
   # dependency, which freeboardConfig.cmake finds again, instead of this machine's library path.
@@ -57,86 +57,140 @@ endif()
 
 configure_file(include/freeboard/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/freeboard/version.h @ONLY)
 
-set(FB_SOURCES
-  src/status.c
-  src/water.c
-  src/frame.c
-  src/geometry.c
-  src/deck.c
-  src/swe.c
-  src/stats.c
-  src/extremes.c
-  src/sweep.c
-  src/sim.c
-  src/run.c
-  src/runstats.c
-  src/summary_json.c
-  src/forcing.c
-  src/numeric.c
-  src/case.c
-  src/datadir.c
-  src/bridge_mass.c
-  src/case_write.c
-  src/yamltree.c
-  src/textfile.c
-  src/motions.c
-  src/atomic.c
-  src/hydro.c
-  src/radiation_ss.c
-  src/wamit.c
-  src/rng.c
-  src/waves.c
-  src/vmath.c
-  src/waves_io.c
-  src/harmonic.c
-  src/forces.c
-  src/coefficients.c
-  src/drag_table.c
-  src/api_flat.c
-  src/beam.c
-  src/bridge_sim.c
-  src/bridge_modes.c
-  src/bridge_run.c
-  src/bridge_balance.c
-  src/runner.c
-  src/timeloop.c
-  src/numtext.c
-  src/series.c
-  src/series_read.c
-  src/spectral.c
-  src/spectral_run.c
-  src/spectral_band.c
+# The library in layers (docs/architecture.md, "Layers"): the sources of each in src/<layer>/,
+# one object library each, which sees the private headers of its own layer and of the layers
+# below it only (FB_LAYER_BELOW_<layer>); tests/tools/check_layers.py checks every include,
+# public headers too (test `layers`).
+set(FB_LAYERS core stats structure physics solve io run api)
+set(FB_LAYER_BELOW_core )
+set(FB_LAYER_BELOW_stats core)
+set(FB_LAYER_BELOW_structure core)
+set(FB_LAYER_BELOW_physics core stats)
+set(FB_LAYER_BELOW_solve core stats structure physics)
+set(FB_LAYER_BELOW_io core stats structure physics solve)
+set(FB_LAYER_BELOW_run core stats structure physics solve io)
+set(FB_LAYER_BELOW_api core stats structure physics solve io run)
+set(FB_SOURCES_core
+  src/core/status.c
+  src/core/frame.c
+  src/core/water.c
+  src/core/numeric.c
+  src/core/rng.c
+  src/core/vmath.c
 )
-if(FB_CORE_ONLY)
-  set(FB_SOURCES src/status.c src/water.c src/frame.c src/geometry.c src/deck.c src/swe.c src/stats.c src/extremes.c
-    src/numeric.c src/textfile.c src/motions.c src/harmonic.c src/forces.c src/hydro.c src/wamit.c src/api_flat.c)
-endif()
+set(FB_SOURCES_stats
+  src/stats/stats.c
+  src/stats/extremes.c
+  src/stats/harmonic.c
+)
+set(FB_SOURCES_structure
+  src/structure/beam.c
+)
+set(FB_SOURCES_physics
+  src/physics/geometry.c
+  src/physics/deck.c
+  src/physics/swe.c
+  src/physics/waves.c
+  src/physics/hydro.c
+  src/physics/radiation_ss.c
+  src/physics/coefficient_table.c
+)
+set(FB_SOURCES_solve
+  src/solve/sim.c
+  src/solve/forcing.c
+  src/solve/bridge_sim.c
+  src/solve/bridge_mass.c
+  src/solve/bridge_modes.c
+)
+set(FB_SOURCES_io
+  src/io/textfile.c
+  src/io/numtext.c
+  src/io/yamltree.c
+  src/io/case.c
+  src/io/case_write.c
+  src/io/datadir.c
+  src/io/wamit.c
+  src/io/forces.c
+  src/io/motions.c
+  src/io/coefficients.c
+  src/io/drag_table.c
+  src/io/series.c
+  src/io/series_read.c
+  src/io/atomic.c
+  src/io/waves_io.c
+)
+set(FB_SOURCES_run
+  src/run/run.c
+  src/run/runstats.c
+  src/run/summary_json.c
+  src/run/bridge_run.c
+  src/run/bridge_balance.c
+  src/run/runner.c
+  src/run/timeloop.c
+  src/run/sweep.c
+  src/run/spectral.c
+  src/run/spectral_band.c
+  src/run/spectral_run.c
+)
+set(FB_SOURCES_api
+  src/api/api_flat.c
+)
+# What a core-only build (no YAML, NetCDF, LAPACK, FFTW: the Windows cross-build) compiles.
+set(FB_CORE_ONLY_SOURCES status water frame geometry deck swe stats extremes numeric textfile
+  motions harmonic forces hydro wamit coefficient_table api_flat)
+set(FB_SOURCES "")
+set(FB_PRIVATE_INCLUDE_DIRS "")
+foreach(layer ${FB_LAYERS})
+  if(FB_CORE_ONLY)
+    set(kept "")
+    foreach(file ${FB_SOURCES_${layer}})
+      get_filename_component(stem ${file} NAME_WE)
+      if(stem IN_LIST FB_CORE_ONLY_SOURCES)
+        list(APPEND kept ${file})
+      endif()
+    endforeach()
+    set(FB_SOURCES_${layer} ${kept})
+  endif()
+  list(APPEND FB_SOURCES ${FB_SOURCES_${layer}})
+  list(APPEND FB_PRIVATE_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer})
+endforeach()
 
-# The vector cosines and sines (src/vmath.c) through glibc's libmvec: only that file, only with
+# The vector cosines and sines (src/core/vmath.c) through glibc's libmvec: only that file, only with
 # GCC on Linux (the declarations need __FAST_MATH__; elsewhere it is plain scalar code).
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  set_source_files_properties(src/vmath.c PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(src/core/vmath.c PROPERTIES COMPILE_OPTIONS
     "-O3;-ffast-math;-fopenmp-simd;-DFB_VMATH_SIMD")
 endif()
 
-# Where the library finds its data (src/datadir.c): beside itself as installed, else the source
+# Where the library finds its data (src/io/datadir.c): beside itself as installed, else the source
 # tree's data/ (an uninstalled build), else the install prefix's.
 file(RELATIVE_PATH FB_LIB_TO_DATA "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${CMAKE_INSTALL_DATADIR}/freeboard")
-set_source_files_properties(src/datadir.c PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(src/io/datadir.c PROPERTIES COMPILE_DEFINITIONS
   "FB_SOURCE_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\";FB_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/freeboard\";FB_LIB_TO_DATA=\"${FB_LIB_TO_DATA}\"")
 
 list(TRANSFORM FB_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE FB_SOURCES_ABS)
 
-# One set of objects, two libraries: shared (freeboard) and static (freeboard_static).
-add_library(freeboard_objects OBJECT ${FB_SOURCES})
-target_include_directories(freeboard_objects PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
-target_compile_definitions(freeboard_objects PRIVATE FB_BUILDING $<$<BOOL:${FB_CORE_ONLY}>:FB_CORE_ONLY>)
-target_link_libraries(freeboard_objects PRIVATE ${FB_DEPS})
+# One object library per layer, one set of objects for two libraries: shared (freeboard) and
+# static (freeboard_static).
+set(FB_OBJECTS "")
+foreach(layer ${FB_LAYERS})
+  if(NOT FB_SOURCES_${layer})
+    continue()
+  endif()
+  add_library(freeboard_${layer} OBJECT ${FB_SOURCES_${layer}})
+  target_include_directories(freeboard_${layer} PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer})
+  foreach(below ${FB_LAYER_BELOW_${layer}})
+    target_include_directories(freeboard_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/${below})
+  endforeach()
+  target_compile_definitions(freeboard_${layer} PRIVATE FB_BUILDING $<$<BOOL:${FB_CORE_ONLY}>:FB_CORE_ONLY>)
+  target_link_libraries(freeboard_${layer} PRIVATE ${FB_DEPS})
+  list(APPEND FB_OBJECTS $<TARGET_OBJECTS:freeboard_${layer}>)
+endforeach()
 
-add_library(freeboard SHARED $<TARGET_OBJECTS:freeboard_objects>)
-add_library(freeboard_static STATIC $<TARGET_OBJECTS:freeboard_objects>)
+add_library(freeboard SHARED ${FB_OBJECTS})
+add_library(freeboard_static STATIC ${FB_OBJECTS})
 set_target_properties(freeboard PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 set_target_properties(freeboard_static PROPERTIES OUTPUT_NAME freeboard)
 foreach(lib freeboard freeboard_static)

@@ -6,7 +6,7 @@ foreach(src ${FB_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE freeboard_static m)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${name} PRIVATE ${FB_PRIVATE_INCLUDE_DIRS})
   target_compile_definitions(${name} PRIVATE FB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     FB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   list(APPEND FB_BENCH_RUNS COMMAND ${name})

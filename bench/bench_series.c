@@ -1,7 +1,7 @@
 /* The NetCDF writer's memory over a long record (issue 15, item 4): a bridge-shaped layout (20
  * quantities over 38 pontoons, chunks of 256 samples, deflate 1 and the background writer, as
  * `freeboard simulate` writes a bridge) written for BLOCKS blocks, the resident set printed
- * after each quarter. The writer closes and opens its file every 64 blocks (src/series.c), so
+ * after each quarter. The writer closes and opens its file every 64 blocks (src/io/series.c), so
  * the resident set should stay flat; before that it grew by about 330 bytes a chunk.
  * Usage: bench_series [BLOCKS] [FILE]   (default 1688 blocks, about 12 h of the default bridge
  * at 0.1 s; FILE default bench_series.nc, removed at the end) */

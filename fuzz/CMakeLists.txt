@@ -5,7 +5,7 @@ foreach(src ${FB_FUZZ_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${FB_SOURCES_ABS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include
-    ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+    ${PROJECT_BINARY_DIR}/include ${FB_PRIVATE_INCLUDE_DIRS})
   target_compile_definitions(${name} PRIVATE FB_STATIC)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)

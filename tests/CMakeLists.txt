@@ -6,7 +6,7 @@ foreach(src ${FB_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE freeboard_static PkgConfig::CMOCKA PkgConfig::FB_YAML m)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${name} PRIVATE ${FB_PRIVATE_INCLUDE_DIRS})
   target_compile_definitions(${name} PRIVATE
     FB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     FB_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -41,6 +41,10 @@ endif()
 # keys_doc fails when the doc's block is not what the tool prints.
 add_executable(keys_table tools/keys_table.c)
 target_link_libraries(keys_table PRIVATE freeboard_static PkgConfig::FB_YAML m)
-target_include_directories(keys_table PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(keys_table PRIVATE ${FB_PRIVATE_INCLUDE_DIRS})
 add_test(NAME keys_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/keys_doc.sh
   $<TARGET_FILE:keys_table> ${PROJECT_SOURCE_DIR}/docs/cli.md)
+
+# The library's layers: every include of src/ and include/ within its layer or below
+# (tests/tools/check_layers.py), and the check itself fails on a violation.
+add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,4 @@
-/* The bridge's check before a run (fb_bridge_run_check_balance, src/bridge_balance.c): the
+/* The bridge's check before a run (fb_bridge_run_check_balance, src/run/bridge_balance.c): the
  * balanced default runs; a pontoon mass far from the displaced mass (1e5 kg of 3803 t: the
  * bridge rises; 3803 kg, tonnes meant, likewise; 1.3 x: it sinks) is refused before the run with
  * the mass, the displaced mass, the pontoon and its offset, the offset being the heave of the

@@ -1,4 +1,4 @@
-/* Tests of the heading-table reader of `freeboard drag --table` (src/drag_table.c): a table with
+/* Tests of the heading-table reader of `freeboard drag --table` (src/io/drag_table.c): a table with
  * areas, comments, a byte-order mark and an absolute path reads as written; every refusal names
  * the file, the line and the field, and the fields that strtod would take but the reader must not
  * (hexadecimal, inf, nan) are refused. */

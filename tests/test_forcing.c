@@ -1,6 +1,6 @@
-/* The wave channels of one body (src/forcing.c): a table synthesised by the four-step transform
- * into its temporary file (a period too long to keep in memory) against the direct sum of the
- * components, every row; a baseline model sharing the table of its model. */
+/* The wave channels of one body (src/solve/forcing.c): a table synthesised by the four-step
+ * transform into its temporary file (a period too long to keep in memory) against the direct sum of
+ * the components, every row; a baseline model sharing the table of its model. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

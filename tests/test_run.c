@@ -1,4 +1,4 @@
-/* Tests of the run module's checks (src/run.c): the range of validity of a pontoon's motion
+/* Tests of the run module's checks (src/run/run.c): the range of validity of a pontoon's motion
  * (fb_run_check_motion, the one check of both time loops) and the static balance refused
  * before a run (fb_run_check_balance through fb_run_create). */
 #include <math.h>

@@ -217,7 +217,7 @@ static void round_trip_both_formats(void** state) {
     fb_series_layout_destroy(l);
 }
 
-/* A record of many blocks (the file closed and opened again every 64 of them, src/series.c)
+/* A record of many blocks (the file closed and opened again every 64 of them, src/io/series.c)
  * reads back bit for bit, written in the caller's thread and by the background writer, and
  * nothing is printed on stderr (netCDF 4.9.0 lets HDF5 report its attribute probes in a
  * thread it was not initialised in). */

@@ -1,4 +1,4 @@
-/* The one time loop (src/timeloop.c) over a model of the test's own: the order of its calls per
+/* The one time loop (src/run/timeloop.c) over a model of the test's own: the order of its calls per
  * step, the output grid and the recorded steps (a build-up before t = 0 on and off the grid),
  * the motion check before the statistics, a stop by the callback (the statistics left open,
  * *stopped 1), a solver's error and a failed check (the status and message handed back, the

@@ -3,7 +3,7 @@
  * girder station `sNN_*`), its pontoons and girder stations, its running statistics (the one
  * accumulator of run.h, per pontoon and station) and the summary's per-pontoon and per-station
  * values read back. Preparing the run, its time loop and summary.json are the library's own
- * (src/bridge_run_private.h), behind the runner. */
+ * (src/run/bridge_run_private.h), behind the runner. */
 #ifndef FREEBOARD_BRIDGE_RUN_H
 #define FREEBOARD_BRIDGE_RUN_H
 

@@ -157,6 +157,36 @@ FB_API void fb_stiffness_weight(double m, double g, const double cg[3], double o
 FB_API void fb_memory_force(const fbMemory* memory, const double* history, int newest, int filled,
                             double out[6]);
 
+/** One body's frequency-domain data from WAMIT (read by fb_wamit_load, wamit.h), dimensional
+ * (SI) and moved to freeboard's body reference point (the body-frame origin: plan centre in the
+ * still waterline). Free with fb_wamit_free. */
+typedef struct fbWamitData {
+    fbRadiation radiation;   /* A(w), B(w), A_inf (PER = 0 rows), A_zero (PER < 0 rows) */
+    fbExcitation excitation; /* X(w, beta) per unit amplitude, phase relative to the wave at the
+                                body-frame origin (fbExcitation's convention); empty (counts 0)
+                                when prefix.3 is absent */
+    int has_excitation;      /* 1 when prefix.3 was read */
+    double C[36];            /* hydrostatic and gravity stiffness from the .hst [N/m, N, N m/rad]:
+                                holds WAMIT's weight term -m g z_G for `mass` at `cg` */
+    double M[36];            /* mass matrix from the .mmx (valid when has_mass) */
+    int has_mass;            /* 1 when prefix.mmx was read */
+    double mass;             /* body mass [kg]: M11 of the .mmx, else rho V unknown (0) */
+    double volume;           /* displaced volume VOLZ [m^3] from the .mmx, else 0 */
+    double cb[3];            /* centre of buoyancy in the body frame [m] (with has_mass) */
+    double cg[3];            /* centre of gravity in the body frame [m]: from the .mmx, else
+                                (origin x, origin y, origin z + VCG) from the .frc */
+    int has_cg;              /* 1 when cg is known (.mmx or .frc) */
+    double origin[3];        /* WAMIT's body origin in the body frame [m] (as used) */
+    double xbody[4];         /* XBODY(1-4) from the .pot [m, m, m, deg] (zero without it) */
+    int has_pot;             /* 1 when prefix.pot was read */
+    double depth;            /* water depth HBOT [m] from the .pot; INFINITY for deep water or
+                                when unknown */
+    int iperout;             /* the first column's form: from prefix.cfg, else 1 */
+    double rho;              /* density used [kg/m^3] */
+    double g;                /* gravity used [m/s^2] */
+    double ulen;             /* length scale used [m] */
+} fbWamitData;
+
 #ifdef __cplusplus
 }
 #endif

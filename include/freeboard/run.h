@@ -3,7 +3,8 @@
  * hydro`), the prepared run's case and model, the named channels FB_RUN_CH_*, the one statistics
  * accumulator's types (fbChannelStats, fbDeckStats: a single pontoon's and each of a bridge's
  * pontoons), a single pontoon's statistics and its summary.json read back. Preparing the run,
- * its time loop and summary.json are the library's own (src/run_private.h), behind the runner. */
+ * its time loop and summary.json are the library's own (src/run/run_private.h), behind the runner.
+ */
 #ifndef FREEBOARD_RUN_H
 #define FREEBOARD_RUN_H
 

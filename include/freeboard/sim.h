@@ -15,14 +15,13 @@
 
 #include <stddef.h>
 
-#include <freeboard/coefficients.h>
+#include <freeboard/coefficient_table.h>
 #include <freeboard/deck.h>
 #include <freeboard/export.h>
 #include <freeboard/geometry.h>
 #include <freeboard/hydro.h>
 #include <freeboard/radiation_ss.h>
 #include <freeboard/status.h>
-#include <freeboard/wamit.h>
 #include <freeboard/water.h>
 #include <freeboard/waves.h>
 

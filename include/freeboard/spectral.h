@@ -137,9 +137,9 @@ FB_API fbStatus fb_spectral_sim(const fbSim* sim, double alpha, const fbSpectral
                                 fbSpectralResult** out, char* msg, size_t msg_size);
 
 /** The response of a bridge: one complex banded system per frequency (the bands of the beam model
- * with each pontoon's blocks: src/spectral_band.c). Channels: per pontoon pNN_zeta, pNN_eta1..6;
- * per girder station (stations, count; may be 0 and NULL) sNN_N, sNN_T, sNN_My, sNN_Mz; then per
- * pontoon its cells pNN_rel_CCC. Errors as fb_spectral_sim. */
+ * with each pontoon's blocks: src/run/spectral_band.c). Channels: per pontoon pNN_zeta,
+ * pNN_eta1..6; per girder station (stations, count; may be 0 and NULL) sNN_N, sNN_T, sNN_My,
+ * sNN_Mz; then per pontoon its cells pNN_rel_CCC. Errors as fb_spectral_sim. */
 FB_API fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha,
                                    const fbBridgeStation* stations, int station_count,
                                    const fbSpectralDef* def, fbSpectralResult** out, char* msg,

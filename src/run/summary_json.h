@@ -1,5 +1,5 @@
 /* The blocks that a single pontoon's summary.json (run.c) and a bridge's (bridge_run.c) share,
- * written and read back with one piece of code each (src/summary_json.c): the head ("case",
+ * written and read back with one piece of code each (src/run/summary_json.c): the head ("case",
  * "duration"), a channel's statistics and a deck's exceedance. Private. */
 #ifndef FREEBOARD_SUMMARY_JSON_H
 #define FREEBOARD_SUMMARY_JSON_H

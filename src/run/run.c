@@ -1,6 +1,8 @@
 /* A prepared simulation of a case and the statistics of its channels (io + engine). */
 #define _POSIX_C_SOURCE 200809L /* getcwd */
 #include <freeboard/run.h>
+#include <freeboard/coefficients.h>
+#include <freeboard/wamit.h>
 #include "bridge_run_private.h"
 #include "internal.h"
 

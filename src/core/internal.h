@@ -10,7 +10,7 @@
 #define FB_PI 3.14159265358979323846
 
 /* Writes a formatted sentence into a caller's message buffer (may be NULL) and returns
- * `status`: the one helper behind every module's error messages (src/status.c). */
+ * `status`: the one helper behind every module's error messages (src/core/status.c). */
 #if defined(__GNUC__)
 __attribute__((format(printf, 4, 5)))
 #endif
@@ -18,7 +18,8 @@ fbStatus
 fb_fail(fbStatus status, char* msg, size_t msg_size, const char* fmt, ...);
 
 /* G = Q^T A Q with Q = diag(R, R), R's rows a body's axes in the global frame: a body-frame
- * 6x6 matrix (row-major) in the global frame (src/bridge_sim.c; used by bridge_modes.c too). */
+ * 6x6 matrix (row-major) in the global frame (src/solve/bridge_sim.c; used by bridge_modes.c too).
+ */
 void fb_bridge_rotate_block(const double R[9], const double A[36], double G[36]);
 
 #endif

@@ -1,9 +1,9 @@
-/* The one time loop of a run, a single pontoon's or a bridge's (src/timeloop.c): it steps a
+/* The one time loop of a run, a single pontoon's or a bridge's (src/run/timeloop.c): it steps a
  * model from its initial state to the end, puts each step on the output grid, checks the
  * motion, feeds the statistics and hands each step to the caller, through a small interface
  * that each structure implements over its own solver (the single pontoon over fbSim in
- * src/run.c, the bridge over fbBridgeSim in src/bridge_run.c). Private: the public loops are
- * fb_runner_model (runner.h) and the wrappers fb_run_model and fb_bridge_run_model. */
+ * src/run/run.c, the bridge over fbBridgeSim in src/run/bridge_run.c). Private: the public loops
+ * are fb_runner_model (runner.h) and the wrappers fb_run_model and fb_bridge_run_model. */
 #ifndef FREEBOARD_TIMELOOP_H
 #define FREEBOARD_TIMELOOP_H
 
@@ -67,7 +67,7 @@ typedef int (*fbTimeLoopFn)(void* user, const fbTimeLoopModel* model, const fbTi
 fbStatus fb_timeloop_run(fbTimeLoopModel* model, fbTimeLoopFn on_step, void* user, int* stopped,
                          char* msg, size_t msg_size);
 
-/* The single pontoon's adapter (src/run.c): a run of `sim` feeding `stats` (initialised by the
+/* The single pontoon's adapter (src/run/run.c): a run of `sim` feeding `stats` (initialised by the
  * caller). With `row` non-zero, `row` gives the layout's row of fb_run_layout(sim, cells, all).
  * Returns FB_ERR_NOMEM with its message. */
 fbStatus fb_run_loop_open(const fbSim* sim, fbRunStats* stats, int row, int cells, int all,
@@ -76,7 +76,7 @@ fbStatus fb_run_loop_open(const fbSim* sim, fbRunStats* stats, int row, int cell
 /* The single pontoon adapter's current sample and solver state (for fb_run_model's callback). */
 const fbSimSample* fb_run_loop_sample(const fbTimeLoopModel* model);
 
-/* The bridge's adapter (src/bridge_run.c): a run of the model with deck loads (`baseline` 0)
+/* The bridge's adapter (src/run/bridge_run.c): a run of the model with deck loads (`baseline` 0)
  * or without (1), built first when it is not the one in memory, feeding `stats` (from
  * fb_bridge_run_stats_create); `row` always gives the row (the statistics are made from it).
  * Returns FB_ERR_NOMEM or a model's error with its message. */

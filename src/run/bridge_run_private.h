@@ -1,7 +1,7 @@
 /* The bridge's run behind the runner (runner.h), private to the library and its tests:
  * preparing a bridge case, its layout, its statistics, the time loop with the bridge's callback,
- * summary.json written and read back, the balance check (src/bridge_run.c,
- * src/bridge_balance.c). The public part (bridge_run.h) keeps what the callers read: the
+ * summary.json written and read back, the balance check (src/run/bridge_run.c,
+ * src/run/bridge_balance.c). The public part (bridge_run.h) keeps what the callers read: the
  * channels' names, the pontoons and stations, fbBridgeRunStats and the summary's per-pontoon and
  * per-station structs. */
 #ifndef FREEBOARD_BRIDGE_RUN_PRIVATE_H
@@ -110,7 +110,7 @@ int fb_bridge_run_is_summary(const char* text, size_t length);
  * fb_run_check_balance asks of one pontoon). Else FB_ERR_INVALID with "body.mass: ..." naming
  * the mass, the displaced mass, the pontoon and its offset. A bridge without a static solution
  * (free ends, no moorings) is checked pontoon by pontoon with fb_run_check_balance. draft and
- * freeboard [m]. Called by fb_bridge_run_create (src/bridge_balance.c). */
+ * freeboard [m]. Called by fb_bridge_run_create (src/run/bridge_balance.c). */
 fbStatus fb_bridge_run_check_balance(const fbBridgeSim* model, double draft, double freeboard,
                                      const double* extra, char* msg, size_t msg_size);
 

@@ -1,8 +1,8 @@
 /* The single pontoon's run behind the runner (runner.h), private to the library and its tests:
  * preparing a case, the row of its channels, the statistics accumulator's functions, the time
  * loop with a per-sample callback, the model's range of validity, summary.json written and
- * read back (src/run.c, src/runstats.c). The public part (run.h) keeps the types the callers
- * read: the channels, fbRunStats, fbRunSummary. */
+ * read back (src/run/run.c, src/run/runstats.c). The public part (run.h) keeps the types the
+ * callers read: the channels, fbRunStats, fbRunSummary. */
 #ifndef FREEBOARD_RUN_PRIVATE_H
 #define FREEBOARD_RUN_PRIVATE_H
 

@@ -234,5 +234,5 @@ typedef struct fbSimLinear {
     double K0[36];                /* with the memory: K(0) dt / 2 (in the bridge's damping) */
 } fbSimLinear;
 
-/* The linear parts of a model (src/sim.c). */
+/* The linear parts of a model (src/solve/sim.c). */
 void fb_sim_linear(const fbSim* sim, fbSimLinear* out);
