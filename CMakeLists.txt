@@ -85,6 +85,11 @@ set(FB_SOURCES_stats
 )
 set(FB_SOURCES_structure
   src/structure/beam.c
+  src/structure/beam_section.c
+  src/structure/beam_element.c
+  src/structure/beam_band.c
+  src/structure/beam_modes.c
+  src/structure/bridge_build.c
 )
 set(FB_SOURCES_physics
   src/physics/geometry.c

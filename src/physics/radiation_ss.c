@@ -23,24 +23,7 @@
 #include <freeboard/radiation_ss.h>
 
 #include "internal.h"
-
-extern void dgeqrf_(const int* m, const int* n, double* a, const int* lda, double* tau,
-                    double* work, const int* lwork, int* info);
-extern void dormqr_(const char* side, const char* trans, const int* m, const int* n, const int* k,
-                    const double* a, const int* lda, const double* tau, double* c, const int* ldc,
-                    double* work, const int* lwork, int* info, size_t side_len, size_t trans_len);
-extern void dtrtrs_(const char* uplo, const char* trans, const char* diag, const int* n,
-                    const int* nrhs, const double* a, const int* lda, double* b, const int* ldb,
-                    int* info, size_t uplo_len, size_t trans_len, size_t diag_len);
-extern void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda,
-                   double* wr, double* wi, double* vl, const int* ldvl, double* vr, const int* ldvr,
-                   double* work, const int* lwork, int* info, size_t jobvl_len, size_t jobvr_len);
-extern void dgglse_(const int* m, const int* n, const int* p, double* a, const int* lda, double* b,
-                    const int* ldb, double* c, double* d, double* x, double* work, const int* lwork,
-                    int* info);
-extern void dsyev_(const char* jobz, const char* uplo, const int* n, double* a, const int* lda,
-                   double* w, double* work, const int* lwork, int* info, size_t jobz_len,
-                   size_t uplo_len);
+#include "lapack.h"
 
 /* A pair whose ||K_ij|| is below DROP_RATIO sqrt(||K_ii|| ||K_jj||) is dropped. */
 #define DROP_RATIO 1e-3

@@ -5,8 +5,7 @@
  * eigenvalue comes from LAPACK dsbgvx without vectors (band reduction and bisection by index,
  * O(n kd^2) work instead of the O(n^3) that forming the transformation for vectors costs), the
  * shape at the end from inverse iteration on K - lambda M(w) (general band LU, dgbtrf/dgbtrs).
- * LAPACK is called through its Fortran interface with the hidden character lengths explicit, as
- * in beam.c.
+ * LAPACK is called through its Fortran interface (lapack.h).
  */
 #include <freeboard/bridge_modes.h>
 
@@ -19,20 +18,7 @@
 #include <freeboard/sim.h>
 
 #include "internal.h"
-
-/* LAPACK (Fortran) routines used here. */
-extern void dsbgvx_(const char* jobz, const char* range, const char* uplo, const int* n,
-                    const int* ka, const int* kb, double* ab, const int* ldab, double* bb,
-                    const int* ldbb, double* q, const int* ldq, const double* vl, const double* vu,
-                    const int* il, const int* iu, const double* abstol, int* m, double* w,
-                    double* z, const int* ldz, double* work, int* iwork, int* ifail, int* info,
-                    size_t jobz_len, size_t range_len, size_t uplo_len);
-extern void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab,
-                    const int* ldab, int* ipiv, int* info);
-extern void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs,
-                    const double* ab, const int* ldab, const int* ipiv, double* b, const int* ldb,
-                    int* info, size_t trans_len);
-extern double dlamch_(const char* cmach, size_t cmach_len);
+#include "lapack.h"
 
 /* Inverse iterations for a shape, and the residual |K phi - lambda M phi| / |K phi| accepted:
  * 1e-8, or what the eigenvalue solve can deliver when that is more. A backward-stable solve
