@@ -102,6 +102,9 @@ set(FB_SOURCES_physics
 )
 set(FB_SOURCES_solve
   src/solve/sim.c
+  src/solve/sim_memory.c
+  src/solve/sim_step.c
+  src/solve/sim_deck.c
   src/solve/forcing.c
   src/solve/bridge_sim.c
   src/solve/bridge_mass.c

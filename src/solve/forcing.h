@@ -200,8 +200,6 @@ void fb_sim_memory_advance(const fbSim* sim, double* ring, int newest);
  * dt / 2 at the convolution's pairs, the state-space model's D at its own (zero without). */
 void fb_sim_memory_k0(const fbSim* sim, double K0[36]);
 
-#endif
-
 /* ---- For the frequency domain (spectral.c) ------------------------------------------------ */
 
 /* Rows of the channels (FB_FORCING_MAX_CHANNELS, then the elevations: cells, the origin, the
@@ -236,3 +234,5 @@ typedef struct fbSimLinear {
 
 /* The linear parts of a model (src/solve/sim.c). */
 void fb_sim_linear(const fbSim* sim, fbSimLinear* out);
+
+#endif
