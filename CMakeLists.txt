@@ -107,6 +107,8 @@ set(FB_SOURCES_solve
   src/solve/sim_deck.c
   src/solve/forcing.c
   src/solve/bridge_sim.c
+  src/solve/bridge_step.c
+  src/solve/bridge_station.c
   src/solve/bridge_mass.c
   src/solve/bridge_modes.c
 )
