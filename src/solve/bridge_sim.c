@@ -12,6 +12,7 @@
 
 #include "bridge_private.h"
 #include "bridge_sim_private.h"
+#include "dense.h"
 #include "forcing.h"
 #include "integrator.h"
 #include "internal.h"
@@ -155,24 +156,7 @@ void fb_bridge_rotate_block(const double R[9], const double A[36], double G[36])
         }
     }
     double AQ[36];
-    for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) {
-            double s = 0.0;
-            for (int k = 0; k < 6; ++k) {
-                s += A[6 * i + k] * Q[6 * k + j];
-            }
-            AQ[6 * i + j] = s;
-        }
-    }
-    for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) {
-            double s = 0.0;
-            for (int k = 0; k < 6; ++k) {
-                s += Q[6 * k + i] * AQ[6 * k + j];
-            }
-            G[6 * i + j] = s;
-        }
-    }
+    fb_dense_congruence(6, Q, A, G, AQ);
 }
 void fb_bridge_sim_destroy(fbBridgeSim* m) {
     if (!m) {

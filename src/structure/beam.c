@@ -20,6 +20,7 @@
 #include <freeboard/beam.h>
 
 #include "beam_private.h"
+#include "dense.h"
 #include "internal.h"
 
 /* ---------------------------------------------------------------------------------------------
@@ -530,9 +531,9 @@ fbStatus fb_beam_finish(fbBeam* beam, char* msg, size_t msg_size) {
         fb_beam_element_stiffness(beam->sec + e, beam->len[e], kl);
         fb_beam_element_mass(beam->sec + e, beam->len[e], ml);
         fb_beam_element_map(beam, e, G);
-        fb_beam_congruence12(G, kl, out, work);
+        fb_dense_congruence(12, G, kl, out, work);
         fb_beam_band_scatter(&beam->K, out, 12, idx);
-        fb_beam_congruence12(G, ml, out, work);
+        fb_dense_congruence(12, G, ml, out, work);
         fb_beam_band_scatter(&beam->M, out, 12, idx);
     }
     for (int i = 0; i < nn; ++i) {

@@ -11,6 +11,7 @@
 #include <freeboard/beam.h>
 
 #include "beam_private.h"
+#include "dense.h"
 #include "lapack.h"
 #include "internal.h"
 
@@ -100,24 +101,7 @@ void fb_beam_band_add_block(const fbBeam* beam, fbBeamBand* band, int node,
         }
     }
     fb_beam_root_map(beam, node, S);
-    for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) {
-            double v = 0.0;
-            for (int k = 0; k < 6; ++k) {
-                v += X[6 * i + k] * S[6 * k + j];
-            }
-            W[6 * i + j] = v;
-        }
-    }
-    for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) {
-            double v = 0.0;
-            for (int k = 0; k < 6; ++k) {
-                v += S[6 * k + i] * W[6 * k + j];
-            }
-            Y[6 * i + j] = v;
-        }
-    }
+    fb_dense_congruence(6, S, X, Y, W);
     fb_beam_band_scatter(band, Y, 6, beam->dof + 6 * beam->root[node]);
 }
 

@@ -148,29 +148,6 @@ void fb_beam_element_map(const fbBeam* beam, int e, double G[144]) {
     }
 }
 
-/* out = G^T A G for 12 x 12 matrices (work: 144 doubles). */
-void fb_beam_congruence12(const double G[144], const double A[144], double out[144],
-                          double work[144]) {
-    for (int i = 0; i < 12; ++i) {
-        for (int j = 0; j < 12; ++j) {
-            double v = 0.0;
-            for (int k = 0; k < 12; ++k) {
-                v += A[12 * i + k] * G[12 * k + j];
-            }
-            work[12 * i + j] = v;
-        }
-    }
-    for (int i = 0; i < 12; ++i) {
-        for (int j = 0; j < 12; ++j) {
-            double v = 0.0;
-            for (int k = 0; k < 12; ++k) {
-                v += G[12 * k + i] * work[12 * k + j];
-            }
-            out[12 * i + j] = v;
-        }
-    }
-}
-
 /* The rigid map S(d) (6 x 6, row-major) of a node onto its root. */
 void fb_beam_root_map(const fbBeam* beam, int node, double S[36]) {
     int r = beam->root[node];

@@ -69,10 +69,6 @@ void fb_beam_element_mass(const fbBeamSection* s, double L, double mm[144]);
 void fb_beam_element_map(const fbBeam* beam, int e, double G[144]);
 void fb_beam_root_map(const fbBeam* beam, int node, double S[36]);
 
-/* out = G^T A G for 12 x 12 matrices (work: 144 doubles) (beam_element.c). */
-void fb_beam_congruence12(const double G[144], const double A[144], double out[144],
-                          double work[144]);
-
 /* Adds the m x m block a (row-major) at the reduced dofs idx (-1: held) of a band (beam_band.c). */
 void fb_beam_band_scatter(fbBeamBand* band, const double* a, int m, const int* idx);
 
