@@ -74,6 +74,12 @@ set(FB_SOURCES
   src/forcing.c
   src/numeric.c
   src/case.c
+  src/case_check.c
+  src/case_read.c
+  src/case_schema.c
+  src/case_set.c
+  src/case_special.c
+  src/case_words.c
   src/datadir.c
   src/bridge_mass.c
   src/case_write.c

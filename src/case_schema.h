@@ -1,8 +1,8 @@
 /* The schema of case files (private): every key as a row of a table.
  *
- * One set of tables drives the loader (case.c), fb_case_validate (case.c) and the writer
- * (case_write.c), so the three cannot drift. A later section (waves, simulation...) is a new
- * table and one row in the top-level table; a new key is one row.
+ * One set of tables (case_schema.c) drives the loader (case_read.c), fb_case_validate
+ * (case_check.c) and the writer (case_write.c), so the three cannot drift. A later section (waves,
+ * simulation...) is a new table and one row in the top-level table; a new key is one row.
  */
 #ifndef FREEBOARD_CASE_SCHEMA_H
 #define FREEBOARD_CASE_SCHEMA_H
@@ -34,7 +34,7 @@ typedef struct fbRange {
 typedef struct fbKeySpec fbKeySpec;
 typedef struct fbKeyTable fbKeyTable;
 
-/** Where a loader is, for messages (defined in case.c). */
+/** Where a loader is, for messages (defined in case_private.h). */
 typedef struct fbCaseReader fbCaseReader;
 
 /** Functions of a key whose value does not fit one field (`nu: 1.8 | table`, `grid: [nx, ny]`). */
