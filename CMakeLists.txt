@@ -80,6 +80,7 @@ set(FB_SOURCES
   src/case_set.c
   src/case_special.c
   src/case_words.c
+  src/range.c
   src/datadir.c
   src/bridge_mass.c
   src/case_write.c

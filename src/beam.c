@@ -21,6 +21,7 @@
 #include <freeboard/beam.h>
 
 #include "internal.h"
+#include "range.h"
 
 /* LAPACK (Fortran) routines used here. */
 extern void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab,
@@ -1638,27 +1639,26 @@ void fb_bridge_destroy(fbBridge* bridge) {
 static fbStatus bridge_check(const fbBridgeDef* d, double* station, double* height, char* msg,
                              size_t msg_size) {
     int P = d->pontoon_count;
-    if (!(d->length > 0) || !isfinite(d->length)) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size, "bridge.length: must be > 0, got %g",
-                       d->length);
+    if (fb_range_check("length", d->length, (fbRange)FB_RANGE_BRIDGE_LENGTH, "m", msg, msg_size) !=
+        FB_OK) {
+        return FB_ERR_INVALID;
     }
     if (!isfinite(d->radius) || (d->radius != 0.0 && fabs(d->radius) < d->length / FB_PI)) {
         return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "bridge.radius: must be 0 (straight) or at least length / pi = %g m, got %g",
-                       d->length / FB_PI, d->radius);
+                       "radius = %g: must be 0 (straight) or of magnitude at least length / pi = "
+                       "%g m",
+                       d->radius, d->length / FB_PI);
     }
     if (!finite3(d->origin) || !isfinite(d->direction)) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "bridge.origin, bridge.direction: must be finite");
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "origin, direction: must be finite");
     }
     if (P < 1 || P > FB_BRIDGE_MAX_PONTOONS) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size, "bridge.pontoons: must count 1 to %d, got %d",
-                       FB_BRIDGE_MAX_PONTOONS, P);
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "pontoon_count = %d: must be in [1, %d]", P,
+                       FB_BRIDGE_MAX_PONTOONS);
     }
-    if (d->elements_per_span < 4 || d->elements_per_span > 1000) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "bridge.elements_per_span: must be in [4, 1000], got %d",
-                       d->elements_per_span);
+    if (fb_range_check("elements_per_span", d->elements_per_span,
+                       (fbRange)FB_RANGE_BRIDGE_ELEMENTS_PER_SPAN, NULL, msg, msg_size) != FB_OK) {
+        return FB_ERR_INVALID;
     }
 
     /* Stations: all zero means equal spacing. */
@@ -1671,8 +1671,8 @@ static fbStatus bridge_check(const fbBridgeDef* d, double* station, double* heig
         double prev = i == 0 ? 0.0 : station[i - 1];
         if (!(station[i] > prev) || !(station[i] < d->length)) {
             return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "bridge.stations[%d]: must increase strictly inside (0, length), got %g",
-                           i, station[i]);
+                           "stations[%d] = %g: must increase strictly inside (0, length = %g m)", i,
+                           station[i], d->length);
         }
     }
 
@@ -1686,62 +1686,65 @@ static fbStatus bridge_check(const fbBridgeDef* d, double* station, double* heig
         height[i] = any ? d->heights[i] : default_height(station[i]);
         if (!isfinite(height[i]) || !(height[i] > low)) {
             return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "bridge.heights[%d]: must exceed deck_height + girder_depth / 2 = %g m, "
-                           "got %g",
-                           i, low, height[i]);
+                           "heights[%d] = %g: must exceed deck_height + girder_depth / 2 = %g m", i,
+                           height[i], low);
         }
         if (!isfinite(d->heading_offset[i])) {
-            return fb_fail(FB_ERR_INVALID, msg, msg_size, "bridge.headings[%d]: must be finite", i);
+            return fb_fail(FB_ERR_INVALID, msg, msg_size, "heading_offset[%d] = %g: must be finite",
+                           i, d->heading_offset[i]);
         }
     }
     if (!isfinite(d->end_heights[0]) || !isfinite(d->end_heights[1])) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size, "bridge.end_heights: must be finite");
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "end_heights: must be finite");
     }
-    if (!(d->girder_depth > 0) || !isfinite(d->girder_depth) || !isfinite(d->deck_height) ||
-        d->deck_height < 0) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "bridge.girder_depth, bridge.deck_height: must be > 0 and >= 0");
+    if (fb_range_check("girder_depth", d->girder_depth, (fbRange)FB_RANGE_BRIDGE_GIRDER_DEPTH, "m",
+                       msg, msg_size) != FB_OK ||
+        fb_range_check("deck_height", d->deck_height, (fbRange)FB_RANGE_BRIDGE_DECK_HEIGHT, "m",
+                       msg, msg_size) != FB_OK) {
+        return FB_ERR_INVALID;
     }
 
     /* Ends, zones, columns. */
     for (int k = 0; k < 2; ++k) {
         if (d->ends[k] < FB_BRIDGE_END_FIXED || d->ends[k] > FB_BRIDGE_END_SPRING) {
-            return fb_fail(FB_ERR_INVALID, msg, msg_size, "bridge.ends[%d]: unknown end condition",
-                           k);
+            return fb_fail(FB_ERR_INVALID, msg, msg_size,
+                           "ends[%d] = %d: must be FB_BRIDGE_END_FIXED, _PINNED or _SPRING", k,
+                           (int)d->ends[k]);
         }
         if (d->ends[k] == FB_BRIDGE_END_SPRING && !sym36_ok(d->end_springs[k])) {
             return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "bridge.end_springs[%d]: must be a finite symmetric 6x6 matrix", k);
+                           "end_springs[%d]: must be a finite symmetric 6x6 matrix", k);
         }
     }
     if (d->zone_count < 1 || d->zone_count > FB_BRIDGE_MAX_ZONES) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size, "bridge.sections: must count 1 to %d, got %d",
-                       FB_BRIDGE_MAX_ZONES, d->zone_count);
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "zone_count = %d: must be in [1, %d]",
+                       d->zone_count, FB_BRIDGE_MAX_ZONES);
     }
     for (int z = 0; z < d->zone_count; ++z) {
         if (!section_ok(&d->zones[z])) {
             return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "bridge.sections[%d]: EA, EIy, EIz, GJ must be > 0, masses >= 0", z);
+                           "zones[%d]: EA, EIy, EIz, GJ must be > 0, masses >= 0", z);
         }
         double prev = z == 0 ? 0.0 : d->zone_end[z - 1];
         if (!(d->zone_end[z] > prev) || !isfinite(d->zone_end[z])) {
-            return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "bridge.sections[%d].end: must increase, got %g", z, d->zone_end[z]);
+            return fb_fail(FB_ERR_INVALID, msg, msg_size, "zone_end[%d] = %g: must increase", z,
+                           d->zone_end[z]);
         }
     }
     if (d->zone_end[d->zone_count - 1] < d->length) {
         return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "bridge.sections: the last zone must reach the length %g m", d->length);
+                       "zone_end[%d] = %g: the last zone must reach length = %g m",
+                       d->zone_count - 1, d->zone_end[d->zone_count - 1], d->length);
     }
     if (!d->rigid_columns) {
         if (!section_ok(&d->column)) {
             return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "bridge.column: EA, EIy, EIz, GJ must be > 0, masses >= 0");
+                           "column: EA, EIy, EIz, GJ must be > 0, masses >= 0");
         }
-        if (d->column_elements < 1 || d->column_elements > 100) {
-            return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "bridge.column_elements: must be in [1, 100], got %d",
-                           d->column_elements);
+        if (fb_range_check("column_elements", d->column_elements,
+                           (fbRange)FB_RANGE_BRIDGE_COLUMN_ELEMENTS, NULL, msg,
+                           msg_size) != FB_OK) {
+            return FB_ERR_INVALID;
         }
     }
     return FB_OK;

@@ -69,7 +69,7 @@ fbStatus fb_case_check_table(const fbKeyTable* table, const void* base, const ch
         switch (spec->kind) {
             case FB_KEY_NUMBER: {
                 double v = *cfield_double(base, spec->offset);
-                if (!in_range(v, spec->range)) {
+                if (!fb_range_contains(v, spec->range)) {
                     snprintf(msg, msg_size, "must be %s, got %s",
                              fb_case_requirement(spec, need, sizeof need),
                              fb_case_format_number(v, got, sizeof got));
@@ -79,7 +79,7 @@ fbStatus fb_case_check_table(const fbKeyTable* table, const void* base, const ch
             }
             case FB_KEY_INT: {
                 int v = *cfield_int(base, spec->offset);
-                if (!in_range(v, spec->range)) {
+                if (!fb_range_contains(v, spec->range)) {
                     snprintf(msg, msg_size, "must be %s, got %d",
                              fb_case_requirement(spec, need, sizeof need), v);
                     status = FB_ERR_INVALID;

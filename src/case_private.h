@@ -63,13 +63,6 @@ static inline void index_path(char* out, size_t size, const char* path, const ch
     }
 }
 
-/* 1 if v lies in the range. NaN never does. */
-static inline int in_range(double v, fbRange r) {
-    int above = r.min_open ? v > r.min : v >= r.min;
-    int below = r.max_open ? v < r.max : v <= r.max;
-    return above && below;
-}
-
 /* ---- Numbers, ranges and messages in words (case_words.c) ---------------------------------- */
 
 /** Writes "file:line:column: path: sentence" (path omitted when empty) and returns status. */
@@ -78,9 +71,6 @@ fbStatus fb_case_report(fbCaseReader* reader, fbStatus status, int line, int col
 
 /** The text after "got" for a value: the number itself if it reads as one, else a description. */
 const char* fb_case_got_text(const fbYamlNode* node, char* buf, size_t size);
-
-/** Shortest text of a finite number that strtod reads back exactly ("10", "14.9", "1e-300"). */
-const char* fb_case_plain_number(double value, char* buf, size_t size);
 
 /** snprintf for texts that may be cut short. */
 void fb_case_put(char* buf, size_t size, const char* fmt, ...);

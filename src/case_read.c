@@ -75,7 +75,7 @@ fbStatus fb_case_read_value(fbCaseReader* reader, const fbKeySpec* spec, const f
                                       "must be %s, got %s", need,
                                       fb_case_got_text(value, got, sizeof got));
             }
-            if (!in_range(v, spec->range)) {
+            if (!fb_range_contains(v, spec->range)) {
                 return fb_case_report(reader, FB_ERR_INVALID, key->line, key->column, path,
                                       "must be %s, got %s", need, value->text);
             }
@@ -89,7 +89,7 @@ fbStatus fb_case_read_value(fbCaseReader* reader, const fbKeySpec* spec, const f
                                       "must be %s, got %s", need,
                                       fb_case_got_text(value, got, sizeof got));
             }
-            if (!in_range(v, spec->range)) {
+            if (!fb_range_contains(v, spec->range)) {
                 return fb_case_report(reader, FB_ERR_INVALID, key->line, key->column, path,
                                       "must be %s, got %s", need, value->text);
             }

@@ -127,15 +127,6 @@ static fbStatus waves_cross(const void* base, char* msg, size_t msg_size, char* 
  * The schema
  * ------------------------------------------------------------------------------------------- */
 
-#define POSITIVE                                                                                   \
-    { 0.0, INFINITY, 1, 0 }
-#define ANY                                                                                        \
-    { -INFINITY, INFINITY, 0, 0 }
-#define NON_NEGATIVE                                                                               \
-    { 0.0, INFINITY, 0, 0 }
-#define UP_TO(hi)                                                                                  \
-    { 0.0, (hi), 1, 0 }
-
 static const char* const shape_names[] = {
     [FB_SHAPE_RECTANGLE] = "rectangle", [FB_SHAPE_CIRCTANGLE] = "circtangle"};
 static const char* const column_shape_names[] = {
@@ -157,14 +148,14 @@ static const fbKeySpec column_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "centre across the pontoon",
-     .range = ANY},
+     .range = FB_RANGE_ANY},
     {.name = "y",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbColumn, y),
      .unit = "m",
      .unit_word = "metres",
      .help = "centre along the pontoon",
-     .range = ANY},
+     .range = FB_RANGE_ANY},
     {.name = "diameter",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbColumn, diameter),
@@ -172,7 +163,7 @@ static const fbKeySpec column_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "circle diameter",
-     .range = POSITIVE,
+     .range = FB_RANGE_POSITIVE,
      .applies = column_is_circle,
      .applies_text = "a circle column"},
     {.name = "width",
@@ -182,7 +173,7 @@ static const fbKeySpec column_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "rectangle extent along x",
-     .range = POSITIVE,
+     .range = FB_RANGE_POSITIVE,
      .applies = column_is_rectangle,
      .applies_text = "a rectangle column"},
     {.name = "length",
@@ -192,7 +183,7 @@ static const fbKeySpec column_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "rectangle extent along y",
-     .range = POSITIVE,
+     .range = FB_RANGE_POSITIVE,
      .applies = column_is_rectangle,
      .applies_text = "a rectangle column"},
 };
@@ -214,7 +205,7 @@ static const fbKeySpec pontoon_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "L, along the pontoon's long axis (y)",
-     .range = POSITIVE},
+     .range = FB_RANGE_POSITIVE},
     {.name = "beam",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbPontoonDef, beam),
@@ -222,7 +213,7 @@ static const fbKeySpec pontoon_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "B, across it (x); at most the length for a circtangle",
-     .range = POSITIVE},
+     .range = FB_RANGE_POSITIVE},
     {.name = "draft",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbPontoonDef, draft),
@@ -230,7 +221,7 @@ static const fbKeySpec pontoon_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "still-water draft",
-     .range = POSITIVE},
+     .range = FB_RANGE_POSITIVE},
     {.name = "freeboard",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbPontoonDef, freeboard),
@@ -238,7 +229,7 @@ static const fbKeySpec pontoon_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "s0, still water to deck, eq. 5",
-     .range = POSITIVE},
+     .range = FB_RANGE_POSITIVE},
     {.name = "bow_length",
      .kind = FB_KEY_SPECIAL,
      .offset = offsetof(fbPontoonDef, bow_length),
@@ -246,7 +237,7 @@ static const fbKeySpec pontoon_keys[] = {
      .unit_word = "metres",
      .help =
          "bow region at each end for nu: table, at most length/2; auto = beam/2 (the rounded ends)",
-     .range = POSITIVE,
+     .range = FB_RANGE_POSITIVE,
      .special = &fb_case_bow_special},
     {.name = "columns",
      .kind = FB_KEY_LIST,
@@ -331,13 +322,13 @@ static const fbKeySpec model_keys[] = {
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbDeckModelDef, alpha),
      .help = "wave asymmetry factor, eq. 3",
-     .range = {0.0, 5.0, 1, 0}},
+     .range = FB_RANGE_DECK_ALPHA},
     {.name = "nu",
      .kind = FB_KEY_SPECIAL,
      .offset = offsetof(fbDeckModelDef, nu),
      .help = "diffraction amplification, eq. 3: a number, table (memo Tables 1-2 at one\n"
              "period and heading), or table-per-component (at each wave component's own)",
-     .range = {0.0, 10.0, 1, 0},
+     .range = FB_RANGE_DECK_NU,
      .special = &fb_case_nu_special},
     {.name = "nu_period",
      .kind = FB_KEY_SPECIAL,
@@ -345,7 +336,7 @@ static const fbKeySpec model_keys[] = {
      .unit = "s",
      .unit_word = "seconds",
      .help = "wave period for nu: table; auto = the sea state's peak period (5.2 s without one)",
-     .range = {0.0, 100.0, 1, 0},
+     .range = FB_RANGE_DECK_NU_PERIOD,
      .special = &fb_case_nu_period_special},
     {.name = "nu_heading",
      .kind = FB_KEY_SPECIAL,
@@ -354,7 +345,7 @@ static const fbKeySpec model_keys[] = {
      .unit_word = "degrees",
      .help = "relative heading for nu: table, 0 = waves along y, folded into [0, 90]; auto =\n"
              "the sea state's direction relative to the pontoon's long axis (0 without one)",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      .special = &fb_case_nu_heading_special},
     {.name = "deck",
      .kind = FB_KEY_CHOICE,
@@ -380,14 +371,14 @@ static const fbKeySpec water_keys[] = {
      .unit = "kg/m^3",
      .unit_word = "kg/m^3",
      .help = "sea water, rho",
-     .range = UP_TO(2000.0)},
+     .range = FB_RANGE_WATER_DENSITY},
     {.name = "gravity",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbWaterDef, gravity),
      .unit = "m/s^2",
      .unit_word = "m/s^2",
      .help = "g",
-     .range = UP_TO(20.0)},
+     .range = FB_RANGE_WATER_GRAVITY},
 };
 static const fbKeyTable water_table = {"Sea water and gravity.", water_keys, 2, NULL, NULL};
 
@@ -470,7 +461,7 @@ static const char* const boolean_names[] = {"false", "true"};
          .unit = "deg",                                                                            \
          .unit_word = "degrees",                                                                   \
          .help = "direction the waves travel towards, from +x towards +y",                         \
-         .range = ANY,                                                                             \
+         .range = FB_RANGE_ANY,                                                                    \
          .applies = sea_has_direction,                                                             \
          .applies_text = "a sea state (not none or sum)"},                                         \
         {.name = "phase",                                                                          \
@@ -479,7 +470,7 @@ static const char* const boolean_names[] = {"false", "true"};
          .unit = "deg",                                                                            \
          .unit_word = "degrees",                                                                   \
          .help = "phase at the origin: zeta = H/2 cos(w t - k.x + phase)",                         \
-         .range = ANY,                                                                             \
+         .range = FB_RANGE_ANY,                                                                    \
          .applies = sea_is_regular,                                                                \
          .applies_text = "regular"},                                                               \
         {.name = "spectrum_file",                                                                  \
@@ -554,7 +545,7 @@ static const fbKeySpec waves_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "water depth, or deep",
-     .range = POSITIVE,
+     .range = FB_RANGE_POSITIVE,
      .special = &fb_case_depth_special},
     {.name = "seed",
      .kind = FB_KEY_INT,
@@ -615,21 +606,21 @@ static const fbKeySpec simulation_keys[] = {
      .unit = "s",
      .unit_word = "seconds",
      .help = "recorded time, after the build-up",
-     .range = POSITIVE},
+     .range = FB_RANGE_POSITIVE},
     {.name = "dt",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbSimDef, dt),
      .unit = "s",
      .unit_word = "seconds",
      .help = "time step",
-     .range = POSITIVE},
+     .range = FB_RANGE_POSITIVE},
     {.name = "output_interval",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbSimDef, output_interval),
      .unit = "s",
      .unit_word = "seconds",
      .help = "a whole multiple of dt",
-     .range = POSITIVE},
+     .range = FB_RANGE_POSITIVE},
     {.name = "ramp",
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbSimDef, ramp),
@@ -669,7 +660,7 @@ static const fbKeySpec simulation_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "the pontoon's centre in the global frame, [x, y]",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      .max_count = 2,
      .special = &fb_case_vector_special},
     {.name = "heading",
@@ -678,7 +669,7 @@ static const fbKeySpec simulation_keys[] = {
      .unit = "deg",
      .unit_word = "degrees",
      .help = "direction of the pontoon's long axis (+y) in the global frame, from +x to +y",
-     .range = ANY},
+     .range = FB_RANGE_ANY},
 };
 static const fbKeyTable simulation_table = {
     "The time-domain simulation (freeboard simulate; docs/theory.md section 7).", simulation_keys,
@@ -690,14 +681,14 @@ static const fbKeySpec initial_keys[] = {
      .kind = FB_KEY_SPECIAL,
      .offset = offsetof(fbSimDef, eta0),
      .help = "initial motion [m, m, m, rad, rad, rad]",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      .max_count = 6,
      .special = &fb_case_vector_special},
     {.name = "eta_dot",
      .kind = FB_KEY_SPECIAL,
      .offset = offsetof(fbSimDef, eta_dot0),
      .help = "initial velocity [m/s, rad/s]",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      .max_count = 6,
      .special = &fb_case_vector_special},
 };
@@ -718,7 +709,7 @@ static const fbKeySpec current_keys[] = {
      .unit = "deg",
      .unit_word = "degrees",
      .help = "towards, as for waves",
-     .range = ANY},
+     .range = FB_RANGE_ANY},
 };
 static const fbKeyTable current_table = {"A steady current.", current_keys, 2, NULL, NULL};
 
@@ -737,7 +728,7 @@ static const fbKeySpec body_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "centre of gravity [x, y, z] in the pontoon frame",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      .max_count = 3,
      .special = &fb_case_vector_special},
     {.name = "gyration",
@@ -753,7 +744,7 @@ static const fbKeySpec body_keys[] = {
      .kind = FB_KEY_SPECIAL,
      .offset = offsetof(fbBodyDef, load),
      .help = "constant external load F_ext [N, N, N, N m, N m, N m]",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      .max_count = 6,
      .special = &fb_case_vector_special},
 };
@@ -1073,7 +1064,7 @@ static fbStatus per_pontoon_read(fbCaseReader* reader, const fbKeySpec* spec, co
                                   "item %d must be %s, got %s", i + 1, need,
                                   fb_case_got_text(item, got, sizeof got));
         }
-        if (!in_range(tmp[i], spec->range)) {
+        if (!fb_range_contains(tmp[i], spec->range)) {
             return fb_case_report(reader, FB_ERR_INVALID, item->line, item->column, path,
                                   "item %d must be %s, got %s", i + 1, need, item->text);
         }
@@ -1172,8 +1163,8 @@ static fbStatus stations_check(const fbKeySpec* spec, const void* base, char* ms
             snprintf(msg, msg_size,
                      "must increase strictly inside (0, %s m), the girder's length: got %s after "
                      "%s",
-                     fb_case_plain_number(L, l, sizeof l), fb_case_plain_number(v[i], a, sizeof a),
-                     fb_case_plain_number(prev, c, sizeof c));
+                     fb_range_number_text(L, l, sizeof l), fb_range_number_text(v[i], a, sizeof a),
+                     fb_range_number_text(prev, c, sizeof c));
             return FB_ERR_INVALID;
         }
     }
@@ -1197,8 +1188,8 @@ static fbStatus heights_check(const fbKeySpec* spec, const void* base, char* msg
             snprintf(msg, msg_size,
                      "must be above the column's foot: more than the pontoon deck plus half the "
                      "girder's depth, %s m, got %s",
-                     fb_case_plain_number(low, l, sizeof l),
-                     fb_case_plain_number(v[i], a, sizeof a));
+                     fb_range_number_text(low, l, sizeof l),
+                     fb_range_number_text(v[i], a, sizeof a));
             return FB_ERR_INVALID;
         }
     }
@@ -1269,53 +1260,53 @@ static const fbKeySpecial pontoon_number_special = {pontoon_number_read, pontoon
      .unit = "N",                                                                                  \
      .unit_word = "N",                                                                             \
      .help = "axial stiffness",                                                                    \
-     .range = POSITIVE},                                                                           \
+     .range = FB_RANGE_POSITIVE},                                                                  \
         {.name = "EIy",                                                                            \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, EIy),                                                   \
          .unit = "N m^2",                                                                          \
          .unit_word = "N m^2",                                                                     \
          .help = "bending stiffness about y' (the girder's vertical bending)",                     \
-         .range = POSITIVE},                                                                       \
+         .range = FB_RANGE_POSITIVE},                                                              \
         {.name = "EIz",                                                                            \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, EIz),                                                   \
          .unit = "N m^2",                                                                          \
          .unit_word = "N m^2",                                                                     \
          .help = "bending stiffness about z' (the girder's horizontal bending)",                   \
-         .range = POSITIVE},                                                                       \
+         .range = FB_RANGE_POSITIVE},                                                              \
         {.name = "GJ",                                                                             \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, GJ),                                                    \
          .unit = "N m^2",                                                                          \
          .unit_word = "N m^2",                                                                     \
          .help = "torsional stiffness",                                                            \
-         .range = POSITIVE},                                                                       \
+         .range = FB_RANGE_POSITIVE},                                                              \
         {.name = "mass",                                                                           \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, mass),                                                  \
          .unit = "kg/m",                                                                           \
          .unit_word = "kg/m",                                                                      \
          .help = "mass per metre",                                                                 \
-         .range = NON_NEGATIVE},                                                                   \
+         .range = FB_RANGE_NON_NEGATIVE},                                                          \
         {.name = "polar",                                                                          \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, polar),                                                 \
          .unit = "kg m^2/m",                                                                       \
          .unit_word = "kg m^2/m",                                                                  \
          .help = "rotational mass per metre",                                                      \
-         .range = NON_NEGATIVE},                                                                   \
+         .range = FB_RANGE_NON_NEGATIVE},                                                          \
         {.name = "GAy",                                                                            \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, GAy),                                                   \
          .unit = "N",                                                                              \
          .unit_word = "N",                                                                         \
          .help = "shear stiffness along y' (with EIz); 0 = none",                                  \
-         .range = NON_NEGATIVE},                                                                   \
+         .range = FB_RANGE_NON_NEGATIVE},                                                          \
     {                                                                                              \
         .name = "GAz", .kind = FB_KEY_NUMBER, .offset = offsetof(fbBeamSection, GAz), .unit = "N", \
         .unit_word = "N", .help = "shear stiffness along z' (with EIy); 0 = none",                 \
-        .range = NON_NEGATIVE                                                                      \
+        .range = FB_RANGE_NON_NEGATIVE                                                             \
     }
 
 static const fbKeySpec section_keys[] = {SECTION_KEYS};
@@ -1365,7 +1356,7 @@ static const fbKeySpec zone_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "arc length from the start where the zone ends",
-     .range = POSITIVE},
+     .range = FB_RANGE_POSITIVE},
     SECTION_KEYS,
 };
 static const fbKeyTable zone_table = {NULL, zone_keys, 9, NULL, NULL};
@@ -1539,8 +1530,8 @@ static fbStatus bridge_cross(const void* base, char* msg, size_t msg_size, char*
             if (!(d->zone_end[z] > prev)) {
                 snprintf(field, field_size, "zones[%d].end", z);
                 snprintf(msg, msg_size, "must increase along the girder: got %s m after %s m",
-                         fb_case_plain_number(d->zone_end[z], a, sizeof a),
-                         fb_case_plain_number(prev, c, sizeof c));
+                         fb_range_number_text(d->zone_end[z], a, sizeof a),
+                         fb_range_number_text(prev, c, sizeof c));
                 return FB_ERR_INVALID;
             }
         }
@@ -1550,7 +1541,7 @@ static fbStatus bridge_cross(const void* base, char* msg, size_t msg_size, char*
             snprintf(msg, msg_size,
                      "the zones must cover the girder: the last ends at %s m, before the girder's "
                      "end at %s m",
-                     fb_case_plain_number(last, a, sizeof a), fb_case_plain_number(L, c, sizeof c));
+                     fb_range_number_text(last, a, sizeof a), fb_range_number_text(L, c, sizeof c));
             return FB_ERR_INVALID;
         }
     }
@@ -1675,7 +1666,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "plan radius of the girder: 0 straight, > 0 turning left, < 0 right",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      BRIDGE_KEY},
     {.name = "direction",
      .kind = FB_KEY_NUMBER,
@@ -1683,7 +1674,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit = "deg",
      .unit_word = "degrees",
      .help = "direction of the girder at its start, from +x towards +y",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      BRIDGE_KEY},
     {.name = "stations",
      .kind = FB_KEY_SPECIAL,
@@ -1691,7 +1682,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "arc length of each pontoon from the start; absent = equally spaced",
-     .range = POSITIVE,
+     .range = FB_RANGE_POSITIVE,
      .special = &stations_special,
      BRIDGE_KEY},
     {.name = "headings",
@@ -1700,7 +1691,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit = "deg",
      .unit_word = "degrees",
      .help = "each pontoon's long axis from the girder's horizontal normal (0: across it)",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      .special = &headings_special,
      BRIDGE_KEY},
     {.name = "heights",
@@ -1710,7 +1701,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit_word = "metres",
      .help = "height of the girder's axis above still water at each pontoon; absent = the\n"
              "default profile, 14 + 22 (1 - s / 1500 m) for s < 1500 m, else 14",
-     .range = POSITIVE,
+     .range = FB_RANGE_POSITIVE,
      .special = &heights_special,
      BRIDGE_KEY},
     {.name = "end_heights",
@@ -1719,7 +1710,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "height of the girder's axis at the abutments, [start, end]",
-     .range = ANY,
+     .range = FB_RANGE_ANY,
      .max_count = 2,
      .special = &fb_case_vector_special,
      BRIDGE_KEY},
@@ -1727,7 +1718,7 @@ static const fbKeySpec bridge_keys[] = {
      .kind = FB_KEY_INT,
      .offset = offsetof(fbBridgeSimDef, bridge.elements_per_span),
      .help = "girder elements between pontoons",
-     .range = {4, 1000, 0, 0},
+     .range = FB_RANGE_BRIDGE_ELEMENTS_PER_SPAN,
      BRIDGE_KEY},
     {.name = "girder_depth",
      .kind = FB_KEY_NUMBER,
@@ -1735,7 +1726,7 @@ static const fbKeySpec bridge_keys[] = {
      .unit = "m",
      .unit_word = "metres",
      .help = "depth of the box girder",
-     .range = POSITIVE,
+     .range = FB_RANGE_BRIDGE_GIRDER_DEPTH,
      BRIDGE_KEY},
     {.name = "start",
      .kind = FB_KEY_CHOICE,
@@ -1814,7 +1805,7 @@ static const fbKeySpec bridge_keys[] = {
      .kind = FB_KEY_INT,
      .offset = offsetof(fbBridgeSimDef, bridge.column_elements),
      .help = "beam elements per column",
-     .range = {1, 100, 0, 0},
+     .range = FB_RANGE_BRIDGE_COLUMN_ELEMENTS,
      .applies = bridge_columns_are_beams,
      .applies_text = "bridge.columns: beam"},
     {.name = "moorings",

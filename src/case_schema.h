@@ -12,11 +12,12 @@
 
 #include <freeboard/case.h>
 
+#include "range.h"
 #include "yamltree.h"
 
 /** How a key's value is stored and read. */
 typedef enum fbKeyKind {
-    FB_KEY_NUMBER, /**< double at `offset`, finite, inside `range` */
+    FB_KEY_NUMBER, /**< double at `offset`, finite, inside `range` (range.h) */
     FB_KEY_INT,    /**< int at `offset`, inside `range` */
     FB_KEY_CHOICE, /**< enum (int-sized) at `offset`: index into `choices` */
     FB_KEY_TEXT,   /**< zero-terminated char array of `text_size` bytes at `offset` */
@@ -24,12 +25,6 @@ typedef enum fbKeyKind {
     FB_KEY_LIST,   /**< a sequence of mappings read with `table` into an array at `offset` */
     FB_KEY_SPECIAL /**< read, formatted and checked by `special`'s functions */
 } fbKeyKind;
-
-/** An interval of allowed values; infinite ends for none. */
-typedef struct fbRange {
-    double min, max;
-    int min_open, max_open; /* 1: the end itself is excluded */
-} fbRange;
 
 typedef struct fbKeySpec fbKeySpec;
 typedef struct fbKeyTable fbKeyTable;
@@ -49,7 +44,10 @@ typedef struct fbKeySpecial {
      * key (relative to the table, e.g. "grid") and returns FB_ERR_INVALID. */
     fbStatus (*check)(const fbKeySpec* spec, const void* base, char* msg, size_t msg_size,
                       char* field, size_t field_size);
-    const char* range_text; /* the allowed values, for comments: "1 to 100000" */
+    /* the allowed values, for comments: "1 to 100000"; starting with ',' (", or auto"): what
+     * is allowed besides the key's range, written after it ("> 0 and <= 100, or auto",
+     * fb_case_special_range_text) */
+    const char* range_text;
 } fbKeySpecial;
 
 /** One key. */
@@ -120,6 +118,10 @@ const char* fb_case_format_number(double value, char* buf, size_t size);
 /** The allowed values of a NUMBER or INT key in words for comments: "> 0", "> 0 and <= 5",
  * "1 to 100000", "any value". Returns buf. */
 const char* fb_case_range_text(const fbKeySpec* spec, char* buf, size_t size);
+
+/** The allowed values of a SPECIAL key for comments: its range_text, or when that starts with
+ * ',' the key's range in words followed by it ("> 0 and <= 100, or auto"). Returns buf. */
+const char* fb_case_special_range_text(const fbKeySpec* spec, char* buf, size_t size);
 
 /** Writes the key table of docs/cli.md from the schema (tests/tools/keys_table.c): a markdown
  * table, one row per key ("pontoon.length", list items as "pontoon.columns[].x") with its unit,

@@ -32,7 +32,7 @@ fbStatus fb_case_read_number_in_range(fbCaseReader* reader, const fbKeySpec* spe
                               "must be %s%s, got %s", need, alternative,
                               fb_case_got_text(value, got, sizeof got));
     }
-    if (!in_range(*v, spec->range)) {
+    if (!fb_range_contains(*v, spec->range)) {
         return fb_case_report(reader, FB_ERR_INVALID, key->line, key->column, path,
                               "must be %s%s, got %s", need, alternative, value->text);
     }
@@ -42,7 +42,7 @@ fbStatus fb_case_read_number_in_range(fbCaseReader* reader, const fbKeySpec* spe
 /* Checks a number of a special key; writes the sentence. */
 fbStatus fb_case_check_number_in_range(const fbKeySpec* spec, double v, const char* alternative,
                                        char* msg, size_t msg_size) {
-    if (in_range(v, spec->range)) {
+    if (fb_range_contains(v, spec->range)) {
         return FB_OK;
     }
     char need[128], got[48];
@@ -120,7 +120,7 @@ static fbStatus nu_period_read(fbCaseReader* reader, const fbKeySpec* spec, cons
         model->nu_period = 0.0;
         return FB_OK;
     }
-    return fb_case_read_number_in_range(reader, spec, key, value, path, ", or auto",
+    return fb_case_read_number_in_range(reader, spec, key, value, path, spec->special->range_text,
                                         &model->nu_period);
 }
 
@@ -142,7 +142,8 @@ static fbStatus nu_period_check(const fbKeySpec* spec, const void* base, char* m
     if (model->nu_period <= 0.0 && !isnan(model->nu_period)) {
         return FB_OK;
     }
-    return fb_case_check_number_in_range(spec, model->nu_period, ", or auto", msg, msg_size);
+    return fb_case_check_number_in_range(spec, model->nu_period, spec->special->range_text, msg,
+                                         msg_size);
 }
 
 /* model.nu_heading: an angle, or `auto` (stored as NaN: from the sea state). */
@@ -154,7 +155,7 @@ static fbStatus nu_heading_read(fbCaseReader* reader, const fbKeySpec* spec, con
         model->nu_heading = NAN;
         return FB_OK;
     }
-    return fb_case_read_number_in_range(reader, spec, key, value, path, ", or auto",
+    return fb_case_read_number_in_range(reader, spec, key, value, path, spec->special->range_text,
                                         &model->nu_heading);
 }
 
@@ -176,7 +177,8 @@ static fbStatus nu_heading_check(const fbKeySpec* spec, const void* base, char* 
     if (isnan(model->nu_heading)) {
         return FB_OK;
     }
-    return fb_case_check_number_in_range(spec, model->nu_heading, ", or auto", msg, msg_size);
+    return fb_case_check_number_in_range(spec, model->nu_heading, spec->special->range_text, msg,
+                                         msg_size);
 }
 
 /* pontoon.bow_length: a length, or the word `auto` (stored as -1: half the beam). */
@@ -188,7 +190,7 @@ static fbStatus bow_read(fbCaseReader* reader, const fbKeySpec* spec, const fbYa
         pontoon->bow_length = -1.0;
         return FB_OK;
     }
-    return fb_case_read_number_in_range(reader, spec, key, value, path, ", or auto",
+    return fb_case_read_number_in_range(reader, spec, key, value, path, spec->special->range_text,
                                         &pontoon->bow_length);
 }
 
@@ -211,7 +213,8 @@ static fbStatus bow_check(const fbKeySpec* spec, const void* base, char* msg, si
     if (pontoon->bow_length < 0.0) {
         return FB_OK;
     }
-    return fb_case_check_number_in_range(spec, pontoon->bow_length, ", or auto", msg, msg_size);
+    return fb_case_check_number_in_range(spec, pontoon->bow_length, spec->special->range_text, msg,
+                                         msg_size);
 }
 
 /* deck.strips: N strips along y (grid 0, nx 1, ny N). */
@@ -225,7 +228,7 @@ static fbStatus strips_read(fbCaseReader* reader, const fbKeySpec* spec, const f
                               "must be a whole number of strips from 1 to %d, got %s", MAX_STRIPS,
                               fb_case_got_text(value, got, sizeof got));
     }
-    if (!in_range(n, spec->range)) {
+    if (!fb_range_contains(n, spec->range)) {
         return fb_case_report(reader, FB_ERR_INVALID, key->line, key->column, path,
                               "must be a whole number of strips from 1 to %d, got %s", MAX_STRIPS,
                               value->text);
@@ -257,7 +260,7 @@ static fbStatus strips_check(const fbKeySpec* spec, const void* base, char* msg,
         snprintf(msg, msg_size, "strips are one cell across: nx must be 1, got %d", deck->nx);
         return FB_ERR_INVALID;
     }
-    if (!in_range(deck->ny, spec->range)) {
+    if (!fb_range_contains(deck->ny, spec->range)) {
         snprintf(msg, msg_size, "must be a whole number of strips from 1 to %d, got %d", MAX_STRIPS,
                  deck->ny);
         return FB_ERR_INVALID;
@@ -352,7 +355,8 @@ static fbStatus gamma_read(fbCaseReader* reader, const fbKeySpec* spec, const fb
         sea->gamma = FB_GAMMA_DNV;
         return FB_OK;
     }
-    return fb_case_read_number_in_range(reader, spec, key, value, path, ", or dnv", &sea->gamma);
+    return fb_case_read_number_in_range(reader, spec, key, value, path, spec->special->range_text,
+                                        &sea->gamma);
 }
 
 static int gamma_format(const fbKeySpec* spec, const void* base, char* buf, size_t size) {
@@ -373,7 +377,8 @@ static fbStatus gamma_check(const fbKeySpec* spec, const void* base, char* msg, 
     if (sea->gamma == FB_GAMMA_DNV) {
         return FB_OK;
     }
-    return fb_case_check_number_in_range(spec, sea->gamma, ", or dnv", msg, msg_size);
+    return fb_case_check_number_in_range(spec, sea->gamma, spec->special->range_text, msg,
+                                         msg_size);
 }
 
 /* waves.depth: a depth in metres, or the word `deep` (stored as FB_DEPTH_DEEP). */
@@ -385,7 +390,8 @@ static fbStatus depth_read(fbCaseReader* reader, const fbKeySpec* spec, const fb
         waves->depth = FB_DEPTH_DEEP;
         return FB_OK;
     }
-    return fb_case_read_number_in_range(reader, spec, key, value, path, ", or deep", &waves->depth);
+    return fb_case_read_number_in_range(reader, spec, key, value, path, spec->special->range_text,
+                                        &waves->depth);
 }
 
 static int depth_format(const fbKeySpec* spec, const void* base, char* buf, size_t size) {
@@ -406,7 +412,8 @@ static fbStatus depth_check(const fbKeySpec* spec, const void* base, char* msg, 
     if (waves->depth == FB_DEPTH_DEEP) {
         return FB_OK;
     }
-    return fb_case_check_number_in_range(spec, waves->depth, ", or deep", msg, msg_size);
+    return fb_case_check_number_in_range(spec, waves->depth, spec->special->range_text, msg,
+                                         msg_size);
 }
 
 /* A vector of spec->max_count numbers at spec->offset: a sequence of numbers, each in range. */
@@ -425,7 +432,7 @@ static fbStatus vector_read(fbCaseReader* reader, const fbKeySpec* spec, const f
     for (int i = 0; i < n; i++) {
         const fbYamlNode* item = fb_yaml_item(value, (size_t)i);
         double x;
-        if (fb_yaml_double(item, &x) != FB_OK || !in_range(x, spec->range)) {
+        if (fb_yaml_double(item, &x) != FB_OK || !fb_range_contains(x, spec->range)) {
             return fb_case_report(reader,
                                   fb_yaml_double(item, &x) != FB_OK ? FB_ERR_PARSE : FB_ERR_INVALID,
                                   item->line, item->column, path, "item %d must be %s, got %s",
@@ -615,20 +622,19 @@ static fbStatus dofs_check(const fbKeySpec* spec, const void* base, char* msg, s
 }
 
 const fbKeySpecial fb_case_nu_special = {nu_read, nu_format, nu_check,
-                                         "> 0 and <= 10, table, or table-per-component"};
+                                         ", table, or table-per-component"};
 const fbKeySpecial fb_case_nu_period_special = {nu_period_read, nu_period_format, nu_period_check,
-                                                "> 0 and <= 100, or auto"};
+                                                ", or auto"};
 const fbKeySpecial fb_case_nu_heading_special = {nu_heading_read, nu_heading_format,
-                                                 nu_heading_check, "any value, or auto"};
+                                                 nu_heading_check, ", or auto"};
 const fbKeySpecial fb_case_vector_special = {vector_read, vector_format, vector_check, ""};
 const fbKeySpecial fb_case_matrix_special = {matrix_read, matrix_format, matrix_check,
                                              "six numbers (the diagonal) or six rows of six"};
 const fbKeySpecial fb_case_dofs_special = {dofs_read, dofs_format, dofs_check, "a list of 1..6"};
-const fbKeySpecial fb_case_bow_special = {bow_read, bow_format, bow_check, "> 0, or auto"};
+const fbKeySpecial fb_case_bow_special = {bow_read, bow_format, bow_check, ", or auto"};
 const fbKeySpecial fb_case_strips_special = {strips_read, strips_format, strips_check,
                                              "1 to 100000"};
 const fbKeySpecial fb_case_grid_special = {grid_read, grid_format, grid_check,
                                            "nx, ny >= 1, nx * ny <= 1000000"};
-const fbKeySpecial fb_case_gamma_special = {gamma_read, gamma_format, gamma_check,
-                                            ">= 1 and <= 20, or dnv"};
-const fbKeySpecial fb_case_depth_special = {depth_read, depth_format, depth_check, "> 0, or deep"};
+const fbKeySpecial fb_case_gamma_special = {gamma_read, gamma_format, gamma_check, ", or dnv"};
+const fbKeySpecial fb_case_depth_special = {depth_read, depth_format, depth_check, ", or deep"};

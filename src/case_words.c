@@ -53,29 +53,8 @@ const char* fb_case_got_text(const fbYamlNode* node, char* buf, size_t size) {
  * Numbers and ranges in words
  * ------------------------------------------------------------------------------------------- */
 
-/* Shortest text of a finite number that strtod reads back exactly: fixed notation for
- * everyday magnitudes ("10", "14.9", "0.0001"), exponents outside them ("1e-300"). */
-const char* fb_case_plain_number(double value, char* buf, size_t size) {
-    double magnitude = fabs(value);
-    if (value == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15)) {
-        for (int decimals = 0; decimals <= 20; decimals++) {
-            snprintf(buf, size, "%.*f", decimals, value);
-            if (strtod(buf, NULL) == value) {
-                return buf;
-            }
-        }
-    }
-    for (int digits = 1; digits <= 17; digits++) {
-        snprintf(buf, size, "%.*g", digits, value);
-        if (strtod(buf, NULL) == value) {
-            break;
-        }
-    }
-    return buf;
-}
-
 const char* fb_case_format_number(double value, char* buf, size_t size) {
-    fb_case_plain_number(value, buf, size);
+    fb_range_number_text(value, buf, size);
     /* Whole numbers get ".0" so that they read as real numbers: "53.0". */
     if (strpbrk(buf, ".eEni") == NULL && strlen(buf) + 2 < size) {
         strcat(buf, ".0");
@@ -98,8 +77,8 @@ const char* fb_case_range_text(const fbKeySpec* spec, char* buf, size_t size) {
     }
 
     /* Numbers: "> 0", "> 0 and <= 5", "any value". */
-    fb_case_plain_number(r.min, lo, sizeof lo);
-    fb_case_plain_number(r.max, hi, sizeof hi);
+    fb_range_number_text(r.min, lo, sizeof lo);
+    fb_range_number_text(r.max, hi, sizeof hi);
     if (!isfinite(r.min) && !isfinite(r.max)) {
         snprintf(buf, size, "any value");
     } else if (!isfinite(r.max)) {
@@ -110,6 +89,17 @@ const char* fb_case_range_text(const fbKeySpec* spec, char* buf, size_t size) {
         snprintf(buf, size, "%s %s and %s %s", r.min_open ? ">" : ">=", lo,
                  r.max_open ? "<" : "<=", hi);
     }
+    return buf;
+}
+
+const char* fb_case_special_range_text(const fbKeySpec* spec, char* buf, size_t size) {
+    const char* text = spec->special->range_text;
+    if (text[0] != ',') {
+        snprintf(buf, size, "%s", text);
+        return buf;
+    }
+    char range[160];
+    snprintf(buf, size, "%s%s", fb_case_range_text(spec, range, sizeof range), text);
     return buf;
 }
 
@@ -130,8 +120,8 @@ const char* fb_case_requirement(const fbKeySpec* spec, char* buf, size_t size) {
     if (spec->unit_word != NULL) {
         snprintf(unit, sizeof unit, " of %s", spec->unit_word);
     }
-    fb_case_plain_number(r.min, lo, sizeof lo);
-    fb_case_plain_number(r.max, hi, sizeof hi);
+    fb_range_number_text(r.min, lo, sizeof lo);
+    fb_range_number_text(r.max, hi, sizeof hi);
 
     switch (spec->kind) {
         case FB_KEY_NUMBER:

@@ -154,7 +154,7 @@ static void key_comment(const fbKeySpec* spec, const void* default_base, int wit
             }
             break;
         case FB_KEY_SPECIAL:
-            snprintf(range, sizeof range, "%s", spec->special->range_text);
+            fb_case_special_range_text(spec, range, sizeof range);
             break;
         case FB_KEY_TEXT:
         case FB_KEY_TABLE:
@@ -406,7 +406,7 @@ static void key_range_cell(const fbKeySpec* spec, char* buf, size_t size) {
                          strcmp(each, "any value") == 0 ? "" : ", each ",
                          strcmp(each, "any value") == 0 ? "" : each);
             } else {
-                snprintf(buf, size, "%s", spec->special->range_text);
+                fb_case_special_range_text(spec, buf, size);
             }
             break;
         case FB_KEY_TEXT:

@@ -2,6 +2,7 @@
  * restoring correction of eq. 12 (docs/theory.md). */
 #include <freeboard/deck.h>
 #include "internal.h"
+#include "range.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -108,41 +109,40 @@ void fb_deck_destroy(fbDeck* deck) {
     free(deck);
 }
 
-/* Checks the model's parameters; writes "model.key: sentence" on failure. */
+/* Checks the model's and the water's parameters against the range table (range.h); on failure
+ * writes "field = value: must be in (0, 5]" (the field of fbDeckModelDef or fbWaterDef). */
 static fbStatus check_model(const fbDeckModelDef* m, const fbWaterDef* w, char* msg,
                             size_t msg_size) {
-    const char* key = NULL;
-    char text[160] = "";
-    if (!(isfinite(m->alpha) && m->alpha > 0.0 && m->alpha <= 5.0)) {
-        key = "model.alpha";
-        snprintf(text, sizeof text, "must be in (0, 5], got %g", m->alpha);
-    } else if (m->nu_mode == FB_NU_CONSTANT && !(isfinite(m->nu) && m->nu > 0.0 && m->nu <= 10.0)) {
-        key = "model.nu";
-        snprintf(text, sizeof text, "must be in (0, 10] or 'table', got %g", m->nu);
-    } else if (m->nu_mode != FB_NU_CONSTANT && m->nu_mode != FB_NU_TABLE &&
-               m->nu_mode != FB_NU_PER_COMPONENT) {
-        key = "model.nu";
-        snprintf(text, sizeof text, "must be a number, 'table' or 'table-per-component'");
-    } else if (!(isfinite(m->nu_period) && m->nu_period <= 100.0)) {
-        key = "model.nu_period";
-        snprintf(text, sizeof text, "must be in (0, 100] s or auto, got %g", m->nu_period);
-    } else if (isinf(m->nu_heading)) {
-        key = "model.nu_heading";
-        snprintf(text, sizeof text, "must be a finite number of degrees or auto");
-    } else if (!(isfinite(w->density) && w->density > 0.0 && w->density <= 2000.0)) {
-        key = "water.density";
-        snprintf(text, sizeof text, "must be in (0, 2000] kg/m^3, got %g", w->density);
-    } else if (!(isfinite(w->gravity) && w->gravity > 0.0 && w->gravity <= 20.0)) {
-        key = "water.gravity";
-        snprintf(text, sizeof text, "must be in (0, 20] m/s^2, got %g", w->gravity);
+    fbStatus st =
+        fb_range_check("alpha", m->alpha, (fbRange)FB_RANGE_DECK_ALPHA, NULL, msg, msg_size);
+    if (st == FB_OK && m->nu_mode == FB_NU_CONSTANT) {
+        st = fb_range_check("nu", m->nu, (fbRange)FB_RANGE_DECK_NU, NULL, msg, msg_size);
     }
-    if (key) {
-        if (msg && msg_size) {
-            snprintf(msg, msg_size, "%s: %s", key, text);
-        }
-        return FB_ERR_INVALID;
+    if (st == FB_OK && m->nu_mode != FB_NU_CONSTANT && m->nu_mode != FB_NU_TABLE &&
+        m->nu_mode != FB_NU_PER_COMPONENT) {
+        st = fb_fail(FB_ERR_INVALID, msg, msg_size,
+                     "nu_mode = %d: must be FB_NU_CONSTANT, FB_NU_TABLE or FB_NU_PER_COMPONENT",
+                     (int)m->nu_mode);
     }
-    return FB_OK;
+    /* nu_period <= 0 stands for auto. */
+    if (st == FB_OK && !(m->nu_period <= 0.0 && isfinite(m->nu_period))) {
+        st = fb_range_check("nu_period", m->nu_period, (fbRange)FB_RANGE_DECK_NU_PERIOD,
+                            "s (or <= 0 for auto)", msg, msg_size);
+    }
+    if (st == FB_OK && isinf(m->nu_heading)) {
+        st = fb_fail(FB_ERR_INVALID, msg, msg_size,
+                     "nu_heading = %g: must be a finite number of degrees (or NaN for auto)",
+                     m->nu_heading);
+    }
+    if (st == FB_OK) {
+        st = fb_range_check("density", w->density, (fbRange)FB_RANGE_WATER_DENSITY, "kg/m^3", msg,
+                            msg_size);
+    }
+    if (st == FB_OK) {
+        st = fb_range_check("gravity", w->gravity, (fbRange)FB_RANGE_WATER_GRAVITY, "m/s^2", msg,
+                            msg_size);
+    }
+    return st;
 }
 
 fbStatus fb_deck_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_def,

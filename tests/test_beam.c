@@ -973,9 +973,19 @@ static void test_invalid(void** state) {
     fbBridgeDef d = fb_bridge_def_default();
     fbBridge* br = NULL;
     char msg[256] = "";
+    /* By field and value, with the range of range.h (the case schema's too). */
     d.elements_per_span = 3;
     assert_int_equal(fb_bridge_create(&d, &br, msg, sizeof msg), FB_ERR_INVALID);
-    assert_non_null(strstr(msg, "elements_per_span"));
+    assert_string_equal(msg, "elements_per_span = 3: must be in [4, 1000]");
+    d = fb_bridge_def_default();
+    d.girder_depth = -1.0;
+    assert_int_equal(fb_bridge_create(&d, &br, msg, sizeof msg), FB_ERR_INVALID);
+    assert_string_equal(msg, "girder_depth = -1: must be in (0, inf) m");
+    d = fb_bridge_def_default();
+    d.rigid_columns = 0;
+    d.column_elements = 101;
+    assert_int_equal(fb_bridge_create(&d, &br, msg, sizeof msg), FB_ERR_INVALID);
+    assert_string_equal(msg, "column_elements = 101: must be in [1, 100]");
     d = fb_bridge_def_default();
     d.radius = 1000.0;
     assert_int_equal(fb_bridge_create(&d, &br, msg, sizeof msg), FB_ERR_INVALID);

@@ -447,7 +447,7 @@ static void test_deck_with_nu_table(void** state) {
     fb_deck_destroy(d);
 }
 
-/* Bad model parameters are refused with the key named. */
+/* Bad model parameters are refused by field and value, with the range of range.h. */
 static void test_bad_model(void** state) {
     (void)state;
     Fixture f = default_fixture();
@@ -456,14 +456,29 @@ static void test_bad_model(void** state) {
     assert_int_equal(
         fb_deck_create(&f.pontoon, &f.deck_def, &f.model, &f.water, &f.deck, msg, sizeof msg),
         FB_ERR_INVALID);
-    assert_non_null(strstr(msg, "model.alpha"));
+    assert_string_equal(msg, "alpha = 0: must be in (0, 5]");
     assert_null(f.deck);
     f.model = fb_deck_model_def_default();
     f.water.density = -1.0;
     assert_int_equal(
         fb_deck_create(&f.pontoon, &f.deck_def, &f.model, &f.water, &f.deck, msg, sizeof msg),
         FB_ERR_INVALID);
-    assert_non_null(strstr(msg, "water.density"));
+    assert_string_equal(msg, "density = -1: must be in (0, 2000] kg/m^3");
+    /* nu_period: <= 0 is auto, inf is not. */
+    f.water = fb_water_def_default();
+    f.model.nu_mode = FB_NU_TABLE;
+    f.model.nu_heading = 0.0;
+    f.model.nu_period = -INFINITY;
+    assert_int_equal(
+        fb_deck_create(&f.pontoon, &f.deck_def, &f.model, &f.water, &f.deck, msg, sizeof msg),
+        FB_ERR_INVALID);
+    assert_string_equal(msg,
+                        "nu_period = -inf: must be finite and in (0, 100] s (or <= 0 for auto)");
+    f.model.nu_period = 0.0;
+    assert_int_equal(
+        fb_deck_create(&f.pontoon, &f.deck_def, &f.model, &f.water, &f.deck, msg, sizeof msg),
+        FB_OK);
+    fb_deck_destroy(f.deck);
 }
 
 int main(void) {
