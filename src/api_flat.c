@@ -15,6 +15,7 @@
 #include <freeboard/water.h>
 
 #include "internal.h"
+#include "range.h"
 
 /* Writes a message into a caller's buffer (msg may be NULL). */
 static void flat_msg(char* msg, size_t msg_size, const char* fmt, ...) {
@@ -470,32 +471,28 @@ int fb_flat_case_pontoon_count(const fbCaseDef* def) {
 
 fbStatus fb_flat_case_set(fbCaseDef* def, const char* key, double value, char* msg,
                           size_t msg_size) {
-    if (strcmp(key, "simulation.duration") == 0 || strcmp(key, "simulation.dt") == 0) {
-        if (!(value > 0.0) || !isfinite(value)) {
-            flat_msg(msg, msg_size, "%s: must be a finite number > 0, got %g", key, value);
-            return FB_ERR_INVALID;
-        }
-        if (key[11] == 'd' && key[12] == 'u') {
-            def->sim.duration = value;
-        } else {
-            def->sim.dt = value;
-            if (def->sim.output_interval < value) {
-                def->sim.output_interval = value;
-            }
-        }
-        return FB_OK;
+    int is_dt = strcmp(key, "simulation.dt") == 0;
+    if (!is_dt && strcmp(key, "simulation.duration") != 0 && strcmp(key, "waves.seed") != 0) {
+        flat_msg(msg, msg_size,
+                 "unknown setting '%s' (simulation.duration, simulation.dt or waves.seed)", key);
+        return FB_ERR_INVALID;
     }
-    if (strcmp(key, "waves.seed") == 0) {
-        if (!(value >= 0.0 && value <= 2147483647.0) || value != floor(value)) {
-            flat_msg(msg, msg_size, "waves.seed: must be a whole number >= 0, got %g", value);
-            return FB_ERR_INVALID;
-        }
-        def->waves.seed = (int)value;
-        return FB_OK;
+    /* --dt raises the output interval to dt if smaller, as freeboard simulate does; undone if
+     * the value is refused. */
+    double interval = def->sim.output_interval;
+    if (is_dt && isfinite(value) && value > interval) {
+        def->sim.output_interval = value;
     }
-    flat_msg(msg, msg_size,
-             "unknown setting '%s' (simulation.duration, simulation.dt or waves.seed)", key);
-    return FB_ERR_INVALID;
+    /* The value as the shortest text that reads back exactly, read and checked by the case
+     * file's rules (the schema's range). */
+    char text[48];
+    fbStatus st =
+        fb_case_set(def, key, fb_range_number_text(value, text, sizeof text), msg, msg_size);
+    if (st != FB_OK) {
+        def->sim.output_interval = interval;
+        return st == FB_ERR_PARSE ? FB_ERR_INVALID : st;
+    }
+    return FB_OK;
 }
 
 fbStatus fb_flat_deck_from_case(const fbCaseDef* def, fbDeck** out, char* msg, size_t msg_size) {

@@ -269,6 +269,15 @@ def test_errors_carry_the_library_message(tmp_path):
         fb.Deck(lenght=3)
     with pytest.raises(fb.FreeboardValueError, match="alpha"):
         fb.Case(None).set("model.alpha", -1)
+    # The simulate overrides are read and checked by the case file's rules (fb_case_set).
+    with pytest.raises(fb.FreeboardValueError,
+                       match="simulation.dt: must be a positive number of seconds, got -1"):
+        fb.Case(None)._override("simulation.dt", -1)
+    with pytest.raises(fb.FreeboardValueError,
+                       match="waves.seed: must be a whole number from 0 to 2147483647, got 2.5"):
+        fb.Case(None)._override("waves.seed", 2.5)
+    with pytest.raises(fb.FreeboardValueError, match="unknown setting 'model.alpha'"):
+        fb.Case(None)._override("model.alpha", 1)
 
 
 def test_bad_arguments_raise_clearly():
