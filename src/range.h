@@ -32,8 +32,8 @@ typedef struct fbRange {
     { -INFINITY, INFINITY, 0, 0 } /* any finite value */
 #define FB_RANGE_UP_TO(hi)                                                                         \
     { 0.0, (hi), 1, 0 } /* (0, hi] */
-#define FB_RANGE_WHOLE(lo, hi)                                                                     \
-    { (lo), (hi), 0, 0 } /* [lo, hi], for int fields */
+#define FB_RANGE_CLOSED(lo, hi)                                                                    \
+    { (lo), (hi), 0, 0 } /* [lo, hi] */
 
 /* ---- fbDeckModelDef (deck.h) ----------------------------------------------------------------- */
 
@@ -48,11 +48,28 @@ typedef struct fbRange {
 
 /* ---- fbBridgeDef (beam.h) -------------------------------------------------------------------- */
 
-#define FB_RANGE_BRIDGE_LENGTH FB_RANGE_POSITIVE                  /* length [m], resolved */
-#define FB_RANGE_BRIDGE_ELEMENTS_PER_SPAN FB_RANGE_WHOLE(4, 1000) /* elements_per_span */
-#define FB_RANGE_BRIDGE_GIRDER_DEPTH FB_RANGE_POSITIVE            /* girder_depth [m] */
-#define FB_RANGE_BRIDGE_DECK_HEIGHT FB_RANGE_NON_NEGATIVE         /* deck_height [m] */
-#define FB_RANGE_BRIDGE_COLUMN_ELEMENTS FB_RANGE_WHOLE(1, 100)    /* column_elements */
+#define FB_RANGE_BRIDGE_LENGTH FB_RANGE_POSITIVE                   /* length [m], resolved */
+#define FB_RANGE_BRIDGE_ELEMENTS_PER_SPAN FB_RANGE_CLOSED(4, 1000) /* elements_per_span */
+#define FB_RANGE_BRIDGE_GIRDER_DEPTH FB_RANGE_POSITIVE             /* girder_depth [m] */
+#define FB_RANGE_BRIDGE_DECK_HEIGHT FB_RANGE_NON_NEGATIVE          /* deck_height [m] */
+#define FB_RANGE_BRIDGE_COLUMN_ELEMENTS FB_RANGE_CLOSED(1, 100)    /* column_elements */
+
+/* ---- fbSeaStateDef and fbWaveDef (waves.h) ------------------------------------------------- */
+
+#define FB_RANGE_SEA_HS FB_RANGE_CLOSED(0.0, 30.0)    /* hs [m] */
+#define FB_RANGE_SEA_TP FB_RANGE_UP_TO(100.0)         /* tp [s] */
+#define FB_RANGE_SEA_GAMMA FB_RANGE_CLOSED(1.0, 20.0) /* gamma [-] (or FB_GAMMA_DNV) */
+#define FB_RANGE_SEA_SIGMA                                                                         \
+    { 0.0, 1.0, 1, 1 }                                      /* sigma_a, sigma_b [-] */
+#define FB_RANGE_SEA_SPREADING_EXPONENT FB_RANGE_UP_TO(1e6) /* spreading_exponent [-] */
+#define FB_WAVES_MAX_DIRECTIONS 721 /* the most directions of a spread sea (an array size) */
+#define FB_RANGE_WAVES_DIRECTIONS FB_RANGE_CLOSED(1, FB_WAVES_MAX_DIRECTIONS) /* directions */
+#define FB_RANGE_WAVES_DEPTH FB_RANGE_POSITIVE               /* depth [m] (or FB_DEPTH_DEEP) */
+#define FB_RANGE_WAVES_SEED FB_RANGE_CLOSED(0, 2147483647.0) /* seed */
+#define FB_RANGE_WAVES_CUTOFF                                                                      \
+    { 0.9, 1.0, 0, 1 }                                         /* cutoff [-] */
+#define FB_RANGE_WAVES_REPEAT_PERIOD FB_RANGE_CLOSED(0.0, 1e7) /* repeat_period [s] (0: auto) */
+#define FB_RANGE_WAVES_RAMP FB_RANGE_CLOSED(0.0, 1e5)          /* ramp [s] */
 
 /* ---- Using them ------------------------------------------------------------------------------ */
 

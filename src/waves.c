@@ -19,6 +19,7 @@
 #include <freeboard/deck.h>
 
 #include "internal.h"
+#include "range.h"
 #include "rng.h"
 #include "vmath.h"
 
@@ -27,7 +28,7 @@
 #define DEG (PI / 180.0)
 
 /** Most directions a spread sea is cut into. */
-#define MAX_DIRECTIONS 721
+#define MAX_DIRECTIONS FB_WAVES_MAX_DIRECTIONS
 
 /** Panels of the spectral quadrature per sea state, and its range in units of wp. */
 #define QUAD_PANELS 2000
@@ -517,8 +518,20 @@ static double smooth_ceiling(double x) {
 }
 
 /* Checks and resolves one sea state; `where` names it in messages ("waves", "components[1]"). */
+/* Checks field `name` of the sea state `field` ("sea", "components[1]") against the range
+ * table: "sea.hs = -1: must be in [0, 30] m". */
+static fbStatus check_sea_field(const char* field, const char* name, double v, fbRange r,
+                                const char* unit, char* msg, size_t size) {
+    char path[96];
+    snprintf(path, sizeof path, "%s.%s", field, name);
+    return fb_range_check(path, v, r, unit, msg, size);
+}
+
+/* Sets up one sea state. Range errors name the field of fbWaveDef (`field`: "sea",
+ * "components[1]"); the others the key `where` ("waves", "waves.components[1]"). */
 static fbStatus sea_setup(const fbSeaStateDef* d, double g, double depth, double cutoff,
-                          const char* where, SeaState* s, char* msg, size_t size) {
+                          const char* field, const char* where, SeaState* s, char* msg,
+                          size_t size) {
     memset(s, 0, sizeof *s);
     s->spectrum = d->spectrum;
     s->hs = d->hs;
@@ -528,23 +541,20 @@ static fbStatus sea_setup(const fbSeaStateDef* d, double g, double depth, double
     s->spreading = d->spreading;
     s->exponent = d->spreading_exponent;
 
-    /* Ranges common to every spectrum. */
-    if (!(d->hs >= 0.0) || !isfinite(d->hs)) {
-        return fb_fail(FB_ERR_INVALID, msg, size, "%s: hs must be a number of metres >= 0, got %g",
-                       where, d->hs);
-    }
-    if (!(d->tp > 0.0) || !isfinite(d->tp)) {
-        return fb_fail(FB_ERR_INVALID, msg, size,
-                       "%s: tp must be a positive number of seconds, got %g", where, d->tp);
+    /* Ranges common to every spectrum (range.h). */
+    if (check_sea_field(field, "hs", d->hs, (fbRange)FB_RANGE_SEA_HS, "m", msg, size) != FB_OK ||
+        check_sea_field(field, "tp", d->tp, (fbRange)FB_RANGE_SEA_TP, "s", msg, size) != FB_OK) {
+        return FB_ERR_INVALID;
     }
     if (!isfinite(d->direction) || !isfinite(d->phase)) {
-        return fb_fail(FB_ERR_INVALID, msg, size, "%s: direction and phase must be finite", where);
+        return fb_fail(FB_ERR_INVALID, msg, size,
+                       "%s.direction = %g, %s.phase = %g: must be finite", field, d->direction,
+                       field, d->phase);
     }
     if (d->spreading != FB_SPREADING_NONE &&
-        (!(d->spreading_exponent > 0.0) || !(d->spreading_exponent <= 1e6))) {
-        return fb_fail(FB_ERR_INVALID, msg, size,
-                       "%s: spreading_exponent must be > 0 and <= 1000000, got %g", where,
-                       d->spreading_exponent);
+        check_sea_field(field, "spreading_exponent", d->spreading_exponent,
+                        (fbRange)FB_RANGE_SEA_SPREADING_EXPONENT, NULL, msg, size) != FB_OK) {
+        return FB_ERR_INVALID;
     }
     s->wp = TWO_PI / d->tp;
     s->steepness = TWO_PI * d->hs / (g * d->tp * d->tp);
@@ -570,18 +580,20 @@ static fbStatus sea_setup(const fbSeaStateDef* d, double g, double depth, double
                 s->gamma = 1.0;
             } else if (d->gamma == FB_GAMMA_DNV) {
                 s->gamma = fb_jonswap_gamma_dnv(d->hs, d->tp);
-            } else if (d->gamma >= 1.0 && d->gamma <= 20.0) {
+            } else if (fb_range_contains(d->gamma, (fbRange)FB_RANGE_SEA_GAMMA)) {
                 s->gamma = d->gamma;
             } else {
-                return fb_fail(FB_ERR_INVALID, msg, size,
-                               "%s: gamma must be a number from 1 to 20, or dnv, got %g", where,
-                               d->gamma);
+                char interval[64];
+                return fb_fail(
+                    FB_ERR_INVALID, msg, size, "%s.gamma = %g: must be in %s, or FB_GAMMA_DNV",
+                    field, d->gamma,
+                    fb_range_text((fbRange)FB_RANGE_SEA_GAMMA, interval, sizeof interval));
             }
-            if (!(d->sigma_a > 0.0 && d->sigma_a < 1.0) ||
-                !(d->sigma_b > 0.0 && d->sigma_b < 1.0)) {
-                return fb_fail(FB_ERR_INVALID, msg, size,
-                               "%s: sigma_a and sigma_b must be > 0 and < 1, got %g and %g", where,
-                               d->sigma_a, d->sigma_b);
+            if (check_sea_field(field, "sigma_a", d->sigma_a, (fbRange)FB_RANGE_SEA_SIGMA, NULL,
+                                msg, size) != FB_OK ||
+                check_sea_field(field, "sigma_b", d->sigma_b, (fbRange)FB_RANGE_SEA_SIGMA, NULL,
+                                msg, size) != FB_OK) {
+                return FB_ERR_INVALID;
             }
             s->sigma_a = d->sigma_a;
             s->sigma_b = d->sigma_b;
@@ -719,23 +731,17 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
         return fb_fail(FB_ERR_INVALID, msg, msg_size,
                        "duration and ramp must be >= 0 seconds, got %g and %g", duration, ramp);
     }
-    if (!(def->depth >= 0.0) || !isfinite(def->depth)) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "waves.depth must be a positive number of metres or deep, got %g",
-                       def->depth);
-    }
-    if (!(def->cutoff >= 0.9 && def->cutoff < 1.0)) {
-        return fb_fail(
-            FB_ERR_INVALID, msg, msg_size,
-            "waves.cutoff must be a fraction of m0 of at least 0.9 and less than 1, got %g",
-            def->cutoff);
-    }
-    if (def->seed < 0) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size, "waves.seed must be >= 0, got %d", def->seed);
-    }
-    if (def->directions < 1 || def->directions > MAX_DIRECTIONS) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size, "waves.directions must be 1 to %d, got %d",
-                       MAX_DIRECTIONS, def->directions);
+    /* The definition's fields (range.h); depth FB_DEPTH_DEEP (0) is deep water. */
+    if ((def->depth != FB_DEPTH_DEEP &&
+         fb_range_check("depth", def->depth, (fbRange)FB_RANGE_WAVES_DEPTH, "m (or FB_DEPTH_DEEP)",
+                        msg, msg_size) != FB_OK) ||
+        fb_range_check("cutoff", def->cutoff, (fbRange)FB_RANGE_WAVES_CUTOFF, NULL, msg,
+                       msg_size) != FB_OK ||
+        fb_range_check("seed", def->seed, (fbRange)FB_RANGE_WAVES_SEED, NULL, msg, msg_size) !=
+            FB_OK ||
+        fb_range_check("directions", def->directions, (fbRange)FB_RANGE_WAVES_DIRECTIONS, NULL, msg,
+                       msg_size) != FB_OK) {
+        return FB_ERR_INVALID;
     }
 
     fbWaves* m = calloc(1, sizeof *m);
@@ -764,7 +770,7 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
         m->T_rep = smooth_ceiling(fmax(need, MIN_REPEAT));
     } else {
         fb_waves_destroy(m);
-        return fb_fail(FB_ERR_INVALID, msg, msg_size, "waves.repeat_period must be >= 0, got %g",
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "repeat_period = %g: must be >= 0 s",
                        def->repeat_period);
     }
     m->dw = TWO_PI / m->T_rep;
@@ -786,14 +792,16 @@ fbStatus fb_waves_create(const fbWaveDef* def, double gravity, double duration, 
         defs[count++] = &def->sea;
     }
     for (int i = 0; i < count; i++) {
-        char where[48];
+        char field[48], where[48];
         if (def->sea.spectrum == FB_SPECTRUM_SUM) {
+            snprintf(field, sizeof field, "components[%d]", i);
             snprintf(where, sizeof where, "waves.components[%d]", i);
         } else {
+            snprintf(field, sizeof field, "sea");
             snprintf(where, sizeof where, "waves");
         }
-        fbStatus st =
-            sea_setup(defs[i], gravity, def->depth, def->cutoff, where, &m->seas[i], msg, msg_size);
+        fbStatus st = sea_setup(defs[i], gravity, def->depth, def->cutoff, field, where,
+                                &m->seas[i], msg, msg_size);
         m->sea_count = i + 1;
         if (st != FB_OK) {
             fb_waves_destroy(m);

@@ -558,14 +558,19 @@ static void test_refused(void** state) {
     fb_wave_field_destroy(f);
     fb_waves_destroy(w);
 
-    /* Negative Hs, negative Tp. */
+    /* Negative Hs, negative Tp: by field and value, with the range of range.h. */
     def.sea.hs = -1.0;
     assert_int_equal(fb_waves_create(&def, G, 100.0, 0.0, &w, msg, sizeof msg), FB_ERR_INVALID);
-    assert_non_null(strstr(msg, "hs"));
+    assert_string_equal(msg, "sea.hs = -1: must be in [0, 30] m");
     def.sea.hs = 2.1;
     def.sea.tp = -5.0;
     assert_int_equal(fb_waves_create(&def, G, 100.0, 0.0, &w, msg, sizeof msg), FB_ERR_INVALID);
-    assert_non_null(strstr(msg, "tp"));
+    assert_string_equal(msg, "sea.tp = -5: must be in (0, 100] s");
+    def.sea.tp = 5.2;
+    def.cutoff = 1.0;
+    assert_int_equal(fb_waves_create(&def, G, 100.0, 0.0, &w, msg, sizeof msg), FB_ERR_INVALID);
+    assert_string_equal(msg, "cutoff = 1: must be in [0.9, 1)");
+    def.cutoff = fb_wave_def_default().cutoff;
 
     /* A regular wave steeper than 1/7: H 6 m at T 4 s (lambda 25 m). */
     def = fb_wave_def_default();
