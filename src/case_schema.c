@@ -851,12 +851,12 @@ static const fbKeySpec state_space_keys[] = {
      .kind = FB_KEY_NUMBER,
      .offset = offsetof(fbStateSpaceDef, tolerance),
      .help = "largest error e_ij of a pair's fit (relative to its diagonals' norms)",
-     .range = {0.0, 1.0, 1, 1}},
+     .range = FB_RANGE_STATE_SPACE_TOLERANCE},
     {.name = "max_order",
      .kind = FB_KEY_INT,
      .offset = offsetof(fbStateSpaceDef, max_order),
      .help = "most poles of a pair's fit",
-     .range = {2.0, 30.0, 0, 0}},
+     .range = FB_RANGE_STATE_SPACE_MAX_ORDER},
 };
 static const fbKeyTable state_space_table = {
     "The state-space fits of the radiation memory (docs/theory.md).", state_space_keys, 2, NULL,

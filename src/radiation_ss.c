@@ -23,6 +23,7 @@
 #include <freeboard/radiation_ss.h>
 
 #include "internal.h"
+#include "range.h"
 
 extern void dgeqrf_(const int* m, const int* n, double* a, const int* lda, double* tau,
                     double* work, const int* lwork, int* info);
@@ -49,7 +50,7 @@ extern void dsyev_(const char* jobz, const char* uplo, const int* n, double* a, 
 #define VF_ROUNDS 30
 
 /* Most poles of a pair (fbStateSpaceDef.max_order's upper bound). */
-#define MAX_ORDER 30
+#define MAX_ORDER FB_STATE_SPACE_MAX_ORDER
 
 /* Log-spaced frequencies of the passivity check (besides the table's). */
 #define PASSIVITY_GRID 4000
@@ -710,14 +711,11 @@ static void own_a_inf(fbRadiationFit* fit, const fbRadiation* rad) {
 /* Checks the table and the definition. */
 static fbStatus fit_check(const fbRadiation* rad, const fbStateSpaceDef* def, char* msg,
                           size_t msg_size) {
-    if (!(def->tolerance > 0.0 && def->tolerance < 1.0)) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "hydro.state_space.tolerance: must be in (0, 1), got %g", def->tolerance);
-    }
-    if (def->max_order < 2 || def->max_order > MAX_ORDER) {
-        return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                       "hydro.state_space.max_order: must be 2 to %d, got %d", MAX_ORDER,
-                       def->max_order);
+    if (fb_range_check("tolerance", def->tolerance, (fbRange)FB_RANGE_STATE_SPACE_TOLERANCE, NULL,
+                       msg, msg_size) != FB_OK ||
+        fb_range_check("max_order", def->max_order, (fbRange)FB_RANGE_STATE_SPACE_MAX_ORDER, NULL,
+                       msg, msg_size) != FB_OK) {
+        return FB_ERR_INVALID;
     }
     if (rad->count < 4) {
         return fb_fail(FB_ERR_INVALID, msg, msg_size,

@@ -71,6 +71,14 @@ typedef struct fbRange {
 #define FB_RANGE_WAVES_REPEAT_PERIOD FB_RANGE_CLOSED(0.0, 1e7) /* repeat_period [s] (0: auto) */
 #define FB_RANGE_WAVES_RAMP FB_RANGE_CLOSED(0.0, 1e5)          /* ramp [s] */
 
+/* ---- fbStateSpaceDef (radiation_ss.h) ------------------------------------------------------ */
+
+#define FB_STATE_SPACE_MAX_ORDER 30 /* the highest order of a fit (array sizes) */
+#define FB_RANGE_STATE_SPACE_TOLERANCE                                                             \
+    { 0.0, 1.0, 1, 1 } /* tolerance [-] */
+#define FB_RANGE_STATE_SPACE_MAX_ORDER FB_RANGE_CLOSED(2, FB_STATE_SPACE_MAX_ORDER) /* max_order   \
+                                                                                     */
+
 /* ---- Using them ------------------------------------------------------------------------------ */
 
 /** 1 if v lies in the range. NaN never does. */

@@ -290,12 +290,12 @@ static void test_bad_input(void** state) {
     def.tolerance = 0.0;
     assert_int_equal(fb_radiation_fit_create(&rad, A_inf, NULL, &def, &fit, msg, sizeof msg),
                      FB_ERR_INVALID);
-    assert_non_null(strstr(msg, "hydro.state_space.tolerance"));
+    assert_string_equal(msg, "tolerance = 0: must be in (0, 1)");
     def = fb_state_space_def_default();
     def.max_order = 1;
     assert_int_equal(fb_radiation_fit_create(&rad, A_inf, NULL, &def, &fit, msg, sizeof msg),
                      FB_ERR_INVALID);
-    assert_non_null(strstr(msg, "hydro.state_space.max_order"));
+    assert_string_equal(msg, "max_order = 1: must be in [2, 30]");
     def = fb_state_space_def_default();
     rad.w[5] = rad.w[4];
     assert_int_equal(fb_radiation_fit_create(&rad, A_inf, NULL, &def, &fit, msg, sizeof msg),
