@@ -74,6 +74,7 @@ set(FB_SOURCES
   src/forcing.c
   src/numeric.c
   src/case.c
+  src/case_bridge.c
   src/case_check.c
   src/case_read.c
   src/case_schema.c

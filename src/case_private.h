@@ -105,10 +105,26 @@ extern const fbKeySpecial fb_case_grid_special;
 extern const fbKeySpecial fb_case_gamma_special;
 extern const fbKeySpecial fb_case_depth_special;
 
+/* ---- The bridge's special keys (case_bridge.c) -------------------------------------------- */
+
+extern const fbKeySpecial fb_case_stations_special;
+extern const fbKeySpecial fb_case_heights_special;
+extern const fbKeySpecial fb_case_headings_special;
+extern const fbKeySpecial fb_case_pontoon_number_special;
+extern const fbKeySpecial fb_case_deck_pontoons_special;
+extern const fbKeySpecial fb_case_force_stations_special;
+
+/** bridge: the rules across its keys (a table's cross check). */
+fbStatus fb_case_bridge_cross(const void* base, char* msg, size_t msg_size, char* field,
+                              size_t field_size);
+
 /* ---- The schema (case_schema.c) ------------------------------------------------------------ */
 
 /** The girder's length of a bridge: 125 m a span unless bridge.length is given [m]. */
 double fb_case_bridge_length(const fbBridgeSimDef* b);
+
+/** 1 if the bridge has one section over the whole girder (`girder:`, no `zones:`). */
+int fb_case_bridge_one_girder(const void* base);
 
 /* ---- Checking (case_check.c) --------------------------------------------------------------- */
 
