@@ -2,6 +2,7 @@
 #include <freeboard/geometry.h>
 
 #include "internal.h"
+#include "range.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -288,8 +289,14 @@ static fbStatus invalid(char* msg, size_t msg_size, char* field, size_t field_si
     return FB_ERR_INVALID;
 }
 
-static int positive(double v) {
-    return isfinite(v) && v > 0.0;
+/* Checks a size against the range table; writes "field = value: must be in (0, inf) m". */
+static fbStatus check_size(const char* name, double v, char* msg, size_t msg_size, char* field,
+                           size_t field_size, const char* field_name) {
+    char text[160];
+    if (fb_range_check(name, v, (fbRange)FB_RANGE_PONTOON_SIZE, "m", text, sizeof text) == FB_OK) {
+        return FB_OK;
+    }
+    return invalid(msg, msg_size, field, field_size, field_name, text);
 }
 
 fbStatus fb_pontoon_validate(const fbPontoonDef* p, char* msg, size_t msg_size, char* field,
@@ -307,10 +314,9 @@ fbStatus fb_pontoon_validate(const fbPontoonDef* p, char* msg, size_t msg_size, 
     } sizes[] = {
         {"length", p->length}, {"beam", p->beam}, {"draft", p->draft}, {"freeboard", p->freeboard}};
     for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; ++i) {
-        if (!positive(sizes[i].value)) {
-            snprintf(text, sizeof text, "the %s must be a positive number of metres, got %g",
-                     sizes[i].key, sizes[i].value);
-            return invalid(msg, msg_size, field, field_size, sizes[i].key, text);
+        if (check_size(sizes[i].key, sizes[i].value, msg, msg_size, field, field_size,
+                       sizes[i].key) != FB_OK) {
+            return FB_ERR_INVALID;
         }
     }
     if (p->shape == FB_SHAPE_CIRCTANGLE && p->beam > p->length) {
@@ -345,18 +351,15 @@ fbStatus fb_pontoon_validate(const fbPontoonDef* p, char* msg, size_t msg_size, 
         }
         double margin;
         if (c->shape == FB_COLUMN_CIRCLE) {
-            if (!positive(c->diameter)) {
-                snprintf(text, sizeof text, "the column diameter must be positive, got %g",
-                         c->diameter);
-                return invalid(msg, msg_size, field, field_size, name, text);
+            if (check_size("diameter", c->diameter, msg, msg_size, field, field_size, name) !=
+                FB_OK) {
+                return FB_ERR_INVALID;
             }
             margin = inside_margin(p, c->x, c->y) - 0.5 * c->diameter;
         } else if (c->shape == FB_COLUMN_RECTANGLE) {
-            if (!positive(c->width) || !positive(c->length)) {
-                snprintf(text, sizeof text,
-                         "the column width and length must be positive, got %g and %g", c->width,
-                         c->length);
-                return invalid(msg, msg_size, field, field_size, name, text);
+            if (check_size("width", c->width, msg, msg_size, field, field_size, name) != FB_OK ||
+                check_size("length", c->length, msg, msg_size, field, field_size, name) != FB_OK) {
+                return FB_ERR_INVALID;
             }
             /* The plan shape is convex: the rectangle is inside if its corners are. */
             margin = INFINITY;

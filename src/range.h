@@ -35,6 +35,11 @@ typedef struct fbRange {
 #define FB_RANGE_CLOSED(lo, hi)                                                                    \
     { (lo), (hi), 0, 0 } /* [lo, hi] */
 
+/* ---- fbPontoonDef and fbColumn (geometry.h) ------------------------------------------------- */
+
+/* length, beam, draft, freeboard of the pontoon; diameter, width, length of a column [m] */
+#define FB_RANGE_PONTOON_SIZE FB_RANGE_POSITIVE
+
 /* ---- fbDeckModelDef (deck.h) ----------------------------------------------------------------- */
 
 #define FB_RANGE_DECK_ALPHA FB_RANGE_UP_TO(5.0)       /* alpha [-], eq. 3 */
@@ -76,8 +81,9 @@ typedef struct fbRange {
 #define FB_STATE_SPACE_MAX_ORDER 30 /* the highest order of a fit (array sizes) */
 #define FB_RANGE_STATE_SPACE_TOLERANCE                                                             \
     { 0.0, 1.0, 1, 1 } /* tolerance [-] */
-#define FB_RANGE_STATE_SPACE_MAX_ORDER FB_RANGE_CLOSED(2, FB_STATE_SPACE_MAX_ORDER) /* max_order   \
-                                                                                     */
+#define FB_RANGE_STATE_SPACE_MAX_ORDER                                                             \
+    FB_RANGE_CLOSED(2, FB_STATE_SPACE_MAX_ORDER) /* max_order                                      \
+                                                  */
 
 /* ---- Using them ------------------------------------------------------------------------------ */
 

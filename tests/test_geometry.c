@@ -145,6 +145,13 @@ static void test_validation(void** state) {
     p.draft = -5.0;
     assert_int_equal(fb_pontoon_validate(&p, msg, sizeof msg, field, sizeof field), FB_ERR_INVALID);
     assert_string_equal(field, "draft");
+    assert_string_equal(msg, "draft = -5: must be in (0, inf) m");
+    p = fb_pontoon_def_default();
+    p.column_count = 1;
+    p.columns[0] = (fbColumn){FB_COLUMN_RECTANGLE, 0.0, 0.0, 0.0, 4.0, NAN};
+    assert_int_equal(fb_pontoon_validate(&p, msg, sizeof msg, field, sizeof field), FB_ERR_INVALID);
+    assert_string_equal(field, "columns[0]");
+    assert_string_equal(msg, "length = nan: must be finite and in (0, inf) m");
 
     /* A circle column whose edge passes the rounded end. */
     p = fb_pontoon_def_default();
