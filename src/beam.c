@@ -219,11 +219,35 @@ fbBeamSection fb_beam_section_column(void) {
     return s;
 }
 
+/* Checks a section's fields against the range table; on failure writes
+ * "prefix.EA = 0: must be in (0, inf) N" (prefix "zones[2]", "column"; msg may be NULL). */
+static fbStatus section_check(const fbBeamSection* s, const char* prefix, char* msg,
+                              size_t msg_size) {
+    const fbRange stiffness = FB_RANGE_SECTION_STIFFNESS, shear = FB_RANGE_SECTION_SHEAR,
+                  mass = FB_RANGE_SECTION_MASS;
+    const struct {
+        const char* name;
+        double value;
+        const fbRange* range;
+        const char* unit;
+    } fields[] = {{"EA", s->EA, &stiffness, "N"},       {"EIy", s->EIy, &stiffness, "N m^2"},
+                  {"EIz", s->EIz, &stiffness, "N m^2"}, {"GJ", s->GJ, &stiffness, "N m^2"},
+                  {"mass", s->mass, &mass, "kg/m"},     {"polar", s->polar, &mass, "kg m^2/m"},
+                  {"GAy", s->GAy, &shear, "N"},         {"GAz", s->GAz, &shear, "N"}};
+    for (size_t i = 0; i < sizeof fields / sizeof fields[0]; ++i) {
+        if (isfinite(fields[i].value) && fb_range_contains(fields[i].value, *fields[i].range)) {
+            continue;
+        }
+        char name[64];
+        snprintf(name, sizeof name, "%s%s%s", prefix, prefix[0] ? "." : "", fields[i].name);
+        return fb_range_check(name, fields[i].value, *fields[i].range, fields[i].unit, msg,
+                              msg_size);
+    }
+    return FB_OK;
+}
+
 static int section_ok(const fbBeamSection* s) {
-    return isfinite(s->EA) && s->EA > 0 && isfinite(s->EIy) && s->EIy > 0 && isfinite(s->EIz) &&
-           s->EIz > 0 && isfinite(s->GJ) && s->GJ > 0 && isfinite(s->mass) && s->mass >= 0 &&
-           isfinite(s->polar) && s->polar >= 0 && isfinite(s->GAy) && s->GAy >= 0 &&
-           isfinite(s->GAz) && s->GAz >= 0;
+    return section_check(s, "", NULL, 0) == FB_OK;
 }
 
 const char* fb_beam_direction_str(fbBeamDirection direction) {
@@ -1721,9 +1745,10 @@ static fbStatus bridge_check(const fbBridgeDef* d, double* station, double* heig
                        d->zone_count, FB_BRIDGE_MAX_ZONES);
     }
     for (int z = 0; z < d->zone_count; ++z) {
-        if (!section_ok(&d->zones[z])) {
-            return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "zones[%d]: EA, EIy, EIz, GJ must be > 0, masses >= 0", z);
+        char zone[32];
+        snprintf(zone, sizeof zone, "zones[%d]", z);
+        if (section_check(&d->zones[z], zone, msg, msg_size) != FB_OK) {
+            return FB_ERR_INVALID;
         }
         double prev = z == 0 ? 0.0 : d->zone_end[z - 1];
         if (!(d->zone_end[z] > prev) || !isfinite(d->zone_end[z])) {
@@ -1737,9 +1762,8 @@ static fbStatus bridge_check(const fbBridgeDef* d, double* station, double* heig
                        d->zone_count - 1, d->zone_end[d->zone_count - 1], d->length);
     }
     if (!d->rigid_columns) {
-        if (!section_ok(&d->column)) {
-            return fb_fail(FB_ERR_INVALID, msg, msg_size,
-                           "column: EA, EIy, EIz, GJ must be > 0, masses >= 0");
+        if (section_check(&d->column, "column", msg, msg_size) != FB_OK) {
+            return FB_ERR_INVALID;
         }
         if (fb_range_check("column_elements", d->column_elements,
                            (fbRange)FB_RANGE_BRIDGE_COLUMN_ELEMENTS, NULL, msg,

@@ -1021,53 +1021,53 @@ static int bridge_columns_are_beams(const void* base) {
      .unit = "N",                                                                                  \
      .unit_word = "N",                                                                             \
      .help = "axial stiffness",                                                                    \
-     .range = FB_RANGE_POSITIVE},                                                                  \
+     .range = FB_RANGE_SECTION_STIFFNESS},                                                         \
         {.name = "EIy",                                                                            \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, EIy),                                                   \
          .unit = "N m^2",                                                                          \
          .unit_word = "N m^2",                                                                     \
          .help = "bending stiffness about y' (the girder's vertical bending)",                     \
-         .range = FB_RANGE_POSITIVE},                                                              \
+         .range = FB_RANGE_SECTION_STIFFNESS},                                                     \
         {.name = "EIz",                                                                            \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, EIz),                                                   \
          .unit = "N m^2",                                                                          \
          .unit_word = "N m^2",                                                                     \
          .help = "bending stiffness about z' (the girder's horizontal bending)",                   \
-         .range = FB_RANGE_POSITIVE},                                                              \
+         .range = FB_RANGE_SECTION_STIFFNESS},                                                     \
         {.name = "GJ",                                                                             \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, GJ),                                                    \
          .unit = "N m^2",                                                                          \
          .unit_word = "N m^2",                                                                     \
          .help = "torsional stiffness",                                                            \
-         .range = FB_RANGE_POSITIVE},                                                              \
+         .range = FB_RANGE_SECTION_STIFFNESS},                                                     \
         {.name = "mass",                                                                           \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, mass),                                                  \
          .unit = "kg/m",                                                                           \
          .unit_word = "kg/m",                                                                      \
          .help = "mass per metre",                                                                 \
-         .range = FB_RANGE_NON_NEGATIVE},                                                          \
+         .range = FB_RANGE_SECTION_MASS},                                                          \
         {.name = "polar",                                                                          \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, polar),                                                 \
          .unit = "kg m^2/m",                                                                       \
          .unit_word = "kg m^2/m",                                                                  \
          .help = "rotational mass per metre",                                                      \
-         .range = FB_RANGE_NON_NEGATIVE},                                                          \
+         .range = FB_RANGE_SECTION_MASS},                                                          \
         {.name = "GAy",                                                                            \
          .kind = FB_KEY_NUMBER,                                                                    \
          .offset = offsetof(fbBeamSection, GAy),                                                   \
          .unit = "N",                                                                              \
          .unit_word = "N",                                                                         \
          .help = "shear stiffness along y' (with EIz); 0 = none",                                  \
-         .range = FB_RANGE_NON_NEGATIVE},                                                          \
+         .range = FB_RANGE_SECTION_SHEAR},                                                         \
     {                                                                                              \
         .name = "GAz", .kind = FB_KEY_NUMBER, .offset = offsetof(fbBeamSection, GAz), .unit = "N", \
         .unit_word = "N", .help = "shear stiffness along z' (with EIy); 0 = none",                 \
-        .range = FB_RANGE_NON_NEGATIVE                                                             \
+        .range = FB_RANGE_SECTION_SHEAR                                                            \
     }
 
 static const fbKeySpec section_keys[] = {SECTION_KEYS};

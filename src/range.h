@@ -51,6 +51,12 @@ typedef struct fbRange {
 #define FB_RANGE_WATER_DENSITY FB_RANGE_UP_TO(2000.0) /* density [kg/m^3] */
 #define FB_RANGE_WATER_GRAVITY FB_RANGE_UP_TO(20.0)   /* gravity [m/s^2] */
 
+/* ---- fbBeamSection (beam.h) ----------------------------------------------------------------- */
+
+#define FB_RANGE_SECTION_STIFFNESS FB_RANGE_POSITIVE /* EA [N], EIy, EIz, GJ [N m^2] */
+#define FB_RANGE_SECTION_SHEAR FB_RANGE_NON_NEGATIVE /* GAy, GAz [N] (0: no shear deformation) */
+#define FB_RANGE_SECTION_MASS FB_RANGE_NON_NEGATIVE  /* mass [kg/m], polar [kg m^2/m] */
+
 /* ---- fbBridgeDef (beam.h) -------------------------------------------------------------------- */
 
 #define FB_RANGE_BRIDGE_LENGTH FB_RANGE_POSITIVE                   /* length [m], resolved */

@@ -987,6 +987,10 @@ static void test_invalid(void** state) {
     assert_int_equal(fb_bridge_create(&d, &br, msg, sizeof msg), FB_ERR_INVALID);
     assert_string_equal(msg, "column_elements = 101: must be in [1, 100]");
     d = fb_bridge_def_default();
+    d.zones[0].GAz = -1.0;
+    assert_int_equal(fb_bridge_create(&d, &br, msg, sizeof msg), FB_ERR_INVALID);
+    assert_string_equal(msg, "zones[0].GAz = -1: must be in [0, inf) N");
+    d = fb_bridge_def_default();
     d.radius = 1000.0;
     assert_int_equal(fb_bridge_create(&d, &br, msg, sizeof msg), FB_ERR_INVALID);
     assert_non_null(strstr(msg, "radius"));
