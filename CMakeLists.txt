@@ -117,7 +117,8 @@ set(FB_SOURCES
 )
 if(FB_CORE_ONLY)
   set(FB_SOURCES src/status.c src/water.c src/frame.c src/geometry.c src/deck.c src/swe.c src/stats.c src/extremes.c
-    src/numeric.c src/textfile.c src/motions.c src/harmonic.c src/forces.c src/hydro.c src/wamit.c src/api_flat.c)
+    src/numeric.c src/textfile.c src/motions.c src/harmonic.c src/forces.c src/hydro.c src/wamit.c src/api_flat.c
+    src/range.c)
 endif()
 
 # The vector cosines and sines (src/vmath.c) through glibc's libmvec: only that file, only with
