@@ -31,7 +31,7 @@ if [ "$mode" = --update ]; then
 fi
 if ! diff -u "$tmp/current.md" "$tmp/table.md" >"$tmp/diff"; then
     cat "$tmp/diff" >&2
-    echo "FAIL: the key table of $doc is not the case schema's (src/case.c); regenerate it with:" >&2
+    echo "FAIL: the key table of $doc is not the case schema's (src/case_schema.c); regenerate it with:" >&2
     echo "  cmake --build build --target keys_table && sh tests/keys_doc.sh build/tests/keys_table docs/cli.md --update" >&2
     exit 1
 fi
