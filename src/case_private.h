@@ -1,5 +1,5 @@
 /* Case files, private: what the parts of the loader share (case_words.c, case_special.c,
- * case_schema.c, case_check.c, case_read.c, case_set.c, case.c).
+ * case_bridge.c, case_schema.c, case_check.c, case_read.c, case_set.c, case.c).
  */
 #ifndef FREEBOARD_CASE_PRIVATE_H
 #define FREEBOARD_CASE_PRIVATE_H
