@@ -77,6 +77,7 @@ set(FB_SOURCES_core
   src/core/numeric.c
   src/core/rng.c
   src/core/vmath.c
+  src/core/range.c
 )
 set(FB_SOURCES_stats
   src/stats/stats.c
@@ -117,6 +118,13 @@ set(FB_SOURCES_io
   src/io/numtext.c
   src/io/yamltree.c
   src/io/case.c
+  src/io/case_bridge.c
+  src/io/case_check.c
+  src/io/case_read.c
+  src/io/case_schema.c
+  src/io/case_set.c
+  src/io/case_special.c
+  src/io/case_words.c
   src/io/case_write.c
   src/io/datadir.c
   src/io/wamit.c
@@ -147,7 +155,7 @@ set(FB_SOURCES_api
 )
 # What a core-only build (no YAML, NetCDF, LAPACK, FFTW: the Windows cross-build) compiles.
 set(FB_CORE_ONLY_SOURCES status water frame geometry deck swe stats extremes numeric textfile
-  motions harmonic forces hydro wamit coefficient_table api_flat)
+  motions harmonic forces hydro wamit coefficient_table range api_flat)
 set(FB_SOURCES "")
 set(FB_PRIVATE_INCLUDE_DIRS "")
 foreach(layer ${FB_LAYERS})

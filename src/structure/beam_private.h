@@ -55,8 +55,14 @@ static inline int fb_beam_finite3(const double a[3]) {
     return isfinite(a[0]) && isfinite(a[1]) && isfinite(a[2]);
 }
 
-/* A section with positive, finite properties (beam_section.c). */
+/* A section within the range table (beam_section.c). */
 int fb_beam_section_valid(const fbBeamSection* s);
+
+/* Checks a section's fields against the range table; on failure writes
+ * "prefix.EA = 0: must be in (0, inf) N" (prefix "zones[2]", "column"; msg may be NULL)
+ * (beam_section.c). */
+fbStatus fb_beam_section_check(const fbBeamSection* s, const char* prefix, char* msg,
+                               size_t msg_size);
 
 /* A node index of the model; a symmetric 6x6 matrix (to SYMMETRY_TOL relative) (beam.c). */
 int fb_beam_node_valid(const fbBeam* beam, int node);
