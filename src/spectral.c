@@ -502,6 +502,8 @@ typedef struct BridgeWork {
     fbBeamBand *Zr, *Zi;
     fbCBand Z;
     double *lr, *li;   /* (kd + 1) x n: the L D L^T factor of the symmetric band */
+    int* km;           /* n: the rows below the diagonal of each column of the band's envelope
+                          (the matrices' and the pontoons' blocks; fb_csband_factor) */
     double *br, *bi;   /* n x max_group */
     double *b0r, *b0i; /* n: the first right-hand side, for the residual */
     double *vr, *vi;
@@ -519,6 +521,7 @@ static void work_free(BridgeWork* k) {
     fb_cband_free(&k->Z);
     free(k->lr);
     free(k->li);
+    free(k->km);
     free(k->b0r);
     free(k->b0i);
     free(k->br);
@@ -530,6 +533,36 @@ static void work_free(BridgeWork* k) {
     free(k->z0r);
     free(k->z0i);
     free(k->z0_have);
+}
+
+/* The envelope of the impedance's band (BridgeWork.km): the rows of each column where the
+ * stiffness, mass or damping band has a value or a pontoon's block lands, then its factor's. */
+static void work_envelope(const Ctx* c, BridgeWork* k) {
+    const int n = k->n, kd = k->kd, ld = kd + 1;
+    const fbBeamBand* bands[3] = {fb_bridge_sim_stiffness(k->model), fb_bridge_sim_mass(k->model),
+                                  fb_bridge_sim_damping(k->model)};
+    for (int j = 0; j < n; ++j) {
+        k->km[j] = 0;
+        for (int b = 0; b < 3; ++b) {
+            const double* col = bands[b]->ab + (size_t)ld * (size_t)j;
+            for (int t = k->km[j] + 1; t <= kd && j + t < n; ++t) {
+                k->km[j] = col[t] != 0.0 ? t : k->km[j];
+            }
+        }
+    }
+    for (int p = 0; p < c->np; ++p) {
+        int dof[6];
+        double S[36];
+        fb_beam_node_map(k->bridge->beam, c->b[p].node, dof, S);
+        for (int a = 0; a < 6; ++a) {
+            for (int b = 0; b < 6; ++b) {
+                if (dof[a] >= 0 && dof[b] > dof[a] && dof[b] - dof[a] > k->km[dof[a]]) {
+                    k->km[dof[a]] = dof[b] - dof[a];
+                }
+            }
+        }
+    }
+    fb_csband_envelope(n, k->km);
 }
 
 static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* k) {
@@ -561,11 +594,15 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     }
     k->lr = malloc((size_t)(k->kd + 1) * n * sizeof *k->lr);
     k->li = malloc((size_t)(k->kd + 1) * n * sizeof *k->li);
+    k->km = malloc(n * sizeof *k->km);
     k->b0r = malloc(n * sizeof *k->b0r);
     k->b0i = malloc(n * sizeof *k->b0i);
-    return k->br && k->bi && k->vr && k->vi && k->yr && k->yi && k->lr && k->li && k->b0r && k->b0i
-               ? FB_OK
-               : FB_ERR_NOMEM;
+    if (!k->br || !k->bi || !k->vr || !k->vi || !k->yr || !k->yi || !k->lr || !k->li || !k->km ||
+        !k->b0r || !k->b0i) {
+        return FB_ERR_NOMEM;
+    }
+    work_envelope(c, k);
+    return FB_OK;
 }
 
 /* The impedance at w without the drag in the complex band: Z = K - w^2 M + i w C of the bridge's
@@ -721,7 +758,7 @@ static double bridge_residual(BridgeWork* k, int m) {
     for (int j = 0; j < n; ++j) {
         const double* cr = zr + (size_t)ld * (size_t)j;
         const double* ci = zi + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        int km = k->km[j]; /* the entries beyond the envelope are zero */
         double ar = xr[j], ai = xi[j], sr = 0.0, si = 0.0;
         for (int t = 0; t <= km; ++t) {
             yr[j + t] += cr[t] * ar - ci[t] * ai;
@@ -756,8 +793,8 @@ static int bridge_solve(const Ctx* c, BridgeWork* k, int g0, int ng) {
     }
     memcpy(k->lr, k->Zr->ab, band * sizeof *k->lr);
     memcpy(k->li, k->Zi->ab, band * sizeof *k->li);
-    if (fb_csband_factor(k->n, k->kd, k->lr, k->li) == 0) {
-        fb_csband_solve(k->n, k->kd, k->lr, k->li, ng, k->br, k->bi);
+    if (fb_csband_factor(k->n, k->kd, k->km, k->lr, k->li) == 0) {
+        fb_csband_solve(k->n, k->kd, k->km, k->lr, k->li, ng, k->br, k->bi);
         if (bridge_residual(k, ng) <= 1e-10) {
             return 0;
         }

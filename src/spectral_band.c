@@ -200,7 +200,16 @@ static void column_update(int len, double lr, double li, const double* restrict 
     }
 }
 
-int fb_csband_factor(int n, int kd, double* re, double* im) {
+void fb_csband_envelope(int n, int* km) {
+    /* The fill-in of column j reaches row j + km[j] of every column it updates. */
+    int last = 0;
+    for (int j = 0; j < n; ++j) {
+        last = j + km[j] > last ? j + km[j] : last;
+        km[j] = last - j;
+    }
+}
+
+int fb_csband_factor(int n, int kd, const int* km, double* re, double* im) {
     const int ld = kd + 1;
     for (int j = 0; j < n; ++j) {
         double* cr = re + (size_t)ld * (size_t)j;
@@ -210,15 +219,15 @@ int fb_csband_factor(int n, int kd, double* re, double* im) {
             return j + 1;
         }
         double pr = cr[0] / d, pi = -ci[0] / d;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
-        /* Columns j + 1 .. j + km lose l_ij t_k, t_k = a_kj = l_kj d_j (rows k .. j + km). */
-        for (int k = 1; k <= km; ++k) {
+        const int m = km[j];
+        /* Columns j + 1 .. j + m lose l_ij t_k, t_k = a_kj = l_kj d_j (rows k .. j + m). */
+        for (int k = 1; k <= m; ++k) {
             double tr = cr[k], ti = ci[k];
             double lr = tr * pr - ti * pi, li = tr * pi + ti * pr;
-            column_update(km - k + 1, lr, li, cr + k, ci + k, re + (size_t)ld * (size_t)(j + k),
+            column_update(m - k + 1, lr, li, cr + k, ci + k, re + (size_t)ld * (size_t)(j + k),
                           im + (size_t)ld * (size_t)(j + k));
         }
-        for (int i = 1; i <= km; ++i) {
+        for (int i = 1; i <= m; ++i) {
             double xr = cr[i], xi = ci[i];
             cr[i] = xr * pr - xi * pi;
             ci[i] = xr * pi + xi * pr;
@@ -228,15 +237,15 @@ int fb_csband_factor(int n, int kd, double* re, double* im) {
 }
 
 /* fb_csband_solve of one right-hand side (solve_one's reason). */
-static void csband_solve_one(int n, int kd, const double* re, const double* im, double* br,
-                             double* bi) {
+static void csband_solve_one(int n, int kd, const int* km, const double* restrict re,
+                             const double* restrict im, double* restrict br, double* restrict bi) {
     const int ld = kd + 1;
     for (int j = 0; j < n; ++j) {
         const double* lr = re + (size_t)ld * (size_t)j;
         const double* li = im + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        const int m = km[j];
         double xr = br[j], xi = bi[j];
-        for (int i = 1; i <= km; ++i) {
+        for (int i = 1; i <= m; ++i) {
             br[j + i] -= lr[i] * xr - li[i] * xi;
             bi[j + i] -= lr[i] * xi + li[i] * xr;
         }
@@ -244,12 +253,12 @@ static void csband_solve_one(int n, int kd, const double* re, const double* im, 
     for (int j = n - 1; j >= 0; --j) {
         const double* lr = re + (size_t)ld * (size_t)j;
         const double* li = im + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        const int m = km[j];
         double d = lr[0] * lr[0] + li[0] * li[0];
         double sr = br[j] * lr[0] + bi[j] * li[0], si = bi[j] * lr[0] - br[j] * li[0];
         sr /= d;
         si /= d;
-        for (int i = 1; i <= km; ++i) {
+        for (int i = 1; i <= m; ++i) {
             sr -= lr[i] * br[j + i] - li[i] * bi[j + i];
             si -= lr[i] * bi[j + i] + li[i] * br[j + i];
         }
@@ -258,10 +267,10 @@ static void csband_solve_one(int n, int kd, const double* re, const double* im, 
     }
 }
 
-void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs, double* br,
-                     double* bi) {
+void fb_csband_solve(int n, int kd, const int* km, const double* re, const double* im, int nrhs,
+                     double* br, double* bi) {
     if (nrhs == 1) {
-        csband_solve_one(n, kd, re, im, br, bi);
+        csband_solve_one(n, kd, km, re, im, br, bi);
         return;
     }
     const int ld = kd + 1;
@@ -270,8 +279,7 @@ void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs
     for (int j = 0; j < n; ++j) {
         const double* lr = re + (size_t)ld * (size_t)j;
         const double* li = im + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
-        for (int i = 1; i <= km; ++i) {
+        for (int i = 1; i <= km[j]; ++i) {
             axpy_row(nrhs, lr[i], li[i], br + (size_t)j * m, bi + (size_t)j * m,
                      br + (size_t)(j + i) * m, bi + (size_t)(j + i) * m);
         }
@@ -292,8 +300,7 @@ void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs
     for (int j = n - 1; j >= 0; --j) {
         const double* lr = re + (size_t)ld * (size_t)j;
         const double* li = im + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
-        for (int i = 1; i <= km; ++i) {
+        for (int i = 1; i <= km[j]; ++i) {
             axpy_row(nrhs, lr[i], li[i], br + (size_t)(j + i) * m, bi + (size_t)(j + i) * m,
                      br + (size_t)j * m, bi + (size_t)j * m);
         }

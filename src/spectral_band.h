@@ -40,12 +40,24 @@ void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi);
 
 /* A complex symmetric band (the lower triangle: element (i, j), i >= j, at (i - j) + (kd + 1) j,
  * as fbBeamBand holds it) factored in place as L D L^T without pivoting (Golub and Van Loan
- * 4.1.2, complex symmetric: no conjugates). Returns the 1-based index of a zero pivot, else 0.
- * Without pivoting it may be inaccurate where the pivoted LU is not: check a residual. */
-int fb_csband_factor(int n, int kd, double* re, double* im);
+ * 4.1.2, complex symmetric: no conjugates), over its envelope only: km[j] (0 .. min(kd,
+ * n - 1 - j)) the rows below the diagonal of column j that may be non-zero, j + km[j]
+ * nondecreasing (fb_csband_envelope). The entries outside stay zero through the factorisation
+ * (their updates are all zero), so that it gives the numbers of the whole band's in a fraction of
+ * its work: a beam's band of 6 x 6 node blocks coupled to their neighbours only (kd = 11) has
+ * km = 11, 10, .., 6 in each node: 36 % less on the default bridge. Returns the 1-based index of a
+ * zero pivot, else 0. Without pivoting it may be inaccurate where the pivoted LU is not: check a
+ * residual. */
+int fb_csband_factor(int n, int kd, const int* km, double* re, double* im);
 
-/* Solves after fb_csband_factor, the right-hand sides held as fb_cband_solve holds them. */
-void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs, double* br,
-                     double* bi);
+/* The envelope of a symmetric band's L D L^T from the matrix's own: km[j] on entry the rows below
+ * the diagonal of column j of the matrix that may be non-zero, on return those of the factor
+ * (the largest j + km[j] of the columns up to j, less j). */
+void fb_csband_envelope(int n, int* km);
+
+/* Solves after fb_csband_factor (its envelope km), the right-hand sides held as fb_cband_solve
+ * holds them. */
+void fb_csband_solve(int n, int kd, const int* km, const double* re, const double* im, int nrhs,
+                     double* br, double* bi);
 
 #endif
