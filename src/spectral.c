@@ -509,8 +509,8 @@ typedef struct BridgeWork {
     double *vr, *vi;
     double *yr, *yi;        /* n: the residual */
     double *z0r, *z0i;      /* nw x (kd + 1) n: the impedance without the drag at each frequency of
-                               the components, made when first needed; NULL when it would take more
-                               than Z0_CACHE_MAX */
+                               the components, made when first needed; NULL when the plan is not
+                               for many solves or it would take more than Z0_CACHE_MAX */
     unsigned char* z0_have; /* nw */
     int pivoted;            /* frequencies the residual sent to the pivoted LU */
 } BridgeWork;
@@ -565,7 +565,7 @@ static void work_envelope(const Ctx* c, BridgeWork* k) {
     fb_csband_envelope(n, k->km);
 }
 
-static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* k) {
+static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, int many, BridgeWork* k) {
     memset(k, 0, sizeof *k);
     k->model = model;
     k->bridge = fb_bridge_sim_bridge(model);
@@ -584,7 +584,7 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     k->yr = malloc(n * sizeof *k->yr);
     k->yi = malloc(n * sizeof *k->yi);
     size_t band = (size_t)(k->kd + 1) * n, nw = (size_t)(c->nw > 0 ? c->nw : 1);
-    if (2 * nw * band * sizeof(double) <= Z0_CACHE_MAX) {
+    if (many && 2 * nw * band * sizeof(double) <= Z0_CACHE_MAX) {
         k->z0r = malloc(nw * band * sizeof *k->z0r);
         k->z0i = malloc(nw * band * sizeof *k->z0i);
         k->z0_have = calloc(nw, 1);
@@ -1561,7 +1561,7 @@ fbStatus fb_spectral_plan_sim(const fbSim* sim, double alpha, fbSpectralPlan** o
 }
 
 fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
-                                 const fbBridgeStation* stations, int station_count,
+                                 const fbBridgeStation* stations, int station_count, int many,
                                  fbSpectralPlan** out, char* msg, size_t msg_size) {
     *out = NULL;
     const fbBridge* br = fb_bridge_sim_bridge(model);
@@ -1582,7 +1582,9 @@ fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
     plan->s = (Stations){stations, station_count, 0, NULL, NULL, NULL};
     Ctx* c = &plan->c;
     fbStatus st = ctx_create(c, fb_bridge_sim_pontoon(model, 0), np);
-    int cache = st == FB_OK && rows_cached(c, fb_bridge_sim_pontoon(model, 0));
+    /* The elevation rows are read once per result: kept for a plan of many solves only (else
+     * each result reads them from the forcing again, which holds them unless it synthesises). */
+    int cache = st == FB_OK && many && rows_cached(c, fb_bridge_sim_pontoon(model, 0));
     for (int p = 0; st == FB_OK && p < np; ++p) {
         Body* b = c->b + p;
         st = body_setup(c, b, fb_bridge_sim_pontoon(model, p), alpha, cache);
@@ -1593,7 +1595,7 @@ fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
         body_unit_blocks(b);
     }
     if (st == FB_OK) {
-        st = work_create(c, model, &plan->k);
+        st = work_create(c, model, many, &plan->k);
     }
     if (st == FB_OK) {
         st = stations_map(&plan->s, br, plan->k.n, plan->k.kd);
@@ -1693,7 +1695,7 @@ fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBrid
     *out = NULL;
     fbSpectralPlan* plan = NULL;
     fbStatus st =
-        fb_spectral_plan_bridge(model, alpha, stations, station_count, &plan, msg, msg_size);
+        fb_spectral_plan_bridge(model, alpha, stations, station_count, 0, &plan, msg, msg_size);
     if (st == FB_OK) {
         st = fb_spectral_plan_solve(plan, def, out, msg, msg_size);
     }

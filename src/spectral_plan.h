@@ -16,9 +16,15 @@ fbStatus fb_spectral_plan_sim(const fbSim* sim, double alpha, fbSpectralPlan** o
                               size_t msg_size);
 
 /* The plan of a bridge (fb_spectral_bridge's arguments); the model and the stations must outlive
- * it. */
+ * it. `many` (a plan solved many times: a scatter diagram's sea states) keeps the impedance
+ * without the drag at each frequency once made and the pontoons' elevation rows, each when it
+ * takes at most 64 MB: a pass then copies the impedance instead of assembling it, a result reads
+ * the rows from the plan. A plan solved once or a few times (fb_spectral_bridge, the refined
+ * grid's) assembles the impedance each pass and reads the rows from the forcing (which holds
+ * them, unless it synthesises them): the memory would cost more to fault in than it saves
+ * (docs/theory.md, "Cost"). */
 fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
-                                 const fbBridgeStation* stations, int station_count,
+                                 const fbBridgeStation* stations, int station_count, int many,
                                  fbSpectralPlan** out, char* msg, size_t msg_size);
 
 /* The fixed point of a solve (or with def->fixed its one pass) without the channels: `sigma`

@@ -455,7 +455,7 @@ static fbStatus sea_states_reused(fbCaseDef* cases, int count, const char* case_
     /* The plan: every unit component's loads once, each sea state weighting them. */
     fbSpectralPlan* plan = NULL;
     if (st == FB_OK) {
-        st = bridge ? fb_spectral_plan_bridge(bridge, d->model.alpha, stations, ns, &plan, msg,
+        st = bridge ? fb_spectral_plan_bridge(bridge, d->model.alpha, stations, ns, 1, &plan, msg,
                                               msg_size)
                     : fb_spectral_plan_sim(sim, d->model.alpha, &plan, msg, msg_size);
     }
@@ -634,7 +634,7 @@ static fbStatus unit_prepare(fbCaseDef* d, const Unit* u, int cut, Like* like, P
                                msg_size);
         }
         if (st == FB_OK) {
-            st = fb_spectral_plan_bridge(p->bridge, d->model.alpha, p->stations, p->ns, &p->plan,
+            st = fb_spectral_plan_bridge(p->bridge, d->model.alpha, p->stations, p->ns, 0, &p->plan,
                                          msg, msg_size);
         }
     } else if (st == FB_OK) {
@@ -1094,18 +1094,10 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
     if (st == FB_OK) {
         st = grid_unit(&g, &base, &fine);
     }
-    /* The channels' densities have decided the grid: their memory goes to the refined grid's
-     * model (the heap keeps it, cmd_spectral.c) before that is made. */
-    free(g.S);
-    g.S = NULL;
-    if (st == FB_OK) {
-        st = unit_prepare(d, &fine, 0, &like, &pf, msg, msg_size);
-    }
     if (st == FB_OK) {
         rho = malloc((size_t)g.nv * sizeof *rho);
         st = rho ? FB_OK : fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the grid");
     }
-    int passes = 0;
     if (st == FB_OK) {
         /* rho of the refinement's linearisation (the first grid's fixed point). */
         grid_sigma(&g, rho);
@@ -1113,6 +1105,16 @@ static fbStatus case_refined(fbCaseDef* d, int frequencies, const fbSpectralDef*
             double c = first->sigma[i];
             rho[i] = rho[i] > 0.0 && c > 0.0 ? rho[i] / c : 1.0;
         }
+    }
+    /* The grid has been decided and rho taken from it: its densities' memory goes to the refined
+     * grid's model (the heap keeps it, cmd_spectral.c) before that is made. */
+    grid_free(&g);
+    memset(&g, 0, sizeof g);
+    if (st == FB_OK) {
+        st = unit_prepare(d, &fine, 0, &like, &pf, msg, msg_size);
+    }
+    int passes = 0;
+    if (st == FB_OK) {
         st = refined_fixed_point(&pb, &pf, sdef, first, rho, out, &passes, msg, msg_size);
     }
     if (st == FB_OK) {
