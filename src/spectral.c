@@ -1166,12 +1166,17 @@ static void result_add(Acc* a, int ch, int f, cplx y) {
     }
 }
 
-/* The end of frequency f's components. */
-static void acc_flush(Acc* a, int f) {
-    for (int ch = 0; a->coherent && ch < a->r->channel_count; ++ch) {
+/* The end of frequency f's components in channels from .. to - 1. */
+static void acc_flush_range(Acc* a, int f, int from, int to) {
+    for (int ch = from; a->coherent && ch < to; ++ch) {
         acc_variance(a->r, ch, f, 0.5 * creal(a->sum[ch] * conj(a->sum[ch])));
         a->sum[ch] = 0.0;
     }
+}
+
+/* The end of frequency f's components. */
+static void acc_flush(Acc* a, int f) {
+    acc_flush_range(a, f, 0, a->r->channel_count);
 }
 
 static fbStatus acc_create(Acc* a, fbSpectralResult* r, int coherent) {
@@ -1485,26 +1490,38 @@ static fbStatus bridge_collect(const Ctx* c, const Stations* s, fbSpectralResult
         free(rows);
         return FB_ERR_NOMEM;
     }
-    for (int f = 0; f < c->F; ++f) {
-        for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
-            int j = c->order[g];
-            for (int p = 0; p < c->np; ++p) {
-                const Body* b = c->b + p;
+    /* Pontoon by pontoon (its forcing's rows read component after component, the pages they lie
+     * on kept at hand), then the stations: each channel takes its components in the order of the
+     * frequencies, as before. */
+    for (int p = 0; p < c->np; ++p) {
+        const Body* b = c->b + p;
+        const int cell0 = res->cell_channel[p];
+        for (int f = 0; f < c->F; ++f) {
+            for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
+                int j = c->order[g];
                 body_rows(c, b, j, rows);
                 result_add(r, 7 * p, f, rows[NCH + b->cells]);
                 for (int d = 0; d < 6; ++d) {
                     result_add(r, 7 * p + 1 + d, f, b->X[6 * j + d]);
                 }
-                body_add_cells(r, b, rows, j, f, res->cell_channel[p]);
+                body_add_cells(r, b, rows, j, f, cell0);
             }
+            acc_flush_range(&acc, f, 7 * p, 7 * p + 7);
+            acc_flush_range(&acc, f, cell0, cell0 + b->cells);
+        }
+    }
+    const int st0 = 7 * c->np;
+    for (int f = 0; f < c->F; ++f) {
+        for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
+            int j = c->order[g];
             for (int i = 0; i < s->count; ++i) {
                 for (int q = 0; q < 4; ++q) {
-                    result_add(r, 7 * c->np + 4 * i + q, f,
+                    result_add(r, st0 + 4 * i + q, f,
                                s->Y[((size_t)j * (size_t)s->count + (size_t)i) * 4 + (size_t)q]);
                 }
             }
         }
-        acc_flush(&acc, f);
+        acc_flush_range(&acc, f, st0, st0 + 4 * s->count);
     }
     free(acc.sum);
     free(rows);
