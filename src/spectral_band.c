@@ -209,29 +209,87 @@ void fb_csband_envelope(int n, int* km) {
     }
 }
 
+/* Two columns' rank-one updates of one column at once: x -= a y, then x -= b z, entry by entry
+ * (the operations of column_update with a, then with b, in that order: the same numbers, with x
+ * loaded and stored once). */
+static void column_update2(int len, double ar, double ai, const double* restrict yr,
+                           const double* restrict yi, double br, double bi,
+                           const double* restrict zr, const double* restrict zi,
+                           double* restrict xr, double* restrict xi) {
+    for (int t = 0; t < len; ++t) {
+        double vr = xr[t] - (ar * yr[t] - ai * yi[t]);
+        double vi = xi[t] - (ar * yi[t] + ai * yr[t]);
+        xr[t] = vr - (br * zr[t] - bi * zi[t]);
+        xi[t] = vi - (br * zi[t] + bi * zr[t]);
+    }
+}
+
+/* The reciprocal of column j's pivot into (pr, pi); 0 when it is zero. */
+static int pivot_inverse(const double* cr, const double* ci, double* pr, double* pi) {
+    double d = cr[0] * cr[0] + ci[0] * ci[0];
+    if (!(d > 0.0)) {
+        return 0;
+    }
+    *pr = cr[0] / d;
+    *pi = -ci[0] / d;
+    return 1;
+}
+
+/* Column j's multipliers l_ij = a_ij / d_j in place (rows j + 1 .. j + m). */
+static void column_scale(int m, double pr, double pi, double* cr, double* ci) {
+    for (int i = 1; i <= m; ++i) {
+        double xr = cr[i], xi = ci[i];
+        cr[i] = xr * pr - xi * pi;
+        ci[i] = xr * pi + xi * pr;
+    }
+}
+
 int fb_csband_factor(int n, int kd, const int* km, double* re, double* im) {
-    const int ld = kd + 1;
-    for (int j = 0; j < n; ++j) {
-        double* cr = re + (size_t)ld * (size_t)j;
-        double* ci = im + (size_t)ld * (size_t)j;
-        double d = cr[0] * cr[0] + ci[0] * ci[0];
-        if (!(d > 0.0)) {
+    const size_t ld = (size_t)kd + 1;
+    int j = 0;
+    while (j < n) {
+        double* cr = re + ld * (size_t)j;
+        double* ci = im + ld * (size_t)j;
+        double pr, pi;
+        if (!pivot_inverse(cr, ci, &pr, &pi)) {
             return j + 1;
         }
-        double pr = cr[0] / d, pi = -ci[0] / d;
         const int m = km[j];
-        /* Columns j + 1 .. j + m lose l_ij t_k, t_k = a_kj = l_kj d_j (rows k .. j + m). */
-        for (int k = 1; k <= m; ++k) {
-            double tr = cr[k], ti = ci[k];
-            double lr = tr * pr - ti * pi, li = tr * pi + ti * pr;
-            column_update(m - k + 1, lr, li, cr + k, ci + k, re + (size_t)ld * (size_t)(j + k),
-                          im + (size_t)ld * (size_t)(j + k));
+        if (m == 0) {
+            ++j;
+            continue;
         }
-        for (int i = 1; i <= m; ++i) {
-            double xr = cr[i], xi = ci[i];
-            cr[i] = xr * pr - xi * pi;
-            ci[i] = xr * pi + xi * pr;
+        /* Column j + 1 loses l_{j+1,j} t_1 first (t_k = a_{j+k,j} = l_{j+k,j} d_j), so that its
+         * own pivot and multipliers are known; then columns j + 2 .. lose column j's update and
+         * column j + 1's together, each entry in that order: the steps of the column-by-column
+         * elimination, with each column of the trailing triangle read and written once per two
+         * columns eliminated. */
+        double* dr = cr + ld;
+        double* di = ci + ld;
+        double ar = cr[1] * pr - ci[1] * pi, ai = cr[1] * pi + ci[1] * pr;
+        column_update(m, ar, ai, cr + 1, ci + 1, dr, di);
+        double qr, qi;
+        if (!pivot_inverse(dr, di, &qr, &qi)) {
+            return j + 2;
         }
+        const int m1 = j + 1 < n ? km[j + 1] : 0; /* j + 1 + m1 >= j + m */
+        for (int k = 2; k <= m1 + 1; ++k) {
+            double* xr = re + ld * (size_t)(j + k);
+            double* xi = im + ld * (size_t)(j + k);
+            double br = dr[k - 1] * qr - di[k - 1] * qi, bi = dr[k - 1] * qi + di[k - 1] * qr;
+            int both = k <= m ? m - k + 1 : 0; /* the rows column j reaches */
+            if (both > 0) {
+                ar = cr[k] * pr - ci[k] * pi;
+                ai = cr[k] * pi + ci[k] * pr;
+                column_update2(both, ar, ai, cr + k, ci + k, br, bi, dr + k - 1, di + k - 1, xr,
+                               xi);
+            }
+            column_update(m1 - k + 2 - both, br, bi, dr + k - 1 + both, di + k - 1 + both,
+                          xr + both, xi + both);
+        }
+        column_scale(m, pr, pi, cr, ci);
+        column_scale(m1, qr, qi, dr, di);
+        j += 2;
     }
     return 0;
 }
