@@ -783,7 +783,6 @@ static double bridge_residual(BridgeWork* k, int m) {
  * band's L D L^T (a quarter of the pivoted LU's work), kept when the first component's residual
  * is below 1e-10 of its load, else the pivoted LU. Returns non-zero when singular. */
 static int bridge_solve(const Ctx* c, BridgeWork* k, int g0, int ng) {
-    const size_t band = (size_t)(k->kd + 1) * (size_t)k->n;
     for (int g = 0; g < ng; ++g) {
         bridge_load(c, k, c->order[g0 + g], g, ng);
     }
@@ -791,9 +790,7 @@ static int bridge_solve(const Ctx* c, BridgeWork* k, int g0, int ng) {
         k->b0r[i] = k->br[(size_t)i * (size_t)ng];
         k->b0i[i] = k->bi[(size_t)i * (size_t)ng];
     }
-    memcpy(k->lr, k->Zr->ab, band * sizeof *k->lr);
-    memcpy(k->li, k->Zi->ab, band * sizeof *k->li);
-    if (fb_csband_factor(k->n, k->kd, k->km, k->lr, k->li) == 0) {
+    if (fb_csband_factor(k->n, k->kd, k->km, k->Zr->ab, k->Zi->ab, k->lr, k->li) == 0) {
         fb_csband_solve(k->n, k->kd, k->km, k->lr, k->li, ng, k->br, k->bi);
         if (bridge_residual(k, ng) <= 1e-10) {
             return 0;

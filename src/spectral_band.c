@@ -244,10 +244,20 @@ static void column_scale(int m, double pr, double pi, double* cr, double* ci) {
     }
 }
 
-int fb_csband_factor(int n, int kd, const int* km, double* re, double* im) {
+int fb_csband_factor(int n, int kd, const int* km, const double* are, const double* aim, double* re,
+                     double* im) {
     const size_t ld = (size_t)kd + 1;
+    int ready = are == re ? n : 0; /* the columns of A in the factor's storage */
     int j = 0;
     while (j < n) {
+        /* A's columns j .. j + 1 + km[j + 1] (the ones this step reads or writes) copied in as
+         * the elimination reaches them, over their envelope. */
+        int need = j + 1 < n ? j + 2 + km[j + 1] : n;
+        for (; ready < need; ++ready) {
+            size_t at = ld * (size_t)ready;
+            memcpy(re + at, are + at, (size_t)(km[ready] + 1) * sizeof *re);
+            memcpy(im + at, aim + at, (size_t)(km[ready] + 1) * sizeof *im);
+        }
         double* cr = re + ld * (size_t)j;
         double* ci = im + ld * (size_t)j;
         double pr, pi;

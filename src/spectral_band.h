@@ -48,7 +48,8 @@ void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi);
  * km = 11, 10, .., 6 in each node: 36 % less on the default bridge. Returns the 1-based index of a
  * zero pivot, else 0. Without pivoting it may be inaccurate where the pivoted LU is not: check a
  * residual. */
-int fb_csband_factor(int n, int kd, const int* km, double* re, double* im);
+int fb_csband_factor(int n, int kd, const int* km, const double* are, const double* aim, double* re,
+                     double* im);
 
 /* The envelope of a symmetric band's L D L^T from the matrix's own: km[j] on entry the rows below
  * the diagonal of column j of the matrix that may be non-zero, on return those of the factor
