@@ -790,8 +790,14 @@ static int bridge_solve(const Ctx* c, BridgeWork* k, int g0, int ng) {
         k->b0r[i] = k->br[(size_t)i * (size_t)ng];
         k->b0i[i] = k->bi[(size_t)i * (size_t)ng];
     }
-    if (fb_csband_factor(k->n, k->kd, k->km, k->Zr->ab, k->Zi->ab, k->lr, k->li) == 0) {
-        fb_csband_solve(k->n, k->kd, k->km, k->lr, k->li, ng, k->br, k->bi);
+    /* One component (a long-crested sea): its forward substitution goes along with the factor. */
+    double *fr = ng == 1 ? k->br : NULL, *fi = ng == 1 ? k->bi : NULL;
+    if (fb_csband_factor(k->n, k->kd, k->km, k->Zr->ab, k->Zi->ab, k->lr, k->li, fr, fi) == 0) {
+        if (fr) {
+            fb_csband_back(k->n, k->kd, k->km, k->lr, k->li, fr, fi);
+        } else {
+            fb_csband_solve(k->n, k->kd, k->km, k->lr, k->li, ng, k->br, k->bi);
+        }
         if (bridge_residual(k, ng) <= 1e-10) {
             return 0;
         }

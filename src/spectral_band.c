@@ -244,8 +244,19 @@ static void column_scale(int m, double pr, double pi, double* cr, double* ci) {
     }
 }
 
+/* The forward step of column j (multipliers l final) on one right-hand side: b_{j+i} -= l_i b_j
+ * (b_j final). */
+static void forward_column(int j, int m, const double* restrict lr, const double* restrict li,
+                           double* restrict br, double* restrict bi) {
+    double xr = br[j], xi = bi[j];
+    for (int i = 1; i <= m; ++i) {
+        br[j + i] -= lr[i] * xr - li[i] * xi;
+        bi[j + i] -= lr[i] * xi + li[i] * xr;
+    }
+}
+
 int fb_csband_factor(int n, int kd, const int* km, const double* are, const double* aim, double* re,
-                     double* im) {
+                     double* im, double* fr, double* fi) {
     const size_t ld = (size_t)kd + 1;
     int ready = are == re ? n : 0; /* the columns of A in the factor's storage */
     int j = 0;
@@ -255,8 +266,10 @@ int fb_csband_factor(int n, int kd, const int* km, const double* are, const doub
         int need = j + 1 < n ? j + 2 + km[j + 1] : n;
         for (; ready < need; ++ready) {
             size_t at = ld * (size_t)ready;
-            memcpy(re + at, are + at, (size_t)(km[ready] + 1) * sizeof *re);
-            memcpy(im + at, aim + at, (size_t)(km[ready] + 1) * sizeof *im);
+            for (int t = 0; t <= km[ready]; ++t) {
+                re[at + (size_t)t] = are[at + (size_t)t];
+                im[at + (size_t)t] = aim[at + (size_t)t];
+            }
         }
         double* cr = re + ld * (size_t)j;
         double* ci = im + ld * (size_t)j;
@@ -266,7 +279,7 @@ int fb_csband_factor(int n, int kd, const int* km, const double* are, const doub
         }
         const int m = km[j];
         if (m == 0) {
-            ++j;
+            ++j; /* nothing below the pivot: no update, no forward step */
             continue;
         }
         /* Column j + 1 loses l_{j+1,j} t_1 first (t_k = a_{j+k,j} = l_{j+k,j} d_j), so that its
@@ -299,25 +312,18 @@ int fb_csband_factor(int n, int kd, const int* km, const double* are, const doub
         }
         column_scale(m, pr, pi, cr, ci);
         column_scale(m1, qr, qi, dr, di);
+        if (fr) {
+            forward_column(j, m, cr, ci, fr, fi);
+            forward_column(j + 1, m1, dr, di, fr, fi);
+        }
         j += 2;
     }
     return 0;
 }
 
-/* fb_csband_solve of one right-hand side (solve_one's reason). */
-static void csband_solve_one(int n, int kd, const int* km, const double* restrict re,
-                             const double* restrict im, double* restrict br, double* restrict bi) {
+void fb_csband_back(int n, int kd, const int* km, const double* restrict re,
+                    const double* restrict im, double* restrict br, double* restrict bi) {
     const int ld = kd + 1;
-    for (int j = 0; j < n; ++j) {
-        const double* lr = re + (size_t)ld * (size_t)j;
-        const double* li = im + (size_t)ld * (size_t)j;
-        const int m = km[j];
-        double xr = br[j], xi = bi[j];
-        for (int i = 1; i <= m; ++i) {
-            br[j + i] -= lr[i] * xr - li[i] * xi;
-            bi[j + i] -= lr[i] * xi + li[i] * xr;
-        }
-    }
     for (int j = n - 1; j >= 0; --j) {
         const double* lr = re + (size_t)ld * (size_t)j;
         const double* li = im + (size_t)ld * (size_t)j;
@@ -333,6 +339,16 @@ static void csband_solve_one(int n, int kd, const int* km, const double* restric
         br[j] = sr;
         bi[j] = si;
     }
+}
+
+/* fb_csband_solve of one right-hand side (solve_one's reason). */
+static void csband_solve_one(int n, int kd, const int* km, const double* re, const double* im,
+                             double* br, double* bi) {
+    const int ld = kd + 1;
+    for (int j = 0; j < n; ++j) {
+        forward_column(j, km[j], re + (size_t)ld * (size_t)j, im + (size_t)ld * (size_t)j, br, bi);
+    }
+    fb_csband_back(n, kd, km, re, im, br, bi);
 }
 
 void fb_csband_solve(int n, int kd, const int* km, const double* re, const double* im, int nrhs,

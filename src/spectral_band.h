@@ -39,17 +39,26 @@ int fb_cband_factor(fbCBand* a);
 void fb_cband_solve(const fbCBand* a, int nrhs, double* br, double* bi);
 
 /* A complex symmetric band (the lower triangle: element (i, j), i >= j, at (i - j) + (kd + 1) j,
- * as fbBeamBand holds it) factored in place as L D L^T without pivoting (Golub and Van Loan
- * 4.1.2, complex symmetric: no conjugates), over its envelope only: km[j] (0 .. min(kd,
- * n - 1 - j)) the rows below the diagonal of column j that may be non-zero, j + km[j]
- * nondecreasing (fb_csband_envelope). The entries outside stay zero through the factorisation
- * (their updates are all zero), so that it gives the numbers of the whole band's in a fraction of
- * its work: a beam's band of 6 x 6 node blocks coupled to their neighbours only (kd = 11) has
- * km = 11, 10, .., 6 in each node: 36 % less on the default bridge. Returns the 1-based index of a
- * zero pivot, else 0. Without pivoting it may be inaccurate where the pivoted LU is not: check a
- * residual. */
+ * as fbBeamBand holds it) factored as L D L^T without pivoting (Golub and Van Loan 4.1.2, complex
+ * symmetric: no conjugates), over its envelope only: km[j] (0 .. min(kd, n - 1 - j)) the rows
+ * below the diagonal of column j that may be non-zero, j + km[j] nondecreasing
+ * (fb_csband_envelope). The entries outside stay zero through the factorisation (their updates
+ * are all zero), so that it gives the numbers of the whole band's in a fraction of its work: a
+ * beam's band of 6 x 6 node blocks coupled to their neighbours only (kd = 11) has km = 11, 10, ..,
+ * 6 in each node: 36 % less on the default bridge. The matrix is read from (are, aim) and its
+ * factor written to (re, im), the same storage; each column is copied in when the elimination
+ * reaches it, over its envelope (the storage beyond it is neither written nor read): are == re
+ * factors in place. (fr, fi), unless NULL, is one right-hand side that takes the forward
+ * substitution L y = b as the columns are done (fb_csband_solve's steps in its order), which
+ * fb_csband_back then finishes. Returns the 1-based index of a zero pivot, else 0. Without
+ * pivoting it may be inaccurate where the pivoted LU is not: check a residual. */
 int fb_csband_factor(int n, int kd, const int* km, const double* are, const double* aim, double* re,
-                     double* im);
+                     double* im, double* fr, double* fi);
+
+/* The rest of one right-hand side's solve after fb_csband_factor took its forward substitution:
+ * D z = y, then L^T x = z, in place. */
+void fb_csband_back(int n, int kd, const int* km, const double* re, const double* im, double* br,
+                    double* bi);
 
 /* The envelope of a symmetric band's L D L^T from the matrix's own: km[j] on entry the rows below
  * the diagonal of column j of the matrix that may be non-zero, on return those of the factor
