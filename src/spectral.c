@@ -993,10 +993,14 @@ static fbStatus iterate(Ctx* c, BridgeWork* k, const fbSpectralDef* def, BridgeV
             used += sigma_used(c->b + p, s);
         }
     }
+    if (!c->var) { /* taken by the last result */
+        size_t nw = (size_t)(c->nw > 0 ? c->nw : 1);
+        c->var = calloc(nw * (size_t)c->np * FB_SPECTRAL_SIGMAS, sizeof *c->var);
+    }
     Anderson acc;
     memset(&acc, 0, sizeof acc);
     double* x = malloc((size_t)(used > 0 ? used : 1) * 2 * sizeof *x);
-    if (!x || anderson_init(&acc, used) != FB_OK) {
+    if (!c->var || !x || anderson_init(&acc, used) != FB_OK) {
         free(x);
         anderson_free(&acc);
         return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the linearisation");
@@ -1101,8 +1105,13 @@ int fb_spectral_channel(const fbSpectralResult* r, const char* name) {
     return -1;
 }
 
-/* A result with its frequency axis, channels and cells allocated. */
-static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out) {
+/* A result with its frequency axis, channels and cells allocated; it takes the last pass's
+ * variances per frequency (Ctx.var, made again by the next pass): FB_ERR_INVALID when another
+ * result has taken them. */
+static fbStatus result_create(Ctx* c, int channels, fbSpectralResult** out) {
+    if (!c->var) {
+        return FB_ERR_INVALID;
+    }
     fbSpectralResult* r = calloc(1, sizeof *r);
     if (!r) {
         return FB_ERR_NOMEM;
@@ -1118,10 +1127,8 @@ static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out
     r->cell_count = calloc((size_t)c->np, sizeof *r->cell_count);
     r->cell_channel = calloc((size_t)c->np, sizeof *r->cell_channel);
     r->sigma = calloc((size_t)c->np * FB_SPECTRAL_SIGMAS, sizeof *r->sigma);
-    size_t nv = F * (size_t)c->np * FB_SPECTRAL_SIGMAS;
-    r->variance_w = malloc(nv * sizeof *r->variance_w);
     if (!r->w || !r->dw || !r->channels || !r->S || !r->cell_count || !r->cell_channel ||
-        !r->sigma || !r->variance_w) {
+        !r->sigma) {
         fb_spectral_result_destroy(r);
         return FB_ERR_NOMEM;
     }
@@ -1133,7 +1140,8 @@ static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out
         double hi = f + 1 < c->F ? r->w[f + 1] - r->w[f] : -1.0;
         r->dw[f] = lo > 0.0 && hi > 0.0 ? 0.5 * (lo + hi) : lo > 0.0 ? lo : hi > 0.0 ? hi : 1.0;
     }
-    memcpy(r->variance_w, c->var, nv * sizeof *r->variance_w);
+    r->variance_w = c->var; /* not copied: the refined grid's result is 10 MB of it */
+    c->var = NULL;
     for (int p = 0; p < c->np; ++p) {
         memcpy(r->sigma + FB_SPECTRAL_SIGMAS * p, c->b[p].sigma, sizeof c->b[p].sigma);
         r->cell_count[p] = c->b[p].cells;
@@ -1683,6 +1691,9 @@ fbStatus fb_spectral_plan_result(fbSpectralPlan* plan, const fbSpectralDef* def,
         fb_spectral_result_destroy(r);
         return st == FB_ERR_NOMEM
                    ? fb_fail(st, msg, msg_size, "out of memory for the frequency domain's result")
+               : st == FB_ERR_INVALID
+                   ? fb_fail(st, msg, msg_size,
+                             "spectral: one result per solve (the last one took its variances)")
                    : st;
     }
     r->iterations = plan->iterations;

@@ -34,7 +34,9 @@ fbStatus fb_spectral_plan_iterate(fbSpectralPlan* plan, const fbSpectralDef* def
                                   double* change, char* msg, size_t msg_size);
 
 /* The result of the last fb_spectral_plan_iterate (def: its amplitudes and `coherent`, as
- * given to it). FB_ERR_NOMEM. */
+ * given to it), once: it takes the pass's variances per frequency (fbSpectralResult.variance_w)
+ * instead of copying them; a second call before the next iterate is FB_ERR_INVALID.
+ * FB_ERR_NOMEM. */
 fbStatus fb_spectral_plan_result(fbSpectralPlan* plan, const fbSpectralDef* def,
                                  fbSpectralResult** out, char* msg, size_t msg_size);
 
