@@ -502,13 +502,15 @@ typedef struct BridgeWork {
     fbBeamBand *Zr, *Zi;
     fbCBand Z;
     double *lr, *li;   /* (kd + 1) x n: the L D L^T factor of the symmetric band */
+    int* km;           /* n: the rows below the diagonal of each column of the band's envelope
+                          (the matrices' and the pontoons' blocks; fb_csband_factor) */
     double *br, *bi;   /* n x max_group */
     double *b0r, *b0i; /* n: the first right-hand side, for the residual */
     double *vr, *vi;
     double *yr, *yi;        /* n: the residual */
     double *z0r, *z0i;      /* nw x (kd + 1) n: the impedance without the drag at each frequency of
-                               the components, made when first needed; NULL when it would take more
-                               than Z0_CACHE_MAX */
+                               the components, made when first needed; NULL when the plan is not
+                               for many solves or it would take more than Z0_CACHE_MAX */
     unsigned char* z0_have; /* nw */
     int pivoted;            /* frequencies the residual sent to the pivoted LU */
 } BridgeWork;
@@ -519,6 +521,7 @@ static void work_free(BridgeWork* k) {
     fb_cband_free(&k->Z);
     free(k->lr);
     free(k->li);
+    free(k->km);
     free(k->b0r);
     free(k->b0i);
     free(k->br);
@@ -532,7 +535,37 @@ static void work_free(BridgeWork* k) {
     free(k->z0_have);
 }
 
-static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* k) {
+/* The envelope of the impedance's band (BridgeWork.km): the rows of each column where the
+ * stiffness, mass or damping band has a value or a pontoon's block lands, then its factor's. */
+static void work_envelope(const Ctx* c, BridgeWork* k) {
+    const int n = k->n, kd = k->kd, ld = kd + 1;
+    const fbBeamBand* bands[3] = {fb_bridge_sim_stiffness(k->model), fb_bridge_sim_mass(k->model),
+                                  fb_bridge_sim_damping(k->model)};
+    for (int j = 0; j < n; ++j) {
+        k->km[j] = 0;
+        for (int b = 0; b < 3; ++b) {
+            const double* col = bands[b]->ab + (size_t)ld * (size_t)j;
+            for (int t = k->km[j] + 1; t <= kd && j + t < n; ++t) {
+                k->km[j] = col[t] != 0.0 ? t : k->km[j];
+            }
+        }
+    }
+    for (int p = 0; p < c->np; ++p) {
+        int dof[6];
+        double S[36];
+        fb_beam_node_map(k->bridge->beam, c->b[p].node, dof, S);
+        for (int a = 0; a < 6; ++a) {
+            for (int b = 0; b < 6; ++b) {
+                if (dof[a] >= 0 && dof[b] > dof[a] && dof[b] - dof[a] > k->km[dof[a]]) {
+                    k->km[dof[a]] = dof[b] - dof[a];
+                }
+            }
+        }
+    }
+    fb_csband_envelope(n, k->km);
+}
+
+static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, int many, BridgeWork* k) {
     memset(k, 0, sizeof *k);
     k->model = model;
     k->bridge = fb_bridge_sim_bridge(model);
@@ -551,7 +584,7 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     k->yr = malloc(n * sizeof *k->yr);
     k->yi = malloc(n * sizeof *k->yi);
     size_t band = (size_t)(k->kd + 1) * n, nw = (size_t)(c->nw > 0 ? c->nw : 1);
-    if (2 * nw * band * sizeof(double) <= Z0_CACHE_MAX) {
+    if (many && 2 * nw * band * sizeof(double) <= Z0_CACHE_MAX) {
         k->z0r = malloc(nw * band * sizeof *k->z0r);
         k->z0i = malloc(nw * band * sizeof *k->z0i);
         k->z0_have = calloc(nw, 1);
@@ -561,11 +594,15 @@ static fbStatus work_create(const Ctx* c, const fbBridgeSim* model, BridgeWork* 
     }
     k->lr = malloc((size_t)(k->kd + 1) * n * sizeof *k->lr);
     k->li = malloc((size_t)(k->kd + 1) * n * sizeof *k->li);
+    k->km = malloc(n * sizeof *k->km);
     k->b0r = malloc(n * sizeof *k->b0r);
     k->b0i = malloc(n * sizeof *k->b0i);
-    return k->br && k->bi && k->vr && k->vi && k->yr && k->yi && k->lr && k->li && k->b0r && k->b0i
-               ? FB_OK
-               : FB_ERR_NOMEM;
+    if (!k->br || !k->bi || !k->vr || !k->vi || !k->yr || !k->yi || !k->lr || !k->li || !k->km ||
+        !k->b0r || !k->b0i) {
+        return FB_ERR_NOMEM;
+    }
+    work_envelope(c, k);
+    return FB_OK;
 }
 
 /* The impedance at w without the drag in the complex band: Z = K - w^2 M + i w C of the bridge's
@@ -721,7 +758,7 @@ static double bridge_residual(BridgeWork* k, int m) {
     for (int j = 0; j < n; ++j) {
         const double* cr = zr + (size_t)ld * (size_t)j;
         const double* ci = zi + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        int km = k->km[j]; /* the entries beyond the envelope are zero */
         double ar = xr[j], ai = xi[j], sr = 0.0, si = 0.0;
         for (int t = 0; t <= km; ++t) {
             yr[j + t] += cr[t] * ar - ci[t] * ai;
@@ -746,7 +783,6 @@ static double bridge_residual(BridgeWork* k, int m) {
  * band's L D L^T (a quarter of the pivoted LU's work), kept when the first component's residual
  * is below 1e-10 of its load, else the pivoted LU. Returns non-zero when singular. */
 static int bridge_solve(const Ctx* c, BridgeWork* k, int g0, int ng) {
-    const size_t band = (size_t)(k->kd + 1) * (size_t)k->n;
     for (int g = 0; g < ng; ++g) {
         bridge_load(c, k, c->order[g0 + g], g, ng);
     }
@@ -754,10 +790,14 @@ static int bridge_solve(const Ctx* c, BridgeWork* k, int g0, int ng) {
         k->b0r[i] = k->br[(size_t)i * (size_t)ng];
         k->b0i[i] = k->bi[(size_t)i * (size_t)ng];
     }
-    memcpy(k->lr, k->Zr->ab, band * sizeof *k->lr);
-    memcpy(k->li, k->Zi->ab, band * sizeof *k->li);
-    if (fb_csband_factor(k->n, k->kd, k->lr, k->li) == 0) {
-        fb_csband_solve(k->n, k->kd, k->lr, k->li, ng, k->br, k->bi);
+    /* One component (a long-crested sea): its forward substitution goes along with the factor. */
+    double *fr = ng == 1 ? k->br : NULL, *fi = ng == 1 ? k->bi : NULL;
+    if (fb_csband_factor(k->n, k->kd, k->km, k->Zr->ab, k->Zi->ab, k->lr, k->li, fr, fi) == 0) {
+        if (fr) {
+            fb_csband_back(k->n, k->kd, k->km, k->lr, k->li, fr, fi);
+        } else {
+            fb_csband_solve(k->n, k->kd, k->km, k->lr, k->li, ng, k->br, k->bi);
+        }
         if (bridge_residual(k, ng) <= 1e-10) {
             return 0;
         }
@@ -953,10 +993,14 @@ static fbStatus iterate(Ctx* c, BridgeWork* k, const fbSpectralDef* def, BridgeV
             used += sigma_used(c->b + p, s);
         }
     }
+    if (!c->var) { /* taken by the last result */
+        size_t nw = (size_t)(c->nw > 0 ? c->nw : 1);
+        c->var = calloc(nw * (size_t)c->np * FB_SPECTRAL_SIGMAS, sizeof *c->var);
+    }
     Anderson acc;
     memset(&acc, 0, sizeof acc);
     double* x = malloc((size_t)(used > 0 ? used : 1) * 2 * sizeof *x);
-    if (!x || anderson_init(&acc, used) != FB_OK) {
+    if (!c->var || !x || anderson_init(&acc, used) != FB_OK) {
         free(x);
         anderson_free(&acc);
         return fb_fail(FB_ERR_NOMEM, msg, msg_size, "out of memory for the linearisation");
@@ -1061,8 +1105,13 @@ int fb_spectral_channel(const fbSpectralResult* r, const char* name) {
     return -1;
 }
 
-/* A result with its frequency axis, channels and cells allocated. */
-static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out) {
+/* A result with its frequency axis, channels and cells allocated; it takes the last pass's
+ * variances per frequency (Ctx.var, made again by the next pass): FB_ERR_INVALID when another
+ * result has taken them. */
+static fbStatus result_create(Ctx* c, int channels, fbSpectralResult** out) {
+    if (!c->var) {
+        return FB_ERR_INVALID;
+    }
     fbSpectralResult* r = calloc(1, sizeof *r);
     if (!r) {
         return FB_ERR_NOMEM;
@@ -1078,10 +1127,8 @@ static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out
     r->cell_count = calloc((size_t)c->np, sizeof *r->cell_count);
     r->cell_channel = calloc((size_t)c->np, sizeof *r->cell_channel);
     r->sigma = calloc((size_t)c->np * FB_SPECTRAL_SIGMAS, sizeof *r->sigma);
-    size_t nv = F * (size_t)c->np * FB_SPECTRAL_SIGMAS;
-    r->variance_w = malloc(nv * sizeof *r->variance_w);
     if (!r->w || !r->dw || !r->channels || !r->S || !r->cell_count || !r->cell_channel ||
-        !r->sigma || !r->variance_w) {
+        !r->sigma) {
         fb_spectral_result_destroy(r);
         return FB_ERR_NOMEM;
     }
@@ -1093,7 +1140,8 @@ static fbStatus result_create(const Ctx* c, int channels, fbSpectralResult** out
         double hi = f + 1 < c->F ? r->w[f + 1] - r->w[f] : -1.0;
         r->dw[f] = lo > 0.0 && hi > 0.0 ? 0.5 * (lo + hi) : lo > 0.0 ? lo : hi > 0.0 ? hi : 1.0;
     }
-    memcpy(r->variance_w, c->var, nv * sizeof *r->variance_w);
+    r->variance_w = c->var; /* not copied: the refined grid's result is 10 MB of it */
+    c->var = NULL;
     for (int p = 0; p < c->np; ++p) {
         memcpy(r->sigma + FB_SPECTRAL_SIGMAS * p, c->b[p].sigma, sizeof c->b[p].sigma);
         r->cell_count[p] = c->b[p].cells;
@@ -1129,12 +1177,17 @@ static void result_add(Acc* a, int ch, int f, cplx y) {
     }
 }
 
-/* The end of frequency f's components. */
-static void acc_flush(Acc* a, int f) {
-    for (int ch = 0; a->coherent && ch < a->r->channel_count; ++ch) {
+/* The end of frequency f's components in channels from .. to - 1. */
+static void acc_flush_range(Acc* a, int f, int from, int to) {
+    for (int ch = from; a->coherent && ch < to; ++ch) {
         acc_variance(a->r, ch, f, 0.5 * creal(a->sum[ch] * conj(a->sum[ch])));
         a->sum[ch] = 0.0;
     }
+}
+
+/* The end of frequency f's components. */
+static void acc_flush(Acc* a, int f) {
+    acc_flush_range(a, f, 0, a->r->channel_count);
 }
 
 static fbStatus acc_create(Acc* a, fbSpectralResult* r, int coherent) {
@@ -1448,26 +1501,38 @@ static fbStatus bridge_collect(const Ctx* c, const Stations* s, fbSpectralResult
         free(rows);
         return FB_ERR_NOMEM;
     }
-    for (int f = 0; f < c->F; ++f) {
-        for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
-            int j = c->order[g];
-            for (int p = 0; p < c->np; ++p) {
-                const Body* b = c->b + p;
+    /* Pontoon by pontoon (its forcing's rows read component after component, the pages they lie
+     * on kept at hand), then the stations: each channel takes its components in the order of the
+     * frequencies, as before. */
+    for (int p = 0; p < c->np; ++p) {
+        const Body* b = c->b + p;
+        const int cell0 = res->cell_channel[p];
+        for (int f = 0; f < c->F; ++f) {
+            for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
+                int j = c->order[g];
                 body_rows(c, b, j, rows);
                 result_add(r, 7 * p, f, rows[NCH + b->cells]);
                 for (int d = 0; d < 6; ++d) {
                     result_add(r, 7 * p + 1 + d, f, b->X[6 * j + d]);
                 }
-                body_add_cells(r, b, rows, j, f, res->cell_channel[p]);
+                body_add_cells(r, b, rows, j, f, cell0);
             }
+            acc_flush_range(&acc, f, 7 * p, 7 * p + 7);
+            acc_flush_range(&acc, f, cell0, cell0 + b->cells);
+        }
+    }
+    const int st0 = 7 * c->np;
+    for (int f = 0; f < c->F; ++f) {
+        for (int g = c->start[f]; g < c->start[f + 1]; ++g) {
+            int j = c->order[g];
             for (int i = 0; i < s->count; ++i) {
                 for (int q = 0; q < 4; ++q) {
-                    result_add(r, 7 * c->np + 4 * i + q, f,
+                    result_add(r, st0 + 4 * i + q, f,
                                s->Y[((size_t)j * (size_t)s->count + (size_t)i) * 4 + (size_t)q]);
                 }
             }
         }
-        acc_flush(&acc, f);
+        acc_flush_range(&acc, f, st0, st0 + 4 * s->count);
     }
     free(acc.sum);
     free(rows);
@@ -1524,7 +1589,7 @@ fbStatus fb_spectral_plan_sim(const fbSim* sim, double alpha, fbSpectralPlan** o
 }
 
 fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
-                                 const fbBridgeStation* stations, int station_count,
+                                 const fbBridgeStation* stations, int station_count, int many,
                                  fbSpectralPlan** out, char* msg, size_t msg_size) {
     *out = NULL;
     const fbBridge* br = fb_bridge_sim_bridge(model);
@@ -1545,7 +1610,9 @@ fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
     plan->s = (Stations){stations, station_count, 0, NULL, NULL, NULL};
     Ctx* c = &plan->c;
     fbStatus st = ctx_create(c, fb_bridge_sim_pontoon(model, 0), np);
-    int cache = st == FB_OK && rows_cached(c, fb_bridge_sim_pontoon(model, 0));
+    /* The elevation rows are read once per result: kept for a plan of many solves only (else
+     * each result reads them from the forcing again, which holds them unless it synthesises). */
+    int cache = st == FB_OK && many && rows_cached(c, fb_bridge_sim_pontoon(model, 0));
     for (int p = 0; st == FB_OK && p < np; ++p) {
         Body* b = c->b + p;
         st = body_setup(c, b, fb_bridge_sim_pontoon(model, p), alpha, cache);
@@ -1556,7 +1623,7 @@ fbStatus fb_spectral_plan_bridge(const fbBridgeSim* model, double alpha,
         body_unit_blocks(b);
     }
     if (st == FB_OK) {
-        st = work_create(c, model, &plan->k);
+        st = work_create(c, model, many, &plan->k);
     }
     if (st == FB_OK) {
         st = stations_map(&plan->s, br, plan->k.n, plan->k.kd);
@@ -1624,6 +1691,9 @@ fbStatus fb_spectral_plan_result(fbSpectralPlan* plan, const fbSpectralDef* def,
         fb_spectral_result_destroy(r);
         return st == FB_ERR_NOMEM
                    ? fb_fail(st, msg, msg_size, "out of memory for the frequency domain's result")
+               : st == FB_ERR_INVALID
+                   ? fb_fail(st, msg, msg_size,
+                             "spectral: one result per solve (the last one took its variances)")
                    : st;
     }
     r->iterations = plan->iterations;
@@ -1656,7 +1726,7 @@ fbStatus fb_spectral_bridge(const fbBridgeSim* model, double alpha, const fbBrid
     *out = NULL;
     fbSpectralPlan* plan = NULL;
     fbStatus st =
-        fb_spectral_plan_bridge(model, alpha, stations, station_count, &plan, msg, msg_size);
+        fb_spectral_plan_bridge(model, alpha, stations, station_count, 0, &plan, msg, msg_size);
     if (st == FB_OK) {
         st = fb_spectral_plan_solve(plan, def, out, msg, msg_size);
     }

@@ -200,56 +200,139 @@ static void column_update(int len, double lr, double li, const double* restrict 
     }
 }
 
-int fb_csband_factor(int n, int kd, double* re, double* im) {
-    const int ld = kd + 1;
+void fb_csband_envelope(int n, int* km) {
+    /* The fill-in of column j reaches row j + km[j] of every column it updates. */
+    int last = 0;
     for (int j = 0; j < n; ++j) {
-        double* cr = re + (size_t)ld * (size_t)j;
-        double* ci = im + (size_t)ld * (size_t)j;
-        double d = cr[0] * cr[0] + ci[0] * ci[0];
-        if (!(d > 0.0)) {
+        last = j + km[j] > last ? j + km[j] : last;
+        km[j] = last - j;
+    }
+}
+
+/* Two columns' rank-one updates of one column at once: x -= a y, then x -= b z, entry by entry
+ * (the operations of column_update with a, then with b, in that order: the same numbers, with x
+ * loaded and stored once). */
+static void column_update2(int len, double ar, double ai, const double* restrict yr,
+                           const double* restrict yi, double br, double bi,
+                           const double* restrict zr, const double* restrict zi,
+                           double* restrict xr, double* restrict xi) {
+    for (int t = 0; t < len; ++t) {
+        double vr = xr[t] - (ar * yr[t] - ai * yi[t]);
+        double vi = xi[t] - (ar * yi[t] + ai * yr[t]);
+        xr[t] = vr - (br * zr[t] - bi * zi[t]);
+        xi[t] = vi - (br * zi[t] + bi * zr[t]);
+    }
+}
+
+/* The reciprocal of column j's pivot into (pr, pi); 0 when it is zero. */
+static int pivot_inverse(const double* cr, const double* ci, double* pr, double* pi) {
+    double d = cr[0] * cr[0] + ci[0] * ci[0];
+    if (!(d > 0.0)) {
+        return 0;
+    }
+    *pr = cr[0] / d;
+    *pi = -ci[0] / d;
+    return 1;
+}
+
+/* Column j's multipliers l_ij = a_ij / d_j in place (rows j + 1 .. j + m). */
+static void column_scale(int m, double pr, double pi, double* cr, double* ci) {
+    for (int i = 1; i <= m; ++i) {
+        double xr = cr[i], xi = ci[i];
+        cr[i] = xr * pr - xi * pi;
+        ci[i] = xr * pi + xi * pr;
+    }
+}
+
+/* The forward step of column j (multipliers l final) on one right-hand side: b_{j+i} -= l_i b_j
+ * (b_j final). */
+static void forward_column(int j, int m, const double* restrict lr, const double* restrict li,
+                           double* restrict br, double* restrict bi) {
+    double xr = br[j], xi = bi[j];
+    for (int i = 1; i <= m; ++i) {
+        br[j + i] -= lr[i] * xr - li[i] * xi;
+        bi[j + i] -= lr[i] * xi + li[i] * xr;
+    }
+}
+
+int fb_csband_factor(int n, int kd, const int* km, const double* are, const double* aim, double* re,
+                     double* im, double* fr, double* fi) {
+    const size_t ld = (size_t)kd + 1;
+    int ready = are == re ? n : 0; /* the columns of A in the factor's storage */
+    int j = 0;
+    while (j < n) {
+        /* A's columns j .. j + 1 + km[j + 1] (the ones this step reads or writes) copied in as
+         * the elimination reaches them, over their envelope. */
+        int need = j + 1 < n ? j + 2 + km[j + 1] : n;
+        for (; ready < need; ++ready) {
+            size_t at = ld * (size_t)ready;
+            for (int t = 0; t <= km[ready]; ++t) {
+                re[at + (size_t)t] = are[at + (size_t)t];
+                im[at + (size_t)t] = aim[at + (size_t)t];
+            }
+        }
+        double* cr = re + ld * (size_t)j;
+        double* ci = im + ld * (size_t)j;
+        double pr, pi;
+        if (!pivot_inverse(cr, ci, &pr, &pi)) {
             return j + 1;
         }
-        double pr = cr[0] / d, pi = -ci[0] / d;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
-        /* Columns j + 1 .. j + km lose l_ij t_k, t_k = a_kj = l_kj d_j (rows k .. j + km). */
-        for (int k = 1; k <= km; ++k) {
-            double tr = cr[k], ti = ci[k];
-            double lr = tr * pr - ti * pi, li = tr * pi + ti * pr;
-            column_update(km - k + 1, lr, li, cr + k, ci + k, re + (size_t)ld * (size_t)(j + k),
-                          im + (size_t)ld * (size_t)(j + k));
+        const int m = km[j];
+        if (m == 0) {
+            ++j; /* nothing below the pivot: no update, no forward step */
+            continue;
         }
-        for (int i = 1; i <= km; ++i) {
-            double xr = cr[i], xi = ci[i];
-            cr[i] = xr * pr - xi * pi;
-            ci[i] = xr * pi + xi * pr;
+        /* Column j + 1 loses l_{j+1,j} t_1 first (t_k = a_{j+k,j} = l_{j+k,j} d_j), so that its
+         * own pivot and multipliers are known; then columns j + 2 .. lose column j's update and
+         * column j + 1's together, each entry in that order: the steps of the column-by-column
+         * elimination, with each column of the trailing triangle read and written once per two
+         * columns eliminated. */
+        double* dr = cr + ld;
+        double* di = ci + ld;
+        double ar = cr[1] * pr - ci[1] * pi, ai = cr[1] * pi + ci[1] * pr;
+        column_update(m, ar, ai, cr + 1, ci + 1, dr, di);
+        double qr, qi;
+        if (!pivot_inverse(dr, di, &qr, &qi)) {
+            return j + 2;
         }
+        const int m1 = j + 1 < n ? km[j + 1] : 0; /* j + 1 + m1 >= j + m */
+        for (int k = 2; k <= m1 + 1; ++k) {
+            double* xr = re + ld * (size_t)(j + k);
+            double* xi = im + ld * (size_t)(j + k);
+            double br = dr[k - 1] * qr - di[k - 1] * qi, bi = dr[k - 1] * qi + di[k - 1] * qr;
+            int both = k <= m ? m - k + 1 : 0; /* the rows column j reaches */
+            if (both > 0) {
+                ar = cr[k] * pr - ci[k] * pi;
+                ai = cr[k] * pi + ci[k] * pr;
+                column_update2(both, ar, ai, cr + k, ci + k, br, bi, dr + k - 1, di + k - 1, xr,
+                               xi);
+            }
+            column_update(m1 - k + 2 - both, br, bi, dr + k - 1 + both, di + k - 1 + both,
+                          xr + both, xi + both);
+        }
+        column_scale(m, pr, pi, cr, ci);
+        column_scale(m1, qr, qi, dr, di);
+        if (fr) {
+            forward_column(j, m, cr, ci, fr, fi);
+            forward_column(j + 1, m1, dr, di, fr, fi);
+        }
+        j += 2;
     }
     return 0;
 }
 
-/* fb_csband_solve of one right-hand side (solve_one's reason). */
-static void csband_solve_one(int n, int kd, const double* re, const double* im, double* br,
-                             double* bi) {
+void fb_csband_back(int n, int kd, const int* km, const double* restrict re,
+                    const double* restrict im, double* restrict br, double* restrict bi) {
     const int ld = kd + 1;
-    for (int j = 0; j < n; ++j) {
-        const double* lr = re + (size_t)ld * (size_t)j;
-        const double* li = im + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
-        double xr = br[j], xi = bi[j];
-        for (int i = 1; i <= km; ++i) {
-            br[j + i] -= lr[i] * xr - li[i] * xi;
-            bi[j + i] -= lr[i] * xi + li[i] * xr;
-        }
-    }
     for (int j = n - 1; j >= 0; --j) {
         const double* lr = re + (size_t)ld * (size_t)j;
         const double* li = im + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
+        const int m = km[j];
         double d = lr[0] * lr[0] + li[0] * li[0];
         double sr = br[j] * lr[0] + bi[j] * li[0], si = bi[j] * lr[0] - br[j] * li[0];
         sr /= d;
         si /= d;
-        for (int i = 1; i <= km; ++i) {
+        for (int i = 1; i <= m; ++i) {
             sr -= lr[i] * br[j + i] - li[i] * bi[j + i];
             si -= lr[i] * bi[j + i] + li[i] * br[j + i];
         }
@@ -258,10 +341,20 @@ static void csband_solve_one(int n, int kd, const double* re, const double* im, 
     }
 }
 
-void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs, double* br,
-                     double* bi) {
+/* fb_csband_solve of one right-hand side (solve_one's reason). */
+static void csband_solve_one(int n, int kd, const int* km, const double* re, const double* im,
+                             double* br, double* bi) {
+    const int ld = kd + 1;
+    for (int j = 0; j < n; ++j) {
+        forward_column(j, km[j], re + (size_t)ld * (size_t)j, im + (size_t)ld * (size_t)j, br, bi);
+    }
+    fb_csband_back(n, kd, km, re, im, br, bi);
+}
+
+void fb_csband_solve(int n, int kd, const int* km, const double* re, const double* im, int nrhs,
+                     double* br, double* bi) {
     if (nrhs == 1) {
-        csband_solve_one(n, kd, re, im, br, bi);
+        csband_solve_one(n, kd, km, re, im, br, bi);
         return;
     }
     const int ld = kd + 1;
@@ -270,8 +363,7 @@ void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs
     for (int j = 0; j < n; ++j) {
         const double* lr = re + (size_t)ld * (size_t)j;
         const double* li = im + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
-        for (int i = 1; i <= km; ++i) {
+        for (int i = 1; i <= km[j]; ++i) {
             axpy_row(nrhs, lr[i], li[i], br + (size_t)j * m, bi + (size_t)j * m,
                      br + (size_t)(j + i) * m, bi + (size_t)(j + i) * m);
         }
@@ -292,8 +384,7 @@ void fb_csband_solve(int n, int kd, const double* re, const double* im, int nrhs
     for (int j = n - 1; j >= 0; --j) {
         const double* lr = re + (size_t)ld * (size_t)j;
         const double* li = im + (size_t)ld * (size_t)j;
-        int km = kd < n - 1 - j ? kd : n - 1 - j;
-        for (int i = 1; i <= km; ++i) {
+        for (int i = 1; i <= km[j]; ++i) {
             axpy_row(nrhs, lr[i], li[i], br + (size_t)(j + i) * m, bi + (size_t)(j + i) * m,
                      br + (size_t)j * m, bi + (size_t)j * m);
         }
