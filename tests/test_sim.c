@@ -719,8 +719,49 @@ static void test_swe_in_solver(void** state) {
     fb_run_destroy(run[1]);
 }
 
+/* The run's parameters are checked by field and value, with the case schema's ranges (range.h):
+ * each bad value is refused naming the field, the value and the interval. */
+static void test_parameters_by_field(void** state) {
+    (void)state;
+    const struct {
+        const char* field;
+        double value;
+        const char* expect;
+    } bad[] = {{"duration", -1.0, "duration = -1: must be in (0, inf) s"},
+               {"rho_inf", 2.0, "rho_inf = 2: must be in [0, 1]"},
+               {"tolerance", 1.0, "tolerance = 1: must be in (0, 1)"},
+               {"max_iterations", 1001.0, "max_iterations = 1001: must be in [1, 1000]"},
+               {"current_speed", 11.0, "current_speed = 11: must be in [0, 10] m/s"},
+               {"dt", 2000.0, "dt = 2000: must be at most the duration (1000 s)"}};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+        Case c = make_case(3);
+        c.sim.duration = 1000.0;
+        if (strcmp(bad[i].field, "duration") == 0) {
+            c.sim.duration = bad[i].value;
+        } else if (strcmp(bad[i].field, "rho_inf") == 0) {
+            c.sim.rho_inf = bad[i].value;
+        } else if (strcmp(bad[i].field, "tolerance") == 0) {
+            c.sim.tolerance = bad[i].value;
+        } else if (strcmp(bad[i].field, "max_iterations") == 0) {
+            c.sim.max_iterations = (int)bad[i].value;
+        } else if (strcmp(bad[i].field, "current_speed") == 0) {
+            c.sim.current_speed = bad[i].value;
+        } else {
+            c.sim.dt = bad[i].value;
+        }
+        char msg[256] = "";
+        fbSim* sim = NULL;
+        assert_int_equal(fb_sim_create(&c.pontoon, &c.deck, &c.model, &c.water, &c.body, &c.sim,
+                                       NULL, &sim, msg, sizeof msg),
+                         FB_ERR_INVALID);
+        assert_null(sim);
+        assert_string_equal(msg, bad[i].expect);
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_parameters_by_field),
         cmocka_unit_test(test_free_decay_heave),
         cmocka_unit_test(test_free_decay_roll),
         cmocka_unit_test(test_regular_wave_steady_state),

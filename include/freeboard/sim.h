@@ -123,9 +123,9 @@ typedef struct fbCfdChoice {
 /** The run: time, integrator and initial state. */
 typedef struct fbSimDef {
     double duration;          /* recorded time [s], > 0; default 10800 */
-    double dt;                /* time step [s], > 0; default 0.05 */
+    double dt;                /* time step [s], > 0 and <= duration; default 0.05 */
     double output_interval;   /* [s], a whole multiple of dt; default 0.1 */
-    double ramp;              /* build-up over [-ramp, 0] [s], >= 0; default 20 */
+    double ramp;              /* build-up over [-ramp, 0] [s], [0, 1e5]; default 20 */
     double rho_inf;           /* generalised-alpha spectral radius at infinite frequency, [0, 1];
                                  default 0.9 */
     int dofs[6];              /* 1 = free, 0 = held at its initial value; default all free */
@@ -133,9 +133,9 @@ typedef struct fbSimDef {
     double eta_dot0[6];       /* initial velocity [m/s, rad/s] */
     double tolerance;         /* Newton tolerance on the acceleration update, relative to
                                  g = 9.81 m/s^2 [-]; default 1e-10 */
-    int max_iterations;       /* Newton iterations per step before a warning; default 20 */
+    int max_iterations;       /* Newton iterations per step, [1, 1000]; default 20 */
     fbDeckCoupling deck;      /* default FB_DECK_IMPLICIT */
-    double current_speed;     /* steady current [m/s], >= 0; default 0 */
+    double current_speed;     /* steady current [m/s], [0, 10]; default 0 */
     double current_direction; /* direction the current flows towards [deg] (global frame) */
     double position[2];       /* body origin in the global frame [m]; default (0, 0) */
     double heading;           /* direction of the pontoon's long axis (+y) in the global frame [deg,

@@ -82,6 +82,19 @@ typedef struct fbRange {
 #define FB_RANGE_WAVES_REPEAT_PERIOD FB_RANGE_CLOSED(0.0, 1e7) /* repeat_period [s] (0: auto) */
 #define FB_RANGE_WAVES_RAMP FB_RANGE_CLOSED(0.0, 1e5)          /* ramp [s] */
 
+/* ---- fbSimDef (sim.h) ------------------------------------------------------------------- */
+
+#define FB_RANGE_SIM_DURATION FB_RANGE_POSITIVE        /* duration [s] */
+#define FB_RANGE_SIM_DT FB_RANGE_POSITIVE              /* dt [s] (and at most the duration) */
+#define FB_RANGE_SIM_OUTPUT_INTERVAL FB_RANGE_POSITIVE /* output_interval [s] (a multiple of dt)   \
+                                                        */
+#define FB_RANGE_SIM_RAMP FB_RANGE_WAVES_RAMP          /* ramp [s] */
+#define FB_RANGE_SIM_RHO_INF FB_RANGE_CLOSED(0.0, 1.0) /* rho_inf [-] */
+#define FB_RANGE_SIM_TOLERANCE                                                                     \
+    { 0.0, 1.0, 1, 1 }                                        /* tolerance [-], (0, 1): of g */
+#define FB_RANGE_SIM_MAX_ITERATIONS FB_RANGE_CLOSED(1, 1000)  /* max_iterations */
+#define FB_RANGE_SIM_CURRENT_SPEED FB_RANGE_CLOSED(0.0, 10.0) /* current_speed [m/s] */
+
 /* ---- fbStateSpaceDef (radiation_ss.h) ------------------------------------------------------ */
 
 #define FB_STATE_SPACE_MAX_ORDER 30 /* the highest order of a fit (array sizes) */

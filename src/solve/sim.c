@@ -15,6 +15,7 @@
 #include "forcing.h"
 #include "integrator.h"
 #include "internal.h"
+#include "range.h"
 #include "sim_private.h"
 
 /* ---- Definitions ------------------------------------------------------------------------ */
@@ -310,22 +311,35 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
     *out = NULL;
     char text[256];
 
-    /* The run's parameters. */
-    if (!(isfinite(def->duration) && def->duration > 0.0)) {
-        return sim_invalid(msg, msg_size, "simulation.duration", "must be a positive time in s");
+    /* The run's parameters, by field and value (range.h, the case schema's ranges too). */
+    const struct {
+        const char* field;
+        double value;
+        fbRange range;
+        const char* unit;
+    } fields[] = {{"duration", def->duration, FB_RANGE_SIM_DURATION, "s"},
+                  {"dt", def->dt, FB_RANGE_SIM_DT, "s"},
+                  {"ramp", def->ramp, FB_RANGE_SIM_RAMP, "s"},
+                  {"rho_inf", def->rho_inf, FB_RANGE_SIM_RHO_INF, NULL},
+                  {"tolerance", def->tolerance, FB_RANGE_SIM_TOLERANCE, NULL},
+                  {"max_iterations", def->max_iterations, FB_RANGE_SIM_MAX_ITERATIONS, NULL},
+                  {"current_speed", def->current_speed, FB_RANGE_SIM_CURRENT_SPEED, "m/s"}};
+    for (size_t i = 0; i < sizeof fields / sizeof fields[0]; ++i) {
+        if (fb_range_check(fields[i].field, fields[i].value, fields[i].range, fields[i].unit, msg,
+                           msg_size) != FB_OK) {
+            return FB_ERR_INVALID;
+        }
     }
-    if (!(isfinite(def->dt) && def->dt > 0.0 && def->dt <= def->duration)) {
-        return sim_invalid(msg, msg_size, "simulation.dt",
-                           "must be a positive time step in s, at most the duration");
+    if (!(def->dt <= def->duration)) {
+        snprintf(text, sizeof text, "dt = %g: must be at most the duration (%g s)", def->dt,
+                 def->duration);
+        return fb_fail(FB_ERR_INVALID, msg, msg_size, "%s", text);
     }
     double ratio = def->output_interval / def->dt;
     if (!(isfinite(ratio) && ratio >= 1.0 - 1e-9 && fabs(ratio - floor(ratio + 0.5)) < 1e-6)) {
         snprintf(text, sizeof text, "must be a whole multiple of dt (%g s), got %g s", def->dt,
                  def->output_interval);
         return sim_invalid(msg, msg_size, "simulation.output_interval", text);
-    }
-    if (!(isfinite(def->ramp) && def->ramp >= 0.0)) {
-        return sim_invalid(msg, msg_size, "simulation.ramp", "must be a time >= 0 s");
     }
     /* The step count before it becomes a long (timeseries.csv: about 250 bytes a row). */
     fbStatus st =
@@ -334,16 +348,6 @@ static fbStatus sim_create(const fbPontoonDef* pontoon, const fbDeckDef* deck_de
                        "of timeseries.csv", msg, msg_size);
     if (st != FB_OK) {
         return st;
-    }
-    if (!(def->rho_inf >= 0.0 && def->rho_inf <= 1.0)) {
-        return sim_invalid(msg, msg_size, "simulation.rho_inf", "must be in [0, 1]");
-    }
-    if (!(def->tolerance > 0.0 && def->tolerance < 1.0) || def->max_iterations < 1) {
-        return sim_invalid(msg, msg_size, "simulation.tolerance",
-                           "must be in (0, 1) with at least one iteration");
-    }
-    if (!(isfinite(def->current_speed) && def->current_speed >= 0.0)) {
-        return sim_invalid(msg, msg_size, "current.speed", "must be a speed >= 0 m/s");
     }
     if (waves && def->dt > fb_waves_max_dt(waves) * (1.0 + 1e-12)) {
         snprintf(text, sizeof text,
