@@ -84,9 +84,10 @@ typedef struct fbRange {
 
 /* ---- fbSimDef (sim.h) ------------------------------------------------------------------- */
 
-#define FB_RANGE_SIM_DURATION FB_RANGE_POSITIVE        /* duration [s] */
-#define FB_RANGE_SIM_DT FB_RANGE_POSITIVE              /* dt [s] (and at most the duration) */
-#define FB_RANGE_SIM_OUTPUT_INTERVAL FB_RANGE_POSITIVE /* output_interval [s] (a multiple of dt)   \
+#define FB_RANGE_SIM_DURATION FB_RANGE_POSITIVE /* duration [s] */
+#define FB_RANGE_SIM_DT FB_RANGE_POSITIVE       /* dt [s] (and at most the duration) */
+#define FB_RANGE_SIM_OUTPUT_INTERVAL                                                               \
+    FB_RANGE_POSITIVE                                  /* output_interval [s] (a multiple of dt)   \
                                                         */
 #define FB_RANGE_SIM_RAMP FB_RANGE_WAVES_RAMP          /* ramp [s] */
 #define FB_RANGE_SIM_RHO_INF FB_RANGE_CLOSED(0.0, 1.0) /* rho_inf [-] */
