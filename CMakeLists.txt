@@ -83,6 +83,7 @@ set(FB_SOURCES_stats
   src/stats/stats.c
   src/stats/extremes.c
   src/stats/harmonic.c
+  src/stats/welch.c
 )
 set(FB_SOURCES_structure
   src/structure/beam.c
@@ -97,6 +98,8 @@ set(FB_SOURCES_physics
   src/physics/deck.c
   src/physics/swe.c
   src/physics/waves.c
+  src/physics/waves_spectrum.c
+  src/physics/wave_field.c
   src/physics/hydro.c
   src/physics/radiation_ss.c
   src/physics/coefficient_table.c
