@@ -16,6 +16,7 @@
 #include <freeboard/spectral.h>
 
 #include "cli.h"
+#include "ncout.h"
 #include "plot.h"
 #include "sweepdata.h"
 
@@ -81,19 +82,6 @@ static void write_exceedance_pontoons(FILE* f, const fbSpectralResult* r, double
 
 /* ---- spectral.nc ---------------------------------------------------------------------------- */
 
-#define NC(call)                                                                                   \
-    do {                                                                                           \
-        int nc_status_ = (call);                                                                   \
-        if (nc_status_ != NC_NOERR) {                                                              \
-            snprintf(msg, msg_size, "%s: netCDF: %s", path, nc_strerror(nc_status_));              \
-            goto fail;                                                                             \
-        }                                                                                          \
-    } while (0)
-
-static int put_text(int nc, int var, const char* name, const char* text) {
-    return nc_put_att_text(nc, var, name, strlen(text), text);
-}
-
 /* The per-channel numbers of spectral.nc: moments, standard deviation, T_z, mean, expected
  * maximum over the duration. */
 enum { Q_M0, Q_M2, Q_M4, Q_STD, Q_TZ, Q_MEAN, Q_MAX, Q_COUNT };
@@ -143,29 +131,29 @@ static int write_nc(const char* path, const char* tmp, const fbSpectralResult* r
     NC(nc_create(tmp, NC_NETCDF4 | NC_CLOBBER, &nc));
     NC(nc_def_dim(nc, "frequency", F, &dim_f));
     NC(nc_def_dim(nc, "channel", C, &dim_c));
-    NC(put_text(nc, NC_GLOBAL, "Conventions", "CF-1.8"));
-    NC(put_text(nc, NC_GLOBAL, "title", "freeboard spectral: linear response of the baseline"));
-    NC(put_text(nc, NC_GLOBAL, "case_name", def->name));
+    NC(nc_out_text(nc, NC_GLOBAL, "Conventions", "CF-1.8"));
+    NC(nc_out_text(nc, NC_GLOBAL, "title", "freeboard spectral: linear response of the baseline"));
+    NC(nc_out_text(nc, NC_GLOBAL, "case_name", def->name));
     NC(nc_put_att_double(nc, NC_GLOBAL, "duration", NC_DOUBLE, 1, &def->sim.duration));
     NC(nc_put_att_double(nc, NC_GLOBAL, "freeboard", NC_DOUBLE, 1, &r->s0));
     NC(nc_put_att_int(nc, NC_GLOBAL, "linearisation_iterations", NC_INT, 1, &r->iterations));
     NC(nc_def_var(nc, "frequency", NC_DOUBLE, 1, &dim_f, &v_w));
-    NC(put_text(nc, v_w, "units", "rad s-1"));
-    NC(put_text(nc, v_w, "long_name", "angular frequency"));
+    NC(nc_out_text(nc, v_w, "units", "rad s-1"));
+    NC(nc_out_text(nc, v_w, "long_name", "angular frequency"));
     NC(nc_def_var(nc, "frequency_width", NC_DOUBLE, 1, &dim_f, &v_dw));
-    NC(put_text(nc, v_dw, "units", "rad s-1"));
+    NC(nc_out_text(nc, v_dw, "units", "rad s-1"));
     NC(nc_def_var(nc, "channel", NC_STRING, 1, &dim_c, &v_name));
-    NC(put_text(nc, v_name, "long_name",
-                "channel name as in timeseries.csv (rel_CCC: the "
-                "relative elevation of deck cell CCC, eq. 3)"));
+    NC(nc_out_text(nc, v_name, "long_name",
+                   "channel name as in timeseries.csv (rel_CCC: the "
+                   "relative elevation of deck cell CCC, eq. 3)"));
     dims[0] = dim_c;
     dims[1] = dim_f;
     NC(nc_def_var(nc, "S", NC_DOUBLE, 2, dims, &v_S));
-    NC(put_text(nc, v_S, "long_name", "one-sided response spectral density"));
-    NC(put_text(nc, v_S, "units", "(channel unit)2 s rad-1"));
+    NC(nc_out_text(nc, v_S, "long_name", "one-sided response spectral density"));
+    NC(nc_out_text(nc, v_S, "units", "(channel unit)2 s rad-1"));
     for (int q = 0; q < Q_COUNT; ++q) {
         NC(nc_def_var(nc, qname[q], NC_DOUBLE, 1, &dim_c, &v_q[q]));
-        NC(put_text(nc, v_q[q], "long_name", qlong[q]));
+        NC(nc_out_text(nc, v_q[q], "long_name", qlong[q]));
     }
     NC(nc_enddef(nc));
     NC(nc_put_var_double(nc, v_w, r->w));

@@ -838,6 +838,30 @@ static void along_s(const SweepData* d, int station, double* out) {
     }
 }
 
+/* Copies the window a sweep's case kept around its largest event (DIR/cases/NAME/window.csv)
+ * into PDIR/window.csv, written whole (close_written). 0, or -1 when it could not. */
+static int copy_case_window(const char* dir, const char* name, const char* pdir) {
+    char src[2300], path[2100];
+    snprintf(src, sizeof src, "%s/cases/%s/window.csv", dir, name);
+    snprintf(path, sizeof path, "%s/window.csv", pdir);
+    FILE* in = fopen(src, "rb");
+    FILE* out = in ? fopen(path, "wb") : NULL;
+    if (in && out) {
+        char buf[8192];
+        size_t got;
+        while ((got = fread(buf, 1, sizeof buf, in)) > 0) {
+            fwrite(buf, 1, got, out);
+        }
+    }
+    if (in) {
+        fclose(in);
+    }
+    if (!out) {
+        return -1;
+    }
+    return close_written(out, pdir, "window", "csv") == 0 ? 0 : -1;
+}
+
 /* A bridge sweep's time window: the case with the largest H of any pontoon, at that pontoon,
  * from the window.csv the case kept as it ran. */
 static void plot_sweep_bridge_window(const SweepData* d, const char* dir, const char* pdir) {
@@ -870,22 +894,8 @@ static void plot_sweep_bridge_window(const SweepData* d, const char* dir, const 
                       d->pvar[SD_PV_S][(size_t)best * d->pontoons + k];
     }
     double t = d->pvar[SD_PV_H_MAX_T][(size_t)best * d->pontoons + pontoon];
-    char src[2300], path[2100], title[512];
-    snprintf(src, sizeof src, "%s/cases/%s/window.csv", dir, d->name[best]);
-    snprintf(path, sizeof path, "%s/window.csv", pdir);
-    FILE* in = fopen(src, "rb");
-    FILE* out = in ? fopen(path, "wb") : NULL;
-    if (in && out) {
-        char buf[8192];
-        size_t got;
-        while ((got = fread(buf, 1, sizeof buf, in)) > 0) {
-            fwrite(buf, 1, got, out);
-        }
-    }
-    if (in) {
-        fclose(in);
-    }
-    if (!out || close_written(out, pdir, "window", "csv") != 0) {
+    char title[512];
+    if (copy_case_window(dir, d->name[best], pdir) != 0) {
         return;
     }
     int cols[PLOT_BRIDGE_COLUMNS];
@@ -976,22 +986,7 @@ void plot_sweep(const SweepData* d, const fbSweep* sweep, const char* dir) {
             t = d->var[SD_EV_CLEARANCE_MIN_T][best];
         }
         /* The window each case kept around its largest event while it ran. */
-        char src[2300], path[2100];
-        snprintf(src, sizeof src, "%s/cases/%s/window.csv", dir, d->name[best]);
-        snprintf(path, sizeof path, "%s/window.csv", pdir);
-        FILE* in = fopen(src, "rb");
-        FILE* out = in ? fopen(path, "wb") : NULL;
-        if (in && out) {
-            char buf[8192];
-            size_t got;
-            while ((got = fread(buf, 1, sizeof buf, in)) > 0) {
-                fwrite(buf, 1, got, out);
-            }
-        }
-        if (in) {
-            fclose(in);
-        }
-        if (out && close_written(out, pdir, "window", "csv") == 0) {
+        if (copy_case_window(dir, d->name[best], pdir) == 0) {
             snprintf(title, sizeof title,
                      "case %s: the largest freeboard exceedance, H = %.3f m at "
                      "t = %.2f s",

@@ -11,20 +11,7 @@
 #include <unistd.h>
 
 #include "sweepdata.h"
-
-/* Stops at the first netCDF error with its message. */
-#define NC(call)                                                                                   \
-    do {                                                                                           \
-        int nc_status_ = (call);                                                                   \
-        if (nc_status_ != NC_NOERR) {                                                              \
-            snprintf(msg, msg_size, "%s: netCDF: %s", path, nc_strerror(nc_status_));              \
-            goto fail;                                                                             \
-        }                                                                                          \
-    } while (0)
-
-static int put_text(int nc, int var, const char* name, const char* text) {
-    return nc_put_att_text(nc, var, name, strlen(text), text);
-}
+#include "ncout.h"
 
 /* The CF units of a case key (its schema's unit; none: "1"). */
 static const char* key_units(const char* key) {
@@ -49,30 +36,30 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
     NC(nc_def_dim(nc, "case", (size_t)d->cases, &dim_case));
     NC(nc_def_dim(nc, "group", (size_t)d->groups, &dim_group));
     NC(nc_def_dim(nc, "loads", 2, &dim_loads));
-    NC(put_text(nc, NC_GLOBAL, "Conventions", "CF-1.8"));
-    NC(put_text(nc, NC_GLOBAL, "title",
-                "freeboard sweep: results per case and per group of seeds"));
+    NC(nc_out_text(nc, NC_GLOBAL, "Conventions", "CF-1.8"));
+    NC(nc_out_text(nc, NC_GLOBAL, "title",
+                   "freeboard sweep: results per case and per group of seeds"));
     snprintf(buf, sizeof buf, "freeboard %s", FB_VERSION_STRING);
-    NC(put_text(nc, NC_GLOBAL, "source", buf));
-    NC(put_text(nc, NC_GLOBAL, "history", history));
-    NC(put_text(nc, NC_GLOBAL, "references", "docs/theory.md, Sweeps and extreme statistics"));
+    NC(nc_out_text(nc, NC_GLOBAL, "source", buf));
+    NC(nc_out_text(nc, NC_GLOBAL, "history", history));
+    NC(nc_out_text(nc, NC_GLOBAL, "references", "docs/theory.md, Sweeps and extreme statistics"));
 
     /* The case dimension's coordinate and the per-case identification. */
     NC(nc_def_var(nc, "case", NC_INT, 1, &dim_case, &v_case));
-    NC(put_text(nc, v_case, "long_name", "case number"));
-    NC(put_text(nc, v_case, "units", "1"));
+    NC(nc_out_text(nc, v_case, "long_name", "case number"));
+    NC(nc_out_text(nc, v_case, "units", "1"));
     NC(nc_def_var(nc, "case_name", NC_STRING, 1, &dim_case, &v_name));
-    NC(put_text(nc, v_name, "long_name", "case name (its directory under cases/)"));
+    NC(nc_out_text(nc, v_name, "long_name", "case name (its directory under cases/)"));
     NC(nc_def_var(nc, "status", NC_BYTE, 1, &dim_case, &v_status));
-    NC(put_text(nc, v_status, "long_name", "case status"));
+    NC(nc_out_text(nc, v_status, "long_name", "case status"));
     signed char flags[3] = {0, 1, 2};
     NC(nc_put_att_schar(nc, v_status, "flag_values", NC_BYTE, 3, flags));
-    NC(put_text(nc, v_status, "flag_meanings", "finished failed missing"));
+    NC(nc_out_text(nc, v_status, "flag_meanings", "finished failed missing"));
     NC(nc_def_var(nc, "error", NC_STRING, 1, &dim_case, &v_error));
-    NC(put_text(nc, v_error, "long_name", "error of a failed case"));
+    NC(nc_out_text(nc, v_error, "long_name", "error of a failed case"));
     NC(nc_def_var(nc, "case_group", NC_INT, 1, &dim_case, &v_group));
-    NC(put_text(nc, v_group, "long_name", "group of seeds the case belongs to"));
-    NC(put_text(nc, v_group, "units", "1"));
+    NC(nc_out_text(nc, v_group, "long_name", "group of seeds the case belongs to"));
+    NC(nc_out_text(nc, v_group, "units", "1"));
 
     /* The sweep axes as auxiliary coordinates, per case and per group. */
     for (int i = 0; i < d->coord_count; ++i) {
@@ -80,12 +67,12 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
         NC(nc_def_var(nc, co->name, co->numeric ? NC_DOUBLE : NC_STRING, 1, &dim_case,
                       &v_coord[i]));
         snprintf(buf, sizeof buf, "case key %s (sweep axis %s)", co->key, co->axis);
-        NC(put_text(nc, v_coord[i], "long_name", buf));
+        NC(nc_out_text(nc, v_coord[i], "long_name", buf));
         if (co->numeric) {
-            NC(put_text(nc, v_coord[i], "units", key_units(co->key)));
+            NC(nc_out_text(nc, v_coord[i], "units", key_units(co->key)));
         }
-        NC(put_text(nc, v_coord[i], "case_key", co->key));
-        NC(put_text(nc, v_coord[i], "sweep_axis", co->axis));
+        NC(nc_out_text(nc, v_coord[i], "case_key", co->key));
+        NC(nc_out_text(nc, v_coord[i], "sweep_axis", co->axis));
         NC(nc_put_att_int(nc, v_coord[i], "seed_axis", NC_INT, 1, &co->is_seed));
         size_t n = strlen(coords);
         snprintf(coords + n, sizeof coords - n, " %s", co->name);
@@ -94,13 +81,13 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
             snprintf(name, sizeof name, "group_%s", co->name);
             NC(nc_def_var(nc, name, co->numeric ? NC_DOUBLE : NC_STRING, 1, &dim_group,
                           &v_gcoord[i]));
-            NC(put_text(nc, v_gcoord[i], "long_name", buf));
+            NC(nc_out_text(nc, v_gcoord[i], "long_name", buf));
             if (co->numeric) {
-                NC(put_text(nc, v_gcoord[i], "units", key_units(co->key)));
+                NC(nc_out_text(nc, v_gcoord[i], "units", key_units(co->key)));
             }
         }
     }
-    NC(put_text(nc, NC_GLOBAL, "sweep_coordinates", coords + strlen("case_name")));
+    NC(nc_out_text(nc, NC_GLOBAL, "sweep_coordinates", coords + strlen("case_name")));
 
     /* Per-case statistics. */
     for (int v = 0; v < SD_VARS; ++v) {
@@ -111,16 +98,16 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
         }
         sd_var_info(v, &info);
         NC(nc_def_var(nc, info.name, NC_DOUBLE, 1, &dim_case, &v_data[v]));
-        NC(put_text(nc, v_data[v], "long_name", info.long_name));
-        NC(put_text(nc, v_data[v], "units", info.units));
-        NC(put_text(nc, v_data[v], "coordinates", coords));
+        NC(nc_out_text(nc, v_data[v], "long_name", info.long_name));
+        NC(nc_out_text(nc, v_data[v], "units", info.units));
+        NC(nc_out_text(nc, v_data[v], "coordinates", coords));
     }
 
     /* A bridge: the bridge-wide maxima per case, and the pontoon and station dimensions with
      * their variables. */
     if (d->bridge) {
-        NC(put_text(nc, NC_GLOBAL, "freeboard_bridge",
-                    "per-pontoon (pontoon) and per-girder-station (station) variables"));
+        NC(nc_out_text(nc, NC_GLOBAL, "freeboard_bridge",
+                       "per-pontoon (pontoon) and per-girder-station (station) variables"));
         for (int b = 0; b < 2; ++b) {
             for (int q = 0; q < SD_QUANTITIES; ++q) {
                 const SdQuantity* Q = sd_quantity(d, q);
@@ -129,19 +116,19 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
                 NC(nc_def_var(nc, name, NC_DOUBLE, 1, &dim_case, var));
                 snprintf(buf, sizeof buf, "%s%s", Q->long_name,
                          b ? ", without water-on-deck loads" : "");
-                NC(put_text(nc, *var, "long_name", buf));
-                NC(put_text(nc, *var, "units", Q->units));
-                NC(put_text(nc, *var, "coordinates", coords));
+                NC(nc_out_text(nc, *var, "long_name", buf));
+                NC(nc_out_text(nc, *var, "units", Q->units));
+                NC(nc_out_text(nc, *var, "coordinates", coords));
             }
         }
         NC(nc_def_dim(nc, "pontoon", (size_t)d->pontoons, &dim_pontoon));
         NC(nc_def_dim(nc, "station", (size_t)d->stations, &dim_station));
         NC(nc_def_var(nc, "pontoon", NC_INT, 1, &dim_pontoon, &v_pnum));
-        NC(put_text(nc, v_pnum, "long_name", "pontoon number, from the girder's start"));
-        NC(put_text(nc, v_pnum, "units", "1"));
+        NC(nc_out_text(nc, v_pnum, "long_name", "pontoon number, from the girder's start"));
+        NC(nc_out_text(nc, v_pnum, "units", "1"));
         NC(nc_def_var(nc, "station", NC_INT, 1, &dim_station, &v_snum));
-        NC(put_text(nc, v_snum, "long_name", "girder station number (bridge.force_stations)"));
-        NC(put_text(nc, v_snum, "units", "1"));
+        NC(nc_out_text(nc, v_snum, "long_name", "girder station number (bridge.force_stations)"));
+        NC(nc_out_text(nc, v_snum, "units", "1"));
         for (int v = 0; v < SD_PVARS + SD_SVARS; ++v) {
             SdVarInfo info;
             int pv = v < SD_PVARS;
@@ -154,20 +141,20 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
             dims[0] = dim_case;
             dims[1] = pv ? dim_pontoon : dim_station;
             NC(nc_def_var(nc, info.name, NC_DOUBLE, 2, dims, var));
-            NC(put_text(nc, *var, "long_name", info.long_name));
-            NC(put_text(nc, *var, "units", info.units));
+            NC(nc_out_text(nc, *var, "long_name", info.long_name));
+            NC(nc_out_text(nc, *var, "units", info.units));
         }
     }
 
     /* Per-group statistics over (group, loads). */
     NC(nc_def_var(nc, "group", NC_INT, 1, &dim_group, &v_gnum));
-    NC(put_text(nc, v_gnum, "long_name",
-                "group of seeds (same sea state, heading and other axes)"));
-    NC(put_text(nc, v_gnum, "units", "1"));
+    NC(nc_out_text(nc, v_gnum, "long_name",
+                   "group of seeds (same sea state, heading and other axes)"));
+    NC(nc_out_text(nc, v_gnum, "units", "1"));
     NC(nc_def_var(nc, "group_label", NC_STRING, 1, &dim_group, &v_glabel));
-    NC(put_text(nc, v_glabel, "long_name", "the group's axis values"));
+    NC(nc_out_text(nc, v_glabel, "long_name", "the group's axis values"));
     NC(nc_def_var(nc, "loads", NC_STRING, 1, &dim_loads, &v_loads));
-    NC(put_text(nc, v_loads, "long_name", "with or without the water-on-deck loads (baseline)"));
+    NC(nc_out_text(nc, v_loads, "long_name", "with or without the water-on-deck loads (baseline)"));
     dims[0] = dim_group;
     dims[1] = dim_loads;
     for (int q = 0; q < SD_QUANTITIES; ++q) {
@@ -176,12 +163,12 @@ int sd_write_nc(const SweepData* d, const char* path, const char* history, char*
             snprintf(name, sizeof name, "extreme_%s_%s", Q->name, sd_gstat_name(k));
             NC(nc_def_var(nc, name, NC_DOUBLE, 2, dims, &v_gstat[q][k]));
             snprintf(buf, sizeof buf, "%s: %s", Q->long_name, sd_gstat_long_name(k));
-            NC(put_text(nc, v_gstat[q][k], "long_name", buf));
-            NC(put_text(nc, v_gstat[q][k], "units",
-                        sd_gstat_is_count(k)  ? "1"
-                        : sd_gstat_is_rate(k) ? "h-1"
-                                              : Q->units));
-            NC(put_text(nc, v_gstat[q][k], "coordinates", "group_label loads"));
+            NC(nc_out_text(nc, v_gstat[q][k], "long_name", buf));
+            NC(nc_out_text(nc, v_gstat[q][k], "units",
+                           sd_gstat_is_count(k)  ? "1"
+                           : sd_gstat_is_rate(k) ? "h-1"
+                                                 : Q->units));
+            NC(nc_out_text(nc, v_gstat[q][k], "coordinates", "group_label loads"));
         }
     }
     NC(nc_enddef(nc));
