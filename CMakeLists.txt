@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(freeboard VERSION 0.1.0 LANGUAGES C)
+project(freeboard VERSION 0.2.0 LANGUAGES C)
 
 # Options, all prefixed FB_.
 option(FB_BUILD_TESTS "Build the cmocka test suite" ON)
@@ -91,7 +91,7 @@ set(FB_SOURCES_structure
   src/structure/beam_element.c
   src/structure/beam_band.c
   src/structure/beam_modes.c
-  src/structure/bridge_build.c
+  src/structure/bridge.c
 )
 set(FB_SOURCES_physics
   src/physics/geometry.c
@@ -212,7 +212,14 @@ endforeach()
 
 add_library(freeboard SHARED ${FB_OBJECTS})
 add_library(freeboard_static STATIC ${FB_OBJECTS})
-set_target_properties(freeboard PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# The soname: the major version, and while it is 0 the minor one too (an 0.x release may change
+# the ABI: 0.2 renamed and moved public functions, docs/architecture.md "Public headers").
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(FB_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(FB_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+set_target_properties(freeboard PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${FB_SOVERSION})
 set_target_properties(freeboard_static PROPERTIES OUTPUT_NAME freeboard)
 foreach(lib freeboard freeboard_static)
   target_include_directories(${lib} PUBLIC

@@ -155,13 +155,13 @@ static Figures measure(int pontoons, double budget) {
     }
     f.modes = now() - t0;
     f.t1 = modes[0].period;
-    f.dir1 = fb_beam_direction_str(modes[0].direction);
+    f.dir1 = fb_beam_direction_name(modes[0].direction);
     if (pontoons == 0) {
         printf("default bridge, lowest 20 modes (girder, pontoon mass and hydrostatics, no added "
                "mass):\n");
         for (int i = 0; i < 20; ++i) {
             printf("  %2d  T %8.2f s  %-10s (vertical %.3f, horizontal %.3f, torsion %.3f)\n",
-                   i + 1, modes[i].period, fb_beam_direction_str(modes[i].direction),
+                   i + 1, modes[i].period, fb_beam_direction_name(modes[i].direction),
                    modes[i].share[0], modes[i].share[1], modes[i].share[2]);
         }
     }

@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include <freeboard/wave_field.h>
 #include <freeboard/waves.h>
 
 #include "bench_common.h"

@@ -5,6 +5,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include <freeboard/waves_io.h>
 #include <freeboard/waves.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);

@@ -17,6 +17,7 @@
 #include <cmocka.h>
 
 #include <freeboard/beam.h>
+#include <freeboard/bridge.h>
 #include <freeboard/hydro.h>
 
 #define PI 3.14159265358979323846
@@ -927,7 +928,7 @@ static void test_default_bridge(void** state) {
         near(modes[i].share[0] + modes[i].share[1] + modes[i].share[2], 1.0, 1e-12, "shares");
     }
     assert_int_equal(modes[0].direction, FB_BEAM_VERTICAL);
-    assert_string_equal(fb_beam_direction_str(FB_BEAM_TORSION), "torsion");
+    assert_string_equal(fb_beam_direction_name(FB_BEAM_TORSION), "torsion");
     fb_bridge_destroy(br);
 
     /* Columns as beam elements: the column foot is its own node with dofs. */

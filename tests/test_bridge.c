@@ -1030,7 +1030,7 @@ static void test_energy(void** state) {
     }
     print_message("energy: first mode %.3f s (%s), E0 %.6g J, largest drift %.3g relative over "
                   "%ld steps\n",
-                  mode.period, fb_beam_direction_str(mode.direction), e0, drift / e0,
+                  mode.period, fb_beam_direction_name(mode.direction), e0, drift / e0,
                   fb_bridge_sim_step_count(m));
     assert_true(e0 > 0.0);
     assert_true(drift <= 1e-9 * e0);
@@ -1155,7 +1155,7 @@ static void test_memory_energy(void** state) {
     double rate = log(e[5] / e[PERIODS]) / (PERIODS - 5);
     print_message("memory decay: first mode %.3f s (%s), E0 %.6g J, after 1, 5, 20 periods %.6f, "
                   "%.6f, %.6f of it, largest rise %.3g\n",
-                  mode.period, fb_beam_direction_str(mode.direction), e[0], e[1] / e[0],
+                  mode.period, fb_beam_direction_name(mode.direction), e[0], e[1] / e[0],
                   e[5] / e[0], e[PERIODS] / e[0], rise / e[0]);
     print_message("  decay per period from 5 to 20 periods %.5f, 4 pi zeta from B(w) at the mode "
                   "%.5f (zeta %.5f)\n",

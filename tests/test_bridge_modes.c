@@ -261,8 +261,8 @@ static void test_rigid_body_fixed(void** state) {
             assert_true(isnan(modes[0].omega_added));
         }
     }
-    assert_string_equal(fb_modes_added_mass_str(FB_MODES_ITERATED), "iterated");
-    assert_string_equal(fb_modes_added_mass_str(FB_MODES_INFINITE), "infinite");
+    assert_string_equal(fb_bridge_modes_added_mass_name(FB_MODES_ITERATED), "iterated");
+    assert_string_equal(fb_bridge_modes_added_mass_name(FB_MODES_INFINITE), "infinite");
     fb_beam_destroy(beam);
     fb_radiation_free(&table);
 }
@@ -419,7 +419,7 @@ static void test_bridge(void** state) {
                       "MAC %.4f, %s\n",
                       r + 1, it[r].mode.period, cst[r].mode.period, fx[r].mode.period,
                       it[r].iterations, it[r].mac_start,
-                      fb_beam_direction_str(it[r].mode.direction));
+                      fb_beam_direction_name(it[r].mode.direction));
         assert_true(fabs(fx[r].mode.period - it[r].mode.period) <= 1e-9 * it[r].mode.period);
         /* The added mass is larger than A_inf at every frequency: longer periods. */
         assert_true(it[r].mode.period >= cst[r].mode.period * (1.0 - 1e-12));

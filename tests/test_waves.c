@@ -12,6 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <freeboard/wave_field.h>
+#include <freeboard/waves_io.h>
 #include <freeboard/case.h>
 #include <freeboard/deck.h>
 #include <freeboard/waves.h>

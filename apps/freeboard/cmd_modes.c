@@ -99,7 +99,7 @@ static int modes_choice(const CliArgs* args, const fbCaseDef* def, int wamit,
                   "--added-mass %s needs frequency-dependent added mass A(w), and the case has "
                   "none: give hydro.wamit (WAMIT .1 file), or use --added-mass constant (the "
                   "case's hydro.added_mass)",
-                  fb_modes_added_mass_str(md->added_mass));
+                  fb_bridge_modes_added_mass_name(md->added_mass));
         return CLI_EXIT_ERROR;
     }
     if (md->added_mass == FB_MODES_CONSTANT && wamit) {
@@ -276,10 +276,10 @@ static int run_modes(const CliArgs* args) {
         fprintf(mf.stream,
                 "%d,%.15g,%.15g,%s,%.6f,%.6f,%.6f,%s,%.15g,%d,%d,%.3e,%.15g,%.6f,%d,%.3e\n", r + 1,
                 m->mode.period, m->mode.omega / (2.0 * 3.14159265358979323846),
-                fb_beam_direction_str(m->mode.direction), m->mode.share[0], m->mode.share[1],
-                m->mode.share[2], fb_modes_added_mass_str(md.added_mass), period_of(m->omega_added),
-                m->iterations, m->converged, m->change, period_of(m->omega_start), m->mac_start,
-                m->outside_table, m->residual);
+                fb_beam_direction_name(m->mode.direction), m->mode.share[0], m->mode.share[1],
+                m->mode.share[2], fb_bridge_modes_added_mass_name(md.added_mass),
+                period_of(m->omega_added), m->iterations, m->converged, m->change,
+                period_of(m->omega_start), m->mac_start, m->outside_table, m->residual);
     }
     snprintf(path, sizeof path, "%s/shapes.csv", dir);
     if (fb_atomic_open(&sf, path, msg, sizeof msg) != FB_OK) {
@@ -328,7 +328,7 @@ static int run_modes(const CliArgs* args) {
         const fbBridgeMode* m = modes + r;
         printf("  %4d %12.4f %12.5f  %-10s %8.3f %8.3f %8.3f", r + 1, m->mode.period,
                m->mode.omega / (2.0 * 3.14159265358979323846),
-               fb_beam_direction_str(m->mode.direction), m->mode.share[0], m->mode.share[1],
+               fb_beam_direction_name(m->mode.direction), m->mode.share[0], m->mode.share[1],
                m->mode.share[2]);
         if (iterated) {
             printf(" %10.4f %5d %9s %10.4f %6.3f %9.1e", period_of(m->omega_added), m->iterations,

@@ -39,7 +39,7 @@ typedef enum fbModesAddedMass {
 } fbModesAddedMass;
 
 /** The name of a choice: "constant", "infinite", "fixed", "iterated". Static storage. */
-FB_API const char* fb_modes_added_mass_str(fbModesAddedMass choice);
+FB_API const char* fb_bridge_modes_added_mass_name(fbModesAddedMass choice);
 
 /** A body whose frequency-dependent added mass enters the modes. */
 typedef struct fbModesBody {

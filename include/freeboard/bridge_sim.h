@@ -24,6 +24,7 @@
 #include <stddef.h>
 
 #include <freeboard/beam.h>
+#include <freeboard/bridge.h>
 #include <freeboard/export.h>
 #include <freeboard/sim.h>
 #include <freeboard/status.h>

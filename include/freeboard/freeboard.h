@@ -21,12 +21,15 @@
 #include <freeboard/hydro.h>
 #include <freeboard/radiation_ss.h>
 #include <freeboard/wamit.h>
+#include <freeboard/wave_field.h>
 #include <freeboard/waves.h>
+#include <freeboard/waves_io.h>
 #include <freeboard/sim.h>
 #include <freeboard/run.h>
 #include <freeboard/extremes.h>
 #include <freeboard/sweep.h>
 #include <freeboard/beam.h>
+#include <freeboard/bridge.h>
 #include <freeboard/bridge_sim.h>
 #include <freeboard/bridge_modes.h>
 #include <freeboard/bridge_run.h>

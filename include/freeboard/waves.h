@@ -229,51 +229,6 @@ FB_API double fb_waves_m0_target(const fbWaves* waves);
  * sentence a line, into buf (may be NULL). Returns the number of warnings. */
 FB_API int fb_waves_warnings(const fbWaves* waves, char* buf, size_t size);
 
-/* ---- The field at points --------------------------------------------------------------- */
-
-/** Points where the waves are wanted, with their filters and scratch: one caller's state. */
-typedef struct fbWaveField fbWaveField;
-
-/** fb_wave_field_create flags: FB_WAVE_FIELD_STEP precomputes each point's complex amplitudes
- * (16 bytes per point and component) for fb_wave_field_elevation / _kinematics; without it only
- * fb_wave_field_record may be called (memory: the points alone). */
-#define FB_WAVE_FIELD_STEP 1
-
-/** Makes a field at n points (x[i], y[i]) [m] in the global frame. `nu` (may be NULL) is a
- * linear filter: n * count factors [-], row-major by point, multiplying component j at point
- * i before summation (e.g. fb_waves_nu_per_component). The model must outlive the field.
- * Returns FB_ERR_INVALID (n < 1, non-finite x, y or nu), FB_ERR_NOMEM. */
-FB_API fbStatus fb_wave_field_create(const fbWaves* waves, int n, const double* x, const double* y,
-                                     const double* nu, int flags, fbWaveField** out, char* msg,
-                                     size_t msg_size);
-
-/** Frees a field. NULL is allowed. */
-FB_API void fb_wave_field_destroy(fbWaveField* field);
-
-/** Number of points of a field. */
-FB_API int fb_wave_field_count(const fbWaveField* field);
-
-/** Elevation [m] at every point at time t [s] (step path; needs FB_WAVE_FIELD_STEP). */
-FB_API void fb_wave_field_elevation(fbWaveField* field, double t, double* zeta);
-
-/** Elevation [m], particle velocity [m/s] and acceleration [m/s^2] (x, y, z components) at
- * every point i at depth z[i] [m, z up from the mean level] at time t [s], linear theory;
- * above the mean level with the model's stretching; above the surface (z > zeta) zero. Any of
- * zeta, vel, acc may be NULL. Needs FB_WAVE_FIELD_STEP. */
-FB_API void fb_wave_field_kinematics(fbWaveField* field, double t, const double* z, double* zeta,
-                                     double (*vel)[3], double (*acc)[3]);
-
-/** Elevation records at every point: out[s * n + i] [m] at t0 + s dt, s = 0..samples-1 (time
- * major), by one inverse FFT over the repeat period per point (FFTW, planned with
- * FFTW_ESTIMATE). Memory: the caller's block plus 16 repeat periods of scratch, kept in the field
- * (with the plan) from call to call; call it block after block for long records (each block
- * costs one transform per point). When T_rep / dt is not a whole number, or the block is so
- * short that summing is cheaper, the components are summed directly instead (same values). Returns
- * FB_ERR_INVALID when dt exceeds fb_waves_max_dt or samples < 1, FB_ERR_NOMEM. Not to be called
- * from two threads at once (the FFTW planner is not thread-safe). */
-FB_API fbStatus fb_wave_field_record(fbWaveField* field, double t0, double dt, int samples,
-                                     double* out, char* msg, size_t msg_size);
-
 /** Number of FFT points T_rep / dt used by fb_wave_field_record for dt, or 0 when dt does not
  * divide the repeat period (within 1e-9 relative). */
 FB_API long fb_waves_fft_size(const fbWaves* waves, double dt);
@@ -285,35 +240,6 @@ FB_API long fb_waves_fft_size(const fbWaves* waves, double dt);
  * pairs taken from outside the table. */
 FB_API long fb_waves_nu_per_component(const fbWaves* waves, int n, const unsigned char* region,
                                       double axis_deg, double* nu);
-
-/* ---- Loading tables (io: reads files) ------------------------------------------------------ */
-
-/** Reads a spectrum table: CSV with a header line naming columns `w` [rad/s] and `S`
- * [m^2 s/rad] (other columns ignored; '#' lines and blank lines skipped). Returns FB_ERR_IO, or
- * FB_ERR_PARSE / FB_ERR_INVALID with "path:line: sentence" in msg. Free with
- * fb_spectrum_table_destroy. */
-FB_API fbStatus fb_spectrum_table_read(const char* path, fbSpectrumTable** out, char* msg,
-                                       size_t msg_size);
-
-/** As fb_spectrum_table_read, from text in memory (need not be zero-terminated). */
-FB_API fbStatus fb_spectrum_table_parse(const char* text, size_t length, const char* name,
-                                        fbSpectrumTable** out, char* msg, size_t msg_size);
-
-/** Frees a table. NULL is allowed. */
-FB_API void fb_spectrum_table_destroy(fbSpectrumTable* table);
-
-/** The tables a definition needs. */
-typedef struct fbWaveTables fbWaveTables;
-
-/** Reads every spectrum_file of a definition (relative paths relative to the directory of
- * `case_path`, which may be NULL) and points the definition's `table` fields at them. The
- * tables must outlive fb_waves_create (not the model: it copies them). Free with
- * fb_wave_tables_destroy. *out is NULL when no table is needed. */
-FB_API fbStatus fb_wave_tables_load(fbWaveDef* def, const char* case_path, fbWaveTables** out,
-                                    char* msg, size_t msg_size);
-
-/** Frees tables. NULL is allowed. */
-FB_API void fb_wave_tables_destroy(fbWaveTables* tables);
 
 /* ---- The frequency domain ---------------------------------------------------------------- */
 

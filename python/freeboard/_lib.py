@@ -39,9 +39,9 @@ MSG_SIZE = 4096
 if sys.platform == "win32":
     _NAMES = ("libfreeboard.dll", "freeboard.dll")
 elif sys.platform == "darwin":
-    _NAMES = ("libfreeboard.dylib", "libfreeboard.0.dylib")
+    _NAMES = ("libfreeboard.dylib", "libfreeboard.0.2.dylib")
 else:
-    _NAMES = ("libfreeboard.so", "libfreeboard.so.0")
+    _NAMES = ("libfreeboard.so", "libfreeboard.so.0.2")
 
 
 class FreeboardError(RuntimeError):

@@ -1,5 +1,6 @@
 /* Flat entry points for foreign-function callers (include/freeboard/flat.h): a thin layer over
  * the public API, no physics of its own. */
+#include <freeboard/waves_io.h>
 #include <freeboard/flat.h>
 
 #include <math.h>

@@ -57,7 +57,8 @@ typedef struct fbRange {
 #define FB_RANGE_SECTION_SHEAR FB_RANGE_NON_NEGATIVE /* GAy, GAz [N] (0: no shear deformation) */
 #define FB_RANGE_SECTION_MASS FB_RANGE_NON_NEGATIVE  /* mass [kg/m], polar [kg m^2/m] */
 
-/* ---- fbBridgeDef (beam.h) -------------------------------------------------------------------- */
+/* ---- fbBridgeDef (bridge.h) --------------------------------------------------------------------
+ */
 
 #define FB_RANGE_BRIDGE_LENGTH FB_RANGE_POSITIVE                   /* length [m], resolved */
 #define FB_RANGE_BRIDGE_ELEMENTS_PER_SPAN FB_RANGE_CLOSED(4, 1000) /* elements_per_span */

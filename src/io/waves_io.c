@@ -2,6 +2,7 @@
  * S [m^2 s/rad], and the loading of every table a wave definition names.
  */
 #include <freeboard/waves.h>
+#include <freeboard/waves_io.h>
 
 #include "textfile.h"
 

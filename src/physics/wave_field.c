@@ -14,6 +14,7 @@
 
 #include <freeboard/deck.h>
 #include <freeboard/extremes.h>
+#include <freeboard/wave_field.h>
 #include <freeboard/waves.h>
 
 #include "internal.h"

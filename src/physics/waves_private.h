@@ -6,6 +6,7 @@
 
 #include <fftw3.h>
 
+#include <freeboard/wave_field.h>
 #include <freeboard/waves.h>
 
 #define PI 3.14159265358979323846

@@ -1,4 +1,5 @@
 /* A prepared run of a bridge case, its channels, statistics and summary (bridge_run.h). */
+#include <freeboard/waves_io.h>
 #include <freeboard/bridge_run.h>
 #include <freeboard/run.h>
 #include "bridge_run_private.h"

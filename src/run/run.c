@@ -1,5 +1,6 @@
 /* A prepared simulation of a case and the statistics of its channels (io + engine). */
 #define _POSIX_C_SOURCE 200809L /* getcwd */
+#include <freeboard/waves_io.h>
 #include <freeboard/run.h>
 #include <freeboard/coefficients.h>
 #include <freeboard/wamit.h>

@@ -1,5 +1,6 @@
 /* The frequency domain of a case (spectral.h, fb_spectral_case): the case resolved as the time
  * domain resolves it, its files read, the grid of components and the baseline model built. */
+#include <freeboard/waves_io.h>
 #include <freeboard/spectral.h>
 
 #include <math.h>

@@ -32,7 +32,7 @@
 #define INVERSE_RESIDUAL 1e-8
 #define INVERSE_SAFETY 10.0
 
-const char* fb_modes_added_mass_str(fbModesAddedMass choice) {
+const char* fb_bridge_modes_added_mass_name(fbModesAddedMass choice) {
     switch (choice) {
         case FB_MODES_CONSTANT:
             return "constant";
@@ -407,7 +407,7 @@ fbStatus fb_bridge_modes_solve(const fbBeam* beam, const fbBeamBand* K, const fb
         if (!r || r->count < 1) {
             return fb_fail(FB_ERR_INVALID, msg, msg_size,
                            "modes: body %d has no table of A(w) (the %s added mass needs one)",
-                           b + 1, fb_modes_added_mass_str(choice));
+                           b + 1, fb_bridge_modes_added_mass_name(choice));
         }
         if (bodies[b].node < 0 || bodies[b].node >= fb_beam_node_count(beam)) {
             return fb_fail(FB_ERR_INVALID, msg, msg_size, "modes: body %d has no node %d", b + 1,
@@ -418,7 +418,7 @@ fbStatus fb_bridge_modes_solve(const fbBeam* beam, const fbBeamBand* K, const fb
     if (choice != FB_MODES_CONSTANT && body_count < 1) {
         return fb_fail(FB_ERR_INVALID, msg, msg_size,
                        "modes: the %s added mass needs bodies with tables of A(w)",
-                       fb_modes_added_mass_str(choice));
+                       fb_bridge_modes_added_mass_name(choice));
     }
     if (choice == FB_MODES_INFINITE && !all_inf) {
         return fb_fail(FB_ERR_INVALID, msg, msg_size,
@@ -518,7 +518,7 @@ fbStatus fb_bridge_modes(const fbBridgeSim* model, const fbRadiation* radiation,
     if (!radiation) {
         return fb_fail(FB_ERR_INVALID, msg, msg_size,
                        "modes: the %s added mass needs frequency-dependent A(w) (hydro.wamit)",
-                       fb_modes_added_mass_str(def->added_mass));
+                       fb_bridge_modes_added_mass_name(def->added_mass));
     }
 
     /* M0: the model's mass without the added mass each pontoon was built with; each pontoon a

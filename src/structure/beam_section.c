@@ -179,7 +179,7 @@ int fb_beam_section_valid(const fbBeamSection* s) {
     return fb_beam_section_check(s, "", NULL, 0) == FB_OK;
 }
 
-const char* fb_beam_direction_str(fbBeamDirection direction) {
+const char* fb_beam_direction_name(fbBeamDirection direction) {
     switch (direction) {
         case FB_BEAM_VERTICAL:
             return "vertical";

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <freeboard/beam.h>
+#include <freeboard/bridge.h>
 
 #include "beam_private.h"
 #include "internal.h"
