@@ -48,3 +48,7 @@ add_test(NAME keys_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/keys_doc.sh
 # The library's layers: every include of src/ and include/ within its layer or below
 # (tests/tools/check_layers.py), and the check itself fails on a violation.
 add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh ${PROJECT_SOURCE_DIR})
+
+# docs/architecture.md: no table cell over 300 characters (tests/tools/check_doc_tables.py), and
+# the check itself fails on a cell of 301.
+add_test(NAME architecture_doc COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/architecture_doc.sh ${PROJECT_SOURCE_DIR})
