@@ -119,6 +119,13 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
     "-O3;-ffast-math;-fopenmp-simd;-DFB_VMATH_SIMD")
 endif()
 
+# The shallow-water deck (src/swe.c): -O3's vectoriser and sqrt without errno (neither changes
+# a result); its face fluxes are in four-lane vectors, built for AVX2 too and chosen at load time,
+# whose inline helpers pass 32-byte vectors (-Wno-psabi: no function of another file takes one).
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/swe.c PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-Wno-psabi")
+endif()
+
 # Where the library finds its data (src/datadir.c): beside itself as installed, else the source
 # tree's data/ (an uninstalled build), else the install prefix's.
 file(RELATIVE_PATH FB_LIB_TO_DATA "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${CMAKE_INSTALL_DATADIR}/freeboard")

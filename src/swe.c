@@ -72,6 +72,14 @@ struct fbSwe {
     double *wet_x, *wet_y, *wet_cap;
 };
 
+/* What a face gives the rates of its two cells, per face (x faces numbered as fbSwe.xtype, y
+ * faces as ytype): the low cell takes -m, -gl, -t and +r, the high cell +m, +gr, +t and +r (m
+ * volume [m^3/s], gl and gr normal momentum, t tangential momentum [m^4/s^2], r the aperture
+ * times the wave speed [m^2/s]). Only the faces a sub-step evaluates are written. */
+typedef struct FaceFlux {
+    double *m, *gl, *gr, *t, *r;
+} FaceFlux;
+
 struct fbSweState {
     int n, np, ny;
     double t;            /* time [s] */
@@ -88,7 +96,9 @@ struct fbSweState {
     double *rm1, *rx1, *ry1; /* ... of the second stage */
     double* rate;            /* sum of aperture times wave speed per cell [m^2/s] */
     double *pu, *pv, *pe;    /* primitive velocities and surface of a stage */
-    double* rec;             /* reconstructed face values, REC per cell */
+    double* rec;             /* reconstructed face values: REC planes of n cells */
+    double* rp[REC];         /* the planes: rp[q][k] is value q of cell k (see reconstruct) */
+    FaceFlux xf, yf;         /* each face's contributions to its two cells (see face_fluxes) */
     int *wmin, *wmax;        /* per row: extent of wet cells (wmin > wmax: none) */
     int *emin, *emax;        /* per row: extent of edge cells that may take inflow this step */
     int *lo, *hi;            /* per row: active range of the current sub-step */
@@ -274,46 +284,214 @@ static inline double dmax(double a, double b) {
     return a > b ? a : b;
 }
 
-/* HLL flux between two face states in the face's normal frame (un normal, ut tangential
- * velocity), with the tangential momentum upwinded by the mass flux. smax: the largest wave
- * speed [m/s]. */
-static inline void hll(double hl, double ul, double vl, double hr, double ur, double vr, double g,
-                       double* fm, double* fn, double* ft, double* smax) {
-    if (hl <= 0.0 && hr <= 0.0) {
-        *fm = *fn = *ft = *smax = 0.0;
-        return;
-    }
-    double cl = sqrt(g * hl), cr = sqrt(g * hr);
-    double sl, sr;
-    if (hl <= 0.0) {
-        sl = ur - 2.0 * cr;
-        sr = ur + cr;
-    } else if (hr <= 0.0) {
-        sl = ul - cl;
-        sr = ul + 2.0 * cl;
-    } else {
-        sl = dmin(ul - cl, ur - cr);
-        sr = dmax(ul + cl, ur + cr);
-    }
-    double ql = hl * ul, qr = hr * ur;
-    double pl = 0.5 * g * hl * hl, pr = 0.5 * g * hr * hr;
-    double m, mom;
-    if (sl >= 0.0) {
-        m = ql;
-        mom = ql * ul + pl;
-    } else if (sr <= 0.0) {
-        m = qr;
-        mom = qr * ur + pr;
-    } else {
-        double inv = 1.0 / (sr - sl);
-        m = (sr * ql - sl * qr + sl * sr * (hr - hl)) * inv;
-        mom = (sr * (ql * ul + pl) - sl * (qr * ur + pr) + sl * sr * (qr - ql)) * inv;
-    }
-    *fm = m;
-    *fn = mom;
-    *ft = m * (m >= 0.0 ? vl : vr);
-    *smax = dmax(fabs(sl), fabs(sr));
+/* The inner faces of a run of n consecutive faces f0 + t (t < n), each between the cells
+ * a0 + t (low side) and b0 + t (high side), into F: hydrostatic reconstruction (Audusse et al.)
+ * and HLL through the aperture ap[t] (the HLL flux in the face's normal frame, the tangential
+ * momentum upwinded by the mass flux, and the largest wave speed), and the cells' own pressure
+ * over the face's whole length len, scaled with the cells' capacities. P: the 8 planes of the
+ * face's direction (see reconstruct). Every face of the run is taken as inner (the caller
+ * writes the others over it). With GCC or Clang four faces at a time in vectors: the branches
+ * of the scalar form are selections between values computed on every path, and each lane does
+ * the scalar operations in the scalar order (the square roots lane by lane), so the values are
+ * the scalar form's bit for bit; with GCC on Linux built for AVX2 too, the clone chosen when
+ * the library loads (as in beam.c). Else the scalar form. */
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) && !defined(__clang__)
+#define FB_SWE_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define FB_SWE_CLONES
+#endif
+#if defined(__GNUC__)
+typedef double fbSweV4 __attribute__((vector_size(32)));
+typedef long long fbSweM4 __attribute__((vector_size(32)));
+
+/* m ? a : b lane by lane (m: all ones or zeros). */
+static inline fbSweV4 vsel(fbSweM4 m, fbSweV4 a, fbSweV4 b) {
+    return (fbSweV4)(((fbSweM4)a & m) | ((fbSweM4)b & ~m));
 }
+static inline fbSweV4 vmax(fbSweV4 a, fbSweV4 b) {
+    return vsel(a > b, a, b); /* dmax */
+}
+static inline fbSweV4 vmin(fbSweV4 a, fbSweV4 b) {
+    return vsel(a < b, a, b); /* dmin */
+}
+static inline fbSweV4 vabs(fbSweV4 a) {
+    const fbSweM4 nosign = {LLONG_MAX, LLONG_MAX, LLONG_MAX, LLONG_MAX};
+    return (fbSweV4)((fbSweM4)a & nosign);
+}
+static inline fbSweV4 vsqrt(fbSweV4 a) {
+    fbSweV4 r;
+    for (int l = 0; l < 4; ++l) {
+        r[l] = sqrt(a[l]);
+    }
+    return r;
+}
+/* The first m values at p (m <= 4); lanes m..3 of a partial block are zero (two dry cells:
+ * finite, and not stored). */
+static inline fbSweV4 vload(const double* p, int m) {
+    if (m == 4) {
+        fbSweV4 v;
+        memcpy(&v, p, sizeof v);
+        return v;
+    }
+    /* Lane by lane in registers (not through memory, which would stall the vector load). */
+    fbSweV4 v = {p[0], m > 1 ? p[1] : 0.0, m > 2 ? p[2] : 0.0, 0.0};
+    return v;
+}
+static inline void vstore(double* p, fbSweV4 v, int m) {
+    if (m == 4) {
+        memcpy(p, &v, sizeof v);
+    } else {
+        for (int l = 0; l < m; ++l) {
+            p[l] = v[l];
+        }
+    }
+}
+
+/* base[idx .. idx + m - 1], lanes outside base[0 .. n - 1] zero. */
+static inline fbSweV4 vload_in(const double* base, int idx, int m, int n) {
+    if (idx >= 0 && idx + m <= n) {
+        return vload(base + idx, m);
+    }
+    double x[4];
+    for (int l = 0; l < 4; ++l) {
+        x[l] = l < m && idx + l >= 0 && idx + l < n ? base[idx + l] : 0.0;
+    }
+    fbSweV4 v = {x[0], x[1], x[2], x[3]};
+    return v;
+}
+
+/* minmod lane by lane, as minmod. */
+static inline fbSweV4 vminmod(fbSweV4 a, fbSweV4 b) {
+    const fbSweM4 sign = {LLONG_MIN, LLONG_MIN, LLONG_MIN, LLONG_MIN};
+    const fbSweV4 half = {0.5, 0.5, 0.5, 0.5};
+    fbSweV4 fa = vabs(a), fb = vabs(b);
+    fbSweV4 sa = (fbSweV4)(((fbSweM4)a & sign) | (fbSweM4)half);
+    fbSweV4 sb = (fbSweV4)(((fbSweM4)b & sign) | (fbSweM4)half);
+    return (sa + sb) * vmin(fa, fb);
+}
+
+/* The faces t .. t + m - 1 of inner_fluxes' run. */
+static inline __attribute__((always_inline)) void face_block(const double* const* P, int a, int b,
+                                                             int fi, int m, const double* kappa,
+                                                             const double* aperture, double len,
+                                                             double g, const FaceFlux* F) {
+    const fbSweV4 zero = {0.0, 0.0, 0.0, 0.0};
+    {
+        /* The depths at the face over the higher of the two beds. */
+        fbSweV4 hl = vload(P[1] + a, m), hr = vload(P[0] + b, m);
+        fbSweV4 bl = vload(P[3] + a, m) - hl, br = vload(P[2] + b, m) - hr;
+        fbSweV4 ul = vload(P[5] + a, m), ur = vload(P[4] + b, m);
+        fbSweV4 vl = vload(P[7] + a, m), vr = vload(P[6] + b, m);
+        fbSweV4 ap = vload(aperture + fi, m);
+        fbSweV4 bm = vmax(bl, br);
+        fbSweV4 hls = vmax(zero, hl + bl - bm), hrs = vmax(zero, hr + br - bm);
+
+        /* HLL between (hls, ul, vl) and (hrs, ur, vr): the wave speeds (a dry side takes the
+         * other's dry front), the flux of the side a supersonic flow comes from or the
+         * averaged one; zero when both sides are dry. */
+        fbSweV4 cl = vsqrt(g * hls), cr = vsqrt(g * hrs);
+        fbSweM4 ldry = hls <= 0.0, rdry = hrs <= 0.0;
+        fbSweV4 sl = vsel(ldry, ur - 2.0 * cr, vsel(rdry, ul - cl, vmin(ul - cl, ur - cr)));
+        fbSweV4 sr = vsel(ldry, ur + cr, vsel(rdry, ul + 2.0 * cl, vmax(ul + cl, ur + cr)));
+        fbSweV4 ql = hls * ul, qr = hrs * ur;
+        fbSweV4 pl = 0.5 * g * hls * hls, pr = 0.5 * g * hrs * hrs;
+        fbSweV4 inv = 1.0 / (sr - sl);
+        fbSweV4 mh = (sr * ql - sl * qr + sl * sr * (hrs - hls)) * inv;
+        fbSweV4 nh = (sr * (ql * ul + pl) - sl * (qr * ur + pr) + sl * sr * (qr - ql)) * inv;
+        fbSweM4 left = sl >= 0.0, right = sr <= 0.0, both = ldry & rdry;
+        fbSweV4 fm = vsel(left, ql, vsel(right, qr, mh));
+        fbSweV4 fn = vsel(left, ql * ul + pl, vsel(right, qr * ur + pr, nh));
+        fbSweV4 ft = fm * vsel(fm >= 0.0, vl, vr);
+        fbSweV4 sm = vmax(vabs(sl), vabs(sr));
+        fm = vsel(both, zero, fm);
+        fn = vsel(both, zero, fn);
+        ft = vsel(both, zero, ft);
+        sm = vsel(both, zero, sm);
+
+        /* The normal momentum each side takes; nothing at all when both cells are dry. */
+        fbSweV4 ka = vload(kappa + a, m), kb = vload(kappa + b, m);
+        fbSweV4 gl = ka * len * 0.5 * g * hl * hl + ap * (fn - 0.5 * g * hls * hls);
+        fbSweV4 gr = kb * len * 0.5 * g * hr * hr + ap * (fn - 0.5 * g * hrs * hrs);
+        fbSweM4 dry = (hl <= 0.0) & (hr <= 0.0);
+        vstore(F->m + fi, vsel(dry, zero, ap * fm), m);
+        vstore(F->gl + fi, vsel(dry, zero, gl), m);
+        vstore(F->gr + fi, vsel(dry, zero, gr), m);
+        vstore(F->t + fi, vsel(dry, zero, ap * ft), m);
+        vstore(F->r + fi, vsel(dry, zero, ap * sm), m);
+    }
+}
+
+FB_SWE_CLONES static void inner_fluxes(int n, const double* const* P, int a0, int b0, int f0,
+                                       const double* kappa, const double* aperture, double len,
+                                       double g, const FaceFlux* F) {
+    int t = 0;
+    for (; t + 4 <= n; t += 4) {
+        face_block(P, a0 + t, b0 + t, f0 + t, 4, kappa, aperture, len, g, F);
+    }
+    if (t < n) {
+        face_block(P, a0 + t, b0 + t, f0 + t, n - t, kappa, aperture, len, g, F);
+    }
+}
+#else
+static void inner_fluxes(int n, const double* const* P, int a0, int b0, int f0, const double* kappa,
+                         const double* aperture, double len, double g, const FaceFlux* F) {
+    const double* restrict hA = P[1] + a0;
+    const double* restrict eA = P[3] + a0;
+    const double* restrict uA = P[5] + a0;
+    const double* restrict vA = P[7] + a0;
+    const double* restrict hB = P[0] + b0;
+    const double* restrict eB = P[2] + b0;
+    const double* restrict uB = P[4] + b0;
+    const double* restrict vB = P[6] + b0;
+    const double* restrict kA = kappa + a0;
+    const double* restrict kB = kappa + b0;
+    const double* restrict ap = aperture + f0;
+    double* restrict om = F->m + f0;
+    double* restrict ogl = F->gl + f0;
+    double* restrict ogr = F->gr + f0;
+    double* restrict ot = F->t + f0;
+    double* restrict orate = F->r + f0;
+    for (int t = 0; t < n; ++t) {
+        /* The depths at the face over the higher of the two beds. */
+        double hl = hA[t], hr = hB[t];
+        double bl = eA[t] - hl, br = eB[t] - hr, ul = uA[t], ur = uB[t], vl = vA[t], vr = vB[t];
+        double bm = dmax(bl, br);
+        double hls = dmax(0.0, hl + bl - bm), hrs = dmax(0.0, hr + br - bm);
+
+        /* HLL between (hls, ul, vl) and (hrs, ur, vr): the wave speeds (a dry side takes the
+         * other's dry front), the flux of the side a supersonic flow comes from or the
+         * averaged one; zero when both sides are dry. */
+        double cl = sqrt(g * hls), cr = sqrt(g * hrs);
+        int ldry = hls <= 0.0, rdry = hrs <= 0.0;
+        double sl = ldry ? ur - 2.0 * cr : (rdry ? ul - cl : dmin(ul - cl, ur - cr));
+        double sr = ldry ? ur + cr : (rdry ? ul + 2.0 * cl : dmax(ul + cl, ur + cr));
+        double ql = hls * ul, qr = hrs * ur;
+        double pl = 0.5 * g * hls * hls, pr = 0.5 * g * hrs * hrs;
+        double inv = 1.0 / (sr - sl);
+        double mh = (sr * ql - sl * qr + sl * sr * (hrs - hls)) * inv;
+        double nh = (sr * (ql * ul + pl) - sl * (qr * ur + pr) + sl * sr * (qr - ql)) * inv;
+        double fm = sl >= 0.0 ? ql : (sr <= 0.0 ? qr : mh);
+        double fn = sl >= 0.0 ? ql * ul + pl : (sr <= 0.0 ? qr * ur + pr : nh);
+        double ft = fm * (fm >= 0.0 ? vl : vr);
+        double sm = dmax(fabs(sl), fabs(sr));
+        int both = ldry & rdry;
+        fm = both ? 0.0 : fm;
+        fn = both ? 0.0 : fn;
+        ft = both ? 0.0 : ft;
+        sm = both ? 0.0 : sm;
+
+        /* The normal momentum each side takes; nothing at all when both cells are dry. */
+        double gl = kA[t] * len * 0.5 * g * hl * hl + ap[t] * (fn - 0.5 * g * hls * hls);
+        double gr = kB[t] * len * 0.5 * g * hr * hr + ap[t] * (fn - 0.5 * g * hrs * hrs);
+        int dry = (hl <= 0.0) & (hr <= 0.0);
+        om[t] = dry ? 0.0 : ap[t] * fm;
+        ogl[t] = dry ? 0.0 : gl;
+        ogr[t] = dry ? 0.0 : gr;
+        ot[t] = dry ? 0.0 : ap[t] * ft;
+        orate[t] = dry ? 0.0 : ap[t] * sm;
+    }
+}
+#endif
 
 /* Momentum flux of a wall beyond its pressure: the HLL flux against the mirrored state less
  * g h^2 / 2; un is the velocity towards the wall [m/s]. */
@@ -828,6 +1006,11 @@ void fb_swe_state_destroy(fbSweState* st) {
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; ++k) {
         free(arrays[k]);
     }
+    double* faces[] = {st->xf.m, st->xf.gl, st->xf.gr, st->xf.t, st->xf.r,
+                       st->yf.m, st->yf.gl, st->yf.gr, st->yf.t, st->yf.r};
+    for (size_t k = 0; k < sizeof faces / sizeof faces[0]; ++k) {
+        free(faces[k]);
+    }
     free(st->wmin);
     free(st->wmax);
     free(st->emin);
@@ -855,6 +1038,20 @@ fbSweState* fb_swe_state_create(const fbSwe* s) {
         ok = ok && *arrays[k];
     }
     st->rec = calloc(n * REC, sizeof(double));
+    if (st->rec) {
+        for (int q = 0; q < REC; ++q) {
+            st->rp[q] = st->rec + (size_t)q * n;
+        }
+    }
+    size_t nxf = (size_t)(s->nx + 1) * ny, nyf = (size_t)s->nx * (ny + 1);
+    FaceFlux* fx[] = {&st->xf, &st->yf};
+    for (int d = 0; d < 2; ++d) {
+        double** faces[] = {&fx[d]->m, &fx[d]->gl, &fx[d]->gr, &fx[d]->t, &fx[d]->r};
+        for (size_t k = 0; k < sizeof faces / sizeof faces[0]; ++k) {
+            *faces[k] = calloc(d == 0 ? nxf : nyf, sizeof(double));
+            ok = ok && *faces[k];
+        }
+    }
     st->prev_zeta = calloc((size_t)(st->np > 0 ? st->np : 1), sizeof(double));
     int** ints[] = {&st->wmin, &st->wmax, &st->emin, &st->emax, &st->lo, &st->hi};
     for (size_t k = 0; k < sizeof ints / sizeof ints[0]; ++k) {
@@ -982,8 +1179,8 @@ static inline int active(const fbSweState* st, int i, int j) {
 
 /* Reconstructs the face values of the active cells of a state: for each direction the depth,
  * surface eta = h + b, normal and tangential velocity at the low and high face. */
-static void reconstruct(const fbSwe* s, fbSweState* st, const double* h, const double* hu,
-                        const double* hv, const Forcing* f) {
+FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const double* h,
+                                      const double* hu, const double* hv, const Forcing* f) {
     const int nx = s->nx, ny = s->ny, second = s->def.reconstruction == FB_SWE_MUSCL_MINMOD;
     const double hdry = s->def.h_dry, bx = f->bx, by = f->by;
     const double* cx = s->cells->x;
@@ -991,6 +1188,7 @@ static void reconstruct(const fbSwe* s, fbSweState* st, const double* h, const d
     double* restrict pu = st->pu;
     double* restrict pv = st->pv;
     double* restrict pe = st->pe;
+    double* const* r = st->rp;
 
     /* Primitive values of the active cells: velocities and surface eta = h + b. */
     for (int j = 0; j < ny; ++j) {
@@ -1009,13 +1207,50 @@ static void reconstruct(const fbSwe* s, fbSweState* st, const double* h, const d
         const int lo = st->lo[j], hi = st->hi[j];
         const int slo = j > 0 ? st->lo[j - 1] : 1, shi = j > 0 ? st->hi[j - 1] : 0;
         const int nlo = j < ny - 1 ? st->lo[j + 1] : 1, nhi = j < ny - 1 ? st->hi[j + 1] : 0;
+#if defined(__GNUC__)
+        /* Four cells at a time: a closed or inactive side takes the cell itself (a zero
+         * difference), chosen lane by lane among the loaded neighbours; every active cell is
+         * written (a cell without deck is never read: its faces are not inner). */
+        const int n = s->n;
+        for (int i = lo; i <= hi; i += 4) {
+            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
+            long long ib[4];
+            for (int l = 0; l < 4; ++l) {
+                ib[l] = second && l < m ? s->inner[k + l] : 0;
+            }
+            const fbSweM4 bits = {ib[0], ib[1], ib[2], ib[3]};
+            const fbSweM4 iv = {i, i + 1, i + 2, i + 3};
+            fbSweM4 w = ((bits & 1) != 0) & (iv > lo), e = ((bits & 2) != 0) & (iv < hi);
+            fbSweM4 so = ((bits & 4) != 0) & (iv >= slo) & (iv <= shi);
+            fbSweM4 no = ((bits & 8) != 0) & (iv >= nlo) & (iv <= nhi);
+            const double* q[4] = {h, pe, pu, pv};
+            fbSweV4 c[4], sx[4], sy[4];
+            for (int v = 0; v < 4; ++v) {
+                c[v] = vload(q[v] + k, m);
+                fbSweV4 vw = vsel(w, vload_in(q[v], k - 1, m, n), c[v]);
+                fbSweV4 ve = vsel(e, vload_in(q[v], k + 1, m, n), c[v]);
+                fbSweV4 vs = vsel(so, vload_in(q[v], k - nx, m, n), c[v]);
+                fbSweV4 vn = vsel(no, vload_in(q[v], k + nx, m, n), c[v]);
+                sx[v] = vminmod(c[v] - vw, ve - c[v]);
+                sy[v] = vminmod(c[v] - vs, vn - c[v]);
+            }
+            /* x faces: r[0..7] = h, eta, u (normal), v (tangential) at west, east; y faces:
+             * r[8..15] at south, north with v normal and u tangential. */
+            const int xo[4] = {0, 2, 4, 6}, yo[4] = {8, 10, 14, 12};
+            for (int v = 0; v < 4; ++v) {
+                vstore(r[xo[v]] + k, c[v] - 0.5 * sx[v], m);
+                vstore(r[xo[v] + 1] + k, c[v] + 0.5 * sx[v], m);
+                vstore(r[yo[v]] + k, c[v] - 0.5 * sy[v], m);
+                vstore(r[yo[v] + 1] + k, c[v] + 0.5 * sy[v], m);
+            }
+        }
+#else
         for (int i = lo; i <= hi; ++i) {
             int k = i + nx * j;
             unsigned m = s->inner[k];
             if (!s->fluid[k]) {
                 continue;
             }
-            double* r = st->rec + (size_t)REC * k;
             double hk = h[k], ek = pe[k], uk = pu[k], vk = pv[k];
             double shx = 0, sex = 0, sux = 0, svx = 0, shy = 0, sey = 0, suy = 0, svy = 0;
             if (second) {
@@ -1037,23 +1272,24 @@ static void reconstruct(const fbSwe* s, fbSweState* st, const double* h, const d
             }
             /* x faces: r[0..7] = h, eta, u (normal), v (tangential) at west, east; y faces:
              * r[8..15] at south, north with v normal and u tangential. */
-            r[0] = hk - 0.5 * shx;
-            r[1] = hk + 0.5 * shx;
-            r[2] = ek - 0.5 * sex;
-            r[3] = ek + 0.5 * sex;
-            r[4] = uk - 0.5 * sux;
-            r[5] = uk + 0.5 * sux;
-            r[6] = vk - 0.5 * svx;
-            r[7] = vk + 0.5 * svx;
-            r[8] = hk - 0.5 * shy;
-            r[9] = hk + 0.5 * shy;
-            r[10] = ek - 0.5 * sey;
-            r[11] = ek + 0.5 * sey;
-            r[12] = vk - 0.5 * svy;
-            r[13] = vk + 0.5 * svy;
-            r[14] = uk - 0.5 * suy;
-            r[15] = uk + 0.5 * suy;
+            r[0][k] = hk - 0.5 * shx;
+            r[1][k] = hk + 0.5 * shx;
+            r[2][k] = ek - 0.5 * sex;
+            r[3][k] = ek + 0.5 * sex;
+            r[4][k] = uk - 0.5 * sux;
+            r[5][k] = uk + 0.5 * sux;
+            r[6][k] = vk - 0.5 * svx;
+            r[7][k] = vk + 0.5 * svx;
+            r[8][k] = hk - 0.5 * shy;
+            r[9][k] = hk + 0.5 * shy;
+            r[10][k] = ek - 0.5 * sey;
+            r[11][k] = ek + 0.5 * sey;
+            r[12][k] = vk - 0.5 * svy;
+            r[13][k] = vk + 0.5 * svy;
+            r[14][k] = uk - 0.5 * suy;
+            r[15][k] = uk + 0.5 * suy;
         }
+#endif
     }
 }
 
@@ -1070,6 +1306,7 @@ static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forci
                     double half) {
     const int nx = s->nx, ny = s->ny;
     const double ix = 1.0 / s->dx, iy = 1.0 / s->dy, g = f->g, hfilm = s->def.h_film;
+    double* const* r = st->rp;
     for (int j = 0; j < ny; ++j) {
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
             int k = i + nx * j;
@@ -1077,34 +1314,34 @@ static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forci
             if (!s->fluid[k] || !(hk > hfilm)) {
                 continue;
             }
-            double* r = st->rec + (size_t)REC * k;
             double uk = st->pu[k], vk = st->pv[k];
-            double hx = (r[1] - r[0]) * ix, ex = (r[3] - r[2]) * ix;
-            double ux = (r[5] - r[4]) * ix, vx = (r[7] - r[6]) * ix;
-            double hy = (r[9] - r[8]) * iy, ey = (r[11] - r[10]) * iy;
-            double vy = (r[13] - r[12]) * iy, uy = (r[15] - r[14]) * iy;
+            double hx = (r[1][k] - r[0][k]) * ix, ex = (r[3][k] - r[2][k]) * ix;
+            double ux = (r[5][k] - r[4][k]) * ix, vx = (r[7][k] - r[6][k]) * ix;
+            double hy = (r[9][k] - r[8][k]) * iy, ey = (r[11][k] - r[10][k]) * iy;
+            double vy = (r[13][k] - r[12][k]) * iy, uy = (r[15][k] - r[14][k]) * iy;
             double dh = -half * (uk * hx + hk * ux + vk * hy + hk * vy);
             double du = -half * (uk * ux + vk * uy + g * ex);
             double dv = -half * (uk * vx + vk * vy + g * ey);
-            if (r[0] + dh < 0.0 || r[1] + dh < 0.0 || r[8] + dh < 0.0 || r[9] + dh < 0.0) {
+            if (r[0][k] + dh < 0.0 || r[1][k] + dh < 0.0 || r[8][k] + dh < 0.0 ||
+                r[9][k] + dh < 0.0) {
                 continue;
             }
-            r[0] += dh;
-            r[1] += dh;
-            r[2] += dh;
-            r[3] += dh;
-            r[4] += du;
-            r[5] += du;
-            r[6] += dv;
-            r[7] += dv;
-            r[8] += dh;
-            r[9] += dh;
-            r[10] += dh;
-            r[11] += dh;
-            r[12] += dv;
-            r[13] += dv;
-            r[14] += du;
-            r[15] += du;
+            r[0][k] += dh;
+            r[1][k] += dh;
+            r[2][k] += dh;
+            r[3][k] += dh;
+            r[4][k] += du;
+            r[5][k] += du;
+            r[6][k] += dv;
+            r[7][k] += dv;
+            r[8][k] += dh;
+            r[9][k] += dh;
+            r[10][k] += dh;
+            r[11][k] += dh;
+            r[12][k] += dv;
+            r[13][k] += dv;
+            r[14][k] += du;
+            r[15][k] += du;
         }
     }
 }
@@ -1113,42 +1350,6 @@ static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forci
 typedef struct EdgeRates {
     double in, out;
 } EdgeRates;
-
-/* Rate arrays of one direction: mass, normal and tangential momentum, wave-speed sum. */
-typedef struct Rates {
-    double* m;
-    double* n;
-    double* t;
-    double* rate;
-} Rates;
-
-/* A face between two fluid cells a (low side) and b (high side): hydrostatic reconstruction
- * (Audusse et al.) and HLL through the aperture, the cells' own pressure over the whole face and
- * the wall's reaction over its closed part, both scaled with the cells' capacities. ra, rb: the
- * reconstruction of a and b in the face's direction (8 values, see reconstruct). */
-static inline void inner_face(const fbSwe* s, const Rates* R, double ap, double len, int a, int b,
-                              const double* ra, const double* rb, double g) {
-    double hl = ra[1], hr = rb[0];
-    if (hl <= 0.0 && hr <= 0.0) {
-        return;
-    }
-    double bl = ra[3] - hl, br = rb[2] - hr, ul = ra[5], ur = rb[4];
-    double bm = dmax(bl, br);
-    double hls = dmax(0.0, hl + bl - bm), hrs = dmax(0.0, hr + br - bm);
-    double fm, fn, ft, sm;
-    hll(hls, ul, ra[7], hrs, ur, rb[6], g, &fm, &fn, &ft, &sm);
-    double ka = s->kappa[a], kb = s->kappa[b];
-    double gl = ka * len * 0.5 * g * hl * hl + ap * (fn - 0.5 * g * hls * hls);
-    double gr = kb * len * 0.5 * g * hr * hr + ap * (fn - 0.5 * g * hrs * hrs);
-    R->m[a] -= ap * fm;
-    R->m[b] += ap * fm;
-    R->n[a] -= gl;
-    R->n[b] += gr;
-    R->t[a] -= ap * ft;
-    R->t[b] += ap * ft;
-    R->rate[a] += ap * sm;
-    R->rate[b] += ap * sm;
-}
 
 /* The wall over the closed part of the partly open inner faces whose two cells are active
  * (those the face loops took): the reaction beyond the cells' own pressure, as at a wall. */
@@ -1161,31 +1362,31 @@ static void cut_walls(const fbSwe* s, fbSweState* st, const Forcing* f) {
         if (!active(st, ia, ja) || !active(st, i, j)) {
             continue;
         }
-        const double* ra = st->rec + (size_t)REC * a + 8 * dir;
-        const double* rb = st->rec + (size_t)REC * b + 8 * dir;
-        double hl = ra[1], hr = rb[0], closed = s->cut_closed[c];
+        double* const* P = st->rp + 8 * dir;
+        double hl = P[1][a], hr = P[0][b], closed = s->cut_closed[c];
         double* n = dir == 0 ? st->rx1 : st->ry1;
         if (hl > 0.0) {
             double sw, ka = s->kappa[a];
-            n[a] -= ka * closed * wall_excess(hl, ra[5], g, &sw);
+            n[a] -= ka * closed * wall_excess(hl, P[5][a], g, &sw);
             st->rate[a] += ka * closed * sw;
         }
         if (hr > 0.0) {
             double sw, kb = s->kappa[b];
-            n[b] += kb * closed * wall_excess(hr, -rb[4], g, &sw);
+            n[b] += kb * closed * wall_excess(hr, -P[4][b], g, &sw);
             st->rate[b] += kb * closed * sw;
         }
     }
 }
 
-/* A wall or edge face of fluid cell c, on the cell's high side (lowside = 1: the face's normal
- * points out of the cell) or low side. rc: the cell's reconstruction in the face's direction. */
-static inline void boundary_face(const fbSwe* s, const Rates* R, int type, double ap, double len,
-                                 int c, int lowside, const double* rc, int probe, const Forcing* f,
-                                 EdgeRates* er) {
+/* A wall or edge face fidx of fluid cell c, on the cell's high side (lowside = 1: the face's
+ * normal points out of the cell) or low side, into F (see FaceFlux). P: the planes of the
+ * face's direction. */
+static void boundary_face(const fbSwe* s, const FaceFlux* F, int fidx, int type, double ap,
+                          double len, int c, int lowside, double* const* P, int probe,
+                          const Forcing* f, EdgeRates* er) {
     const double g = f->g;
-    double hc = lowside ? rc[1] : rc[0];
-    double uc = lowside ? rc[5] : -rc[4], vc = lowside ? rc[7] : rc[6];
+    double hc = lowside ? P[1][c] : P[0][c];
+    double uc = lowside ? P[5][c] : -P[4][c], vc = lowside ? P[7][c] : P[6][c];
     double hout = 0.0;
     int edge = type == FACE_EDGE_LO || type == FACE_EDGE_HI;
     if (edge) {
@@ -1193,6 +1394,7 @@ static inline void boundary_face(const fbSwe* s, const Rates* R, int type, doubl
         hout = hout > 0.0 ? hout : 0.0;
     }
     if (hc <= 0.0 && hout <= 0.0) {
+        F->m[fidx] = F->gl[fidx] = F->gr[fidx] = F->t[fidx] = F->r[fidx] = 0.0;
         return;
     }
     double kc = s->kappa[c];
@@ -1205,7 +1407,7 @@ static inline void boundary_face(const fbSwe* s, const Rates* R, int type, doubl
          * outside above the edge, at rest; sampled at the face. Hydrostatic reconstruction
          * between the cell's bed at the face and the virtual bed at the edge keeps a deck
          * flooded to the outside level at rest, tilted or not. */
-        double bc = (lowside ? rc[3] : rc[2]) - hc;
+        double bc = (lowside ? P[3][c] : P[2][c]) - hc;
         double bf = f->bx * s->px[probe] + f->by * s->py[probe];
         double bm = dmax(bc, bf);
         double hin = dmax(0.0, hc + bc - bm), hos = dmax(0.0, hout + bf - bm);
@@ -1223,23 +1425,102 @@ static inline void boundary_face(const fbSwe* s, const Rates* R, int type, doubl
             er->in -= ap * mout;
         }
     }
-    R->m[c] -= ap * mout;
-    R->t[c] -= ap * tout;
-    R->n[c] -= lowside ? gout : -gout;
-    R->rate[c] += ap * sm + kc * (len - ap) * sw;
+    /* The cell loses ap mout, ap tout and gout along its outward normal whichever side it is
+     * on: -x and x + (-y) are x - y exactly. */
+    F->m[fidx] = lowside ? ap * mout : -(ap * mout);
+    F->t[fidx] = lowside ? ap * tout : -(ap * tout);
+    F->gl[fidx] = F->gr[fidx] = gout;
+    F->r[fidx] = ap * sm + kc * (len - ap) * sw;
 }
 
-/* One face of either direction, by its type. a, b: the cells below and above (-1 outside). */
-static inline void any_face(const fbSwe* s, fbSweState* st, const Rates* R, int type, double ap,
-                            double len, int a, int b, int dir, int probe, const Forcing* f,
-                            EdgeRates* er) {
-    if (type == FACE_INNER) {
-        inner_face(s, R, ap, len, a, b, st->rec + (size_t)REC * a + 8 * dir,
-                   st->rec + (size_t)REC * b + 8 * dir, f->g);
-    } else if (type == FACE_EDGE_LO || type == FACE_WALL_LO) {
-        boundary_face(s, R, type, ap, len, a, 1, st->rec + (size_t)REC * a + 8 * dir, probe, f, er);
-    } else if (type != FACE_NONE) {
-        boundary_face(s, R, type, ap, len, b, 0, st->rec + (size_t)REC * b + 8 * dir, probe, f, er);
+/* The faces fidx = f0 .. f1 - 1 of a run whose face f lies between cells cell0 + (f - f0) -
+ * stride (low side) and cell0 + (f - f0) (high side), t0 .. t1 - 1 of them inner-capable (both
+ * cells in the grid): the inner fluxes over those, then the others by type (dir 0: x faces,
+ * 1: y faces). */
+static void face_run(const fbSwe* s, fbSweState* st, int dir, int f0, int f1, int cell0, int t0,
+                     int t1, const Forcing* f, EdgeRates* er) {
+    const int stride = dir == 0 ? 1 : s->nx;
+    const unsigned char* type = dir == 0 ? s->xtype : s->ytype;
+    const double* ap = dir == 0 ? s->xap : s->yap;
+    const int* probe = dir == 0 ? s->xprobe : s->yprobe;
+    const double len = dir == 0 ? s->dy : s->dx;
+    double* const* P = st->rp + 8 * dir;
+    const FaceFlux* F = dir == 0 ? &st->xf : &st->yf;
+    if (t0 < t1) {
+        inner_fluxes(t1 - t0, (const double* const*)P, cell0 + (t0 - f0) - stride,
+                     cell0 + (t0 - f0), t0, s->kappa, ap, len, f->g, F);
+    }
+    for (int fidx = f0; fidx < f1; ++fidx) {
+        int ty = type[fidx];
+        if (ty == FACE_INNER) {
+            continue;
+        }
+        int b = cell0 + (fidx - f0), a = b - stride;
+        if (ty == FACE_NONE) {
+            F->m[fidx] = F->gl[fidx] = F->gr[fidx] = F->t[fidx] = F->r[fidx] = 0.0;
+        } else if (ty == FACE_EDGE_LO || ty == FACE_WALL_LO) {
+            boundary_face(s, F, fidx, ty, ap[fidx], len, a, 1, P, probe[fidx], f, er);
+        } else {
+            boundary_face(s, F, fidx, ty, ap[fidx], len, b, 0, P, probe[fidx], f, er);
+        }
+    }
+}
+
+/* The overlap of the active ranges of rows j - 1 and j: the y faces of face row j evaluated
+ * (at the grid's ends the one row's range). */
+static void yface_range(const fbSweState* st, int j, int* lo, int* hi) {
+    if (j == 0) {
+        *lo = st->lo[0];
+        *hi = st->hi[0];
+    } else if (j == st->ny) {
+        *lo = st->lo[j - 1];
+        *hi = st->hi[j - 1];
+    } else {
+        *lo = st->lo[j - 1] > st->lo[j] ? st->lo[j - 1] : st->lo[j];
+        *hi = st->hi[j - 1] < st->hi[j] ? st->hi[j - 1] : st->hi[j];
+    }
+}
+
+/* The rates of the active cells of row j from their four faces, in the order of the scalar face
+ * loops (west, east, south, north: each cell's sums take the same terms in the same order);
+ * a face the loops do not evaluate gives nothing (x + 0 is x: the sums start at +0 and never
+ * turn -0), and a cell that is not fluid has rates 0. */
+static void gather_row(const fbSwe* s, fbSweState* st, int j) {
+    const int nx = s->nx, lo = st->lo[j], hi = st->hi[j];
+    int slo, shi, nlo, nhi;
+    yface_range(st, j, &slo, &shi);
+    yface_range(st, j + 1, &nlo, &nhi);
+    const FaceFlux X = st->xf, Y = st->yf;
+    const unsigned char* restrict fluid = s->fluid;
+    double* restrict rm = st->rm1;
+    double* restrict rx = st->rx1;
+    double* restrict ry = st->ry1;
+    double* restrict rate = st->rate;
+    for (int i = lo; i <= hi; ++i) {
+        int k = i + nx * j, xw = i + (nx + 1) * j, xe = xw + 1, ys = k, yn = k + nx;
+        int uw = (i > lo) | (lo == 0), ue = (i < hi) | (hi == nx - 1);
+        int us = (i >= slo) & (i <= shi), un = (i >= nlo) & (i <= nhi);
+        int fl = fluid[k] != 0;
+        double m = 0.0 + (uw ? X.m[xw] : 0.0);
+        m = m - (ue ? X.m[xe] : 0.0);
+        m = m + (us ? Y.m[ys] : 0.0);
+        m = m - (un ? Y.m[yn] : 0.0);
+        double nx1 = 0.0 + (uw ? X.gr[xw] : 0.0);
+        nx1 = nx1 - (ue ? X.gl[xe] : 0.0);
+        nx1 = nx1 + (us ? Y.t[ys] : 0.0);
+        nx1 = nx1 - (un ? Y.t[yn] : 0.0);
+        double ny1 = 0.0 + (uw ? X.t[xw] : 0.0);
+        ny1 = ny1 - (ue ? X.t[xe] : 0.0);
+        ny1 = ny1 + (us ? Y.gr[ys] : 0.0);
+        ny1 = ny1 - (un ? Y.gl[yn] : 0.0);
+        double r = 0.0 + (uw ? X.r[xw] : 0.0);
+        r = r + (ue ? X.r[xe] : 0.0);
+        r = r + (us ? Y.r[ys] : 0.0);
+        r = r + (un ? Y.r[yn] : 0.0);
+        rm[k] = fl ? m : 0.0;
+        rx[k] = fl ? nx1 : 0.0;
+        ry[k] = fl ? ny1 : 0.0;
+        rate[k] = fl ? r : 0.0;
     }
 }
 
@@ -1251,78 +1532,59 @@ static void rates(const fbSwe* s, fbSweState* st, const double* h, const double*
     const double g = f->g;
     er->in = er->out = 0.0;
 
-    /* Clear the active cells, reconstruct. */
-    for (int j = 0; j < ny; ++j) {
-        for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
-            int k = i + nx * j;
-            st->rm1[k] = st->rx1[k] = st->ry1[k] = st->rate[k] = 0.0;
-        }
-    }
+    /* Reconstruct (and predict). */
     reconstruct(s, st, h, hu, hv, f);
     if (half > 0.0) {
         predict(s, st, h, f, half);
     }
-    const Rates rx = {st->rm1, st->rx1, st->ry1, st->rate};
-    const Rates ry = {st->rm1, st->ry1, st->rx1, st->rate};
 
-    /* x faces of each row: between the active cells and at the grid's ends. */
+    /* x faces of each row between the active cells and at the grid's ends (the inner ones
+     * between columns 1 and nx - 1). */
     for (int j = 0; j < ny; ++j) {
         int lo = st->lo[j], hi = st->hi[j];
         if (lo > hi) {
             continue;
         }
         int first = lo == 0 ? 0 : lo + 1, last = hi == nx - 1 ? nx : hi;
-        for (int i = first; i <= last; ++i) {
-            int fidx = i + (nx + 1) * j;
-            int type = s->xtype[fidx];
-            if (type == FACE_NONE) {
-                continue;
-            }
-            any_face(s, st, &rx, type, s->xap[fidx], s->dy, i - 1 + nx * j, i + nx * j, 0,
-                     s->xprobe[fidx], f, er);
-        }
+        int f0 = first + (nx + 1) * j;
+        int t0 = first > 1 ? first : 1, t1 = last < nx - 1 ? last : nx - 1;
+        face_run(s, st, 0, f0, last + 1 + (nx + 1) * j, first + nx * j, t0 + (nx + 1) * j,
+                 t1 + 1 + (nx + 1) * j, f, er);
     }
 
     /* y faces between rows j - 1 and j over the overlap of their active ranges, and at the
      * grid's ends. */
     for (int j = 0; j <= ny; ++j) {
         int lo, hi;
-        if (j == 0) {
-            lo = st->lo[0];
-            hi = st->hi[0];
-        } else if (j == ny) {
-            lo = st->lo[ny - 1];
-            hi = st->hi[ny - 1];
-        } else {
-            lo = st->lo[j - 1] > st->lo[j] ? st->lo[j - 1] : st->lo[j];
-            hi = st->hi[j - 1] < st->hi[j] ? st->hi[j - 1] : st->hi[j];
+        yface_range(st, j, &lo, &hi);
+        if (lo > hi) {
+            continue;
         }
-        for (int i = lo; i <= hi; ++i) {
-            int fidx = i + nx * j;
-            int type = s->ytype[fidx];
-            if (type == FACE_NONE) {
-                continue;
-            }
-            any_face(s, st, &ry, type, s->yap[fidx], s->dx, i + nx * (j - 1), i + nx * j, 1,
-                     s->yprobe[fidx], f, er);
-        }
+        int inner = j > 0 && j < ny;
+        face_run(s, st, 1, lo + nx * j, hi + 1 + nx * j, lo + nx * j, lo + nx * j,
+                 inner ? hi + 1 + nx * j : lo + nx * j, f, er);
     }
 
+    /* Each active cell's sums from its faces, then the walls of cut faces. */
+    for (int j = 0; j < ny; ++j) {
+        gather_row(s, st, j);
+    }
     cut_walls(s, st, f);
 
     /* The centred source of the second-order hydrostatic reconstruction: the in-plane body
      * force -g h grad b over the whole cell, scaled with the cell's capacity. */
+    double* const* r = st->rp;
     for (int j = 0; j < ny; ++j) {
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
             int k = i + nx * j;
             if (!s->fluid[k]) {
                 continue;
             }
-            const double* r = st->rec + (size_t)REC * k;
-            double bw = r[2] - r[0], be = r[3] - r[1], bs = r[10] - r[8], bn = r[11] - r[9];
+            double bw = r[2][k] - r[0][k], be = r[3][k] - r[1][k];
+            double bs = r[10][k] - r[8][k], bn = r[11][k] - r[9][k];
             double kk = s->kappa[k];
-            st->rx1[k] += kk * s->dy * g * 0.5 * (r[0] + r[1]) * (bw - be);
-            st->ry1[k] += kk * s->dx * g * 0.5 * (r[8] + r[9]) * (bs - bn);
+            st->rx1[k] += kk * s->dy * g * 0.5 * (r[0][k] + r[1][k]) * (bw - be);
+            st->ry1[k] += kk * s->dx * g * 0.5 * (r[8][k] + r[9][k]) * (bs - bn);
         }
     }
 }
