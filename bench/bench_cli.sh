@@ -7,7 +7,14 @@
 # 3-hour run's peak RSS and at most 4.5 times its wall time (the CPU-time ratio is printed
 # beside it: on a shared machine the wall time is noisy). Run it on an idle machine. The bridge's
 # 12-hour runs (about 15 minutes each here) only with BENCH_BRIDGE_12H=1.
-# Usage: bench/bench_cli.sh [FREEBOARD_BINARY] [pontoon|bridge|all]   (default all)
+# The shallow-water deck (issue 21, `swe`, not part of `all`): the default pontoon with
+# `model.deck: swe` (dx 0.5 m), 3 h with baseline, at most 30 s wall and 200 MB (and its
+# shallow-water run alone, --no-baseline --threads 1, for the CPU time); the default bridge with
+# swe on pontoons 19-21 (bridge.deck_models) and cells elsewhere, 3 h with baseline, at most 2
+# times the same bridge with cells everywhere (the CPU-time ratio is the robust one on a shared
+# machine). With BENCH_CALLGRIND=1 also the instructions of 600 s of the pontoon's swe run
+# (valgrind --tool=callgrind), in all and in the shallow-water model's functions.
+# Usage: bench/bench_cli.sh [FREEBOARD_BINARY] [pontoon|bridge|swe|all]   (default all)
 set -eu
 fb=${1:-build/apps/freeboard/freeboard}
 fb=$(cd "$(dirname "$fb")" && pwd)/$(basename "$fb")
@@ -73,5 +80,29 @@ if [ "$which" = all ] || [ "$which" = bridge ]; then
         printf '  bridge 12 h / 3 h: wall %.2f (target <= 4.5; CPU %.2f), peak RSS %.3f (target <= 1.10)\n' \
             "$(ratio "$(cat bridge-12h.wall)" "$(cat bridge-3h.wall)")" "$(ratio "$(cat bridge-12h.cpu)" "$(cat bridge-3h.cpu)")" \
             "$(ratio "$(cat bridge-12h.rss)" "$(cat bridge-3h.rss)")"
+    fi
+fi
+if [ "$which" = swe ]; then
+    printf 'model:\n  deck: swe\n' > swe.yml
+    sed 's/^bridge:$/bridge:\n  deck_models: [{pontoons: [19, 20, 21], deck: swe, swe: {dx: 0.5}}]/' \
+        "$src/examples/bjornafjorden-bridge.yml" > bridge-swe.yml
+    grep -q deck_models bridge-swe.yml || { echo "bench_cli.sh: no bridge: key in the example"; exit 1; }
+    bench swe-3h swe.yml
+    bench swe-3h-alone swe.yml --no-baseline --threads 1
+    printf '  default pontoon, swe, 3 h with baseline: %.2f s wall (target 30 s: ratio %.2f), cpu %.2f s, peak RSS %.1f MB (target 200 MB); the swe run alone %.2f s cpu\n' \
+        "$(cat swe-3h.wall)" "$(ratio "$(cat swe-3h.wall)" 30)" "$(cat swe-3h.cpu)" \
+        "$(calc "$(cat swe-3h.rss) / 1024")" "$(cat swe-3h-alone.cpu)"
+    bench bridge-cells-3h "$src/examples/bjornafjorden-bridge.yml"
+    bench bridge-swe-3h bridge-swe.yml
+    printf '  default bridge, swe on 19-21 / cells everywhere, 3 h with baseline: cpu %.2f s / %.2f s = %.2f, wall %.1f s / %.1f s = %.2f (target <= 2)\n' \
+        "$(cat bridge-swe-3h.cpu)" "$(cat bridge-cells-3h.cpu)" "$(ratio "$(cat bridge-swe-3h.cpu)" "$(cat bridge-cells-3h.cpu)")" \
+        "$(cat bridge-swe-3h.wall)" "$(cat bridge-cells-3h.wall)" "$(ratio "$(cat bridge-swe-3h.wall)" "$(cat bridge-cells-3h.wall)")"
+    if [ "${BENCH_CALLGRIND:-0}" = 1 ]; then
+        valgrind --tool=callgrind --callgrind-out-file=cg.out "$fb" simulate swe.yml --duration 600 \
+            --no-baseline --threads 1 --out out-cg > /dev/null 2>&1
+        callgrind_annotate cg.out 2> /dev/null | awk '
+            /PROGRAM TOTALS/ { gsub(",", "", $1); total = $1 }
+            /src\/swe.c:/ { gsub(",", "", $1); swe += $1 }
+            END { printf "  callgrind, 600 s of the pontoon with swe, no baseline: %.3f G instructions in all, %.3f G in src/swe.c\n", total / 1e9, swe / 1e9 }'
     fi
 fi

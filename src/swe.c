@@ -70,6 +70,7 @@ struct fbSwe {
     double *geo_x, *geo_y, *geo_area;
     int* wet_idx;
     double *wet_x, *wet_y, *wet_cap;
+    double* wet_r; /* per fluid cell (x, y, -x, 1), (y, y, -x, -x), (1, 1, 1, x): lever arms */
 };
 
 /* What a face gives the rates of its two cells, per face (x faces numbered as fbSwe.xtype, y
@@ -360,6 +361,21 @@ static inline fbSweV4 vload_in(const double* base, int idx, int m, int n) {
     return v;
 }
 
+/* -1 in lane l < m where byte p[l] is not zero, else 0. */
+static inline fbSweM4 vflag(const unsigned char* p, int m) {
+    long long b[4];
+    for (int l = 0; l < 4; ++l) {
+        b[l] = l < m && p[l] ? -1 : 0;
+    }
+    const fbSweM4 v = {b[0], b[1], b[2], b[3]};
+    return v;
+}
+
+/* x where m, else +0. */
+static inline fbSweV4 vkeep(fbSweM4 m, fbSweV4 x) {
+    return (fbSweV4)((fbSweM4)x & m);
+}
+
 /* minmod lane by lane, as minmod. */
 static inline fbSweV4 vminmod(fbSweV4 a, fbSweV4 b) {
     const fbSweM4 sign = {LLONG_MIN, LLONG_MIN, LLONG_MIN, LLONG_MIN};
@@ -544,6 +560,7 @@ void fb_swe_destroy(fbSwe* s) {
     free(s->wet_x);
     free(s->wet_y);
     free(s->wet_cap);
+    free(s->wet_r);
     free(s);
 }
 
@@ -576,10 +593,11 @@ static fbStatus alloc_grid(fbSwe* s) {
     s->wet_x = malloc((size_t)n * sizeof *s->wet_x);
     s->wet_y = malloc((size_t)n * sizeof *s->wet_y);
     s->wet_cap = malloc((size_t)n * sizeof *s->wet_cap);
+    s->wet_r = malloc((size_t)n * 12 * sizeof *s->wet_r);
     if (!s->fluid || !s->inner || !s->cap || !s->inv_cap || !s->kappa || !s->xtype || !s->xap ||
         !s->xprobe || !s->ytype || !s->yap || !s->yprobe || !s->px || !s->py || !s->pan ||
         !s->probe_ci || !s->probe_cj || !s->geo_x || !s->geo_y || !s->geo_area || !s->wet_idx ||
-        !s->wet_x || !s->wet_y || !s->wet_cap) {
+        !s->wet_x || !s->wet_y || !s->wet_cap || !s->wet_r) {
         return FB_ERR_NOMEM;
     }
     for (size_t f = 0; f < nxf; ++f) {
@@ -815,6 +833,9 @@ static void build_capacities(fbSwe* s) {
             s->wet_x[w] = c->x[i];
             s->wet_y[w] = c->y[i];
             s->wet_cap[w] = s->cap[i];
+            double x = c->x[i], y = c->y[i];
+            const double r[12] = {x, y, -x, 1.0, y, y, -x, -x, 1.0, 1.0, 1.0, x};
+            memcpy(s->wet_r + 12 * (size_t)w, r, sizeof r);
         }
     }
 }
@@ -1302,11 +1323,41 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
  * The bed is held over the half step (eta moves with h). A cell whose predicted face depths
  * would turn negative keeps its unpredicted values (positivity), as do thinner cells. At rest
  * (u = v = 0, eta flat) nothing moves: the scheme stays well balanced. */
-static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forcing* f,
-                    double half) {
+FB_SWE_CLONES static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forcing* f,
+                                  double half) {
     const int nx = s->nx, ny = s->ny;
     const double ix = 1.0 / s->dx, iy = 1.0 / s->dy, g = f->g, hfilm = s->def.h_film;
     double* const* r = st->rp;
+#if defined(__GNUC__)
+    /* Four cells at a time: every active cell's values are written back, moved where the
+     * scalar form moves them. */
+    static const int dq[REC] = {0, 0, 0, 0, 1, 1, 2, 2, 0, 0, 0, 0, 2, 2, 1, 1}; /* dh du dv */
+    for (int j = 0; j < ny; ++j) {
+        const int hi = st->hi[j];
+        for (int i = st->lo[j]; i <= hi; i += 4) {
+            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
+            fbSweV4 R[REC];
+            for (int q = 0; q < REC; ++q) {
+                R[q] = vload(r[q] + k, m);
+            }
+            fbSweV4 hk = vload(h + k, m), uk = vload(st->pu + k, m), vk = vload(st->pv + k, m);
+            fbSweV4 hx = (R[1] - R[0]) * ix, ex = (R[3] - R[2]) * ix;
+            fbSweV4 ux = (R[5] - R[4]) * ix, vx = (R[7] - R[6]) * ix;
+            fbSweV4 hy = (R[9] - R[8]) * iy, ey = (R[11] - R[10]) * iy;
+            fbSweV4 vy = (R[13] - R[12]) * iy, uy = (R[15] - R[14]) * iy;
+            fbSweV4 d[3];
+            d[0] = -half * (uk * hx + hk * ux + vk * hy + hk * vy);
+            d[1] = -half * (uk * ux + vk * uy + g * ex);
+            d[2] = -half * (uk * vx + vk * vy + g * ey);
+            fbSweM4 neg = (R[0] + d[0] < 0.0) | (R[1] + d[0] < 0.0) | (R[8] + d[0] < 0.0) |
+                          (R[9] + d[0] < 0.0);
+            fbSweM4 ok = vflag(s->fluid + k, m) & (hk > hfilm) & ~neg;
+            for (int q = 0; q < REC; ++q) {
+                vstore(r[q] + k, vsel(ok, R[q] + d[dq[q]], R[q]), m);
+            }
+        }
+    }
+#else
     for (int j = 0; j < ny; ++j) {
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
             int k = i + nx * j;
@@ -1344,6 +1395,7 @@ static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forci
             r[15][k] += du;
         }
     }
+#endif
 }
 
 /* Accumulated edge volume rates of one stage [m^3/s]. */
@@ -1481,46 +1533,120 @@ static void yface_range(const fbSweState* st, int j, int* lo, int* hi) {
     }
 }
 
-/* The rates of the active cells of row j from their four faces, in the order of the scalar face
- * loops (west, east, south, north: each cell's sums take the same terms in the same order);
- * a face the loops do not evaluate gives nothing (x + 0 is x: the sums start at +0 and never
- * turn -0), and a cell that is not fluid has rates 0. */
-static void gather_row(const fbSwe* s, fbSweState* st, int j) {
-    const int nx = s->nx, lo = st->lo[j], hi = st->hi[j];
-    int slo, shi, nlo, nhi;
-    yface_range(st, j, &slo, &shi);
-    yface_range(st, j + 1, &nlo, &nhi);
+/* The rates of the active cells from their four faces, in the order of the scalar face loops
+ * (west, east, south, north: each cell's sums take the same terms in the same order); a face
+ * the loops do not evaluate gives nothing (x + 0 is x: the sums start at +0 and never turn -0),
+ * and a cell that is not fluid has rates 0. With GCC or Clang four cells at a time. */
+FB_SWE_CLONES static void gather(const fbSwe* s, fbSweState* st) {
+    const int nx = s->nx;
     const FaceFlux X = st->xf, Y = st->yf;
-    const unsigned char* restrict fluid = s->fluid;
     double* restrict rm = st->rm1;
     double* restrict rx = st->rx1;
     double* restrict ry = st->ry1;
     double* restrict rate = st->rate;
-    for (int i = lo; i <= hi; ++i) {
-        int k = i + nx * j, xw = i + (nx + 1) * j, xe = xw + 1, ys = k, yn = k + nx;
-        int uw = (i > lo) | (lo == 0), ue = (i < hi) | (hi == nx - 1);
-        int us = (i >= slo) & (i <= shi), un = (i >= nlo) & (i <= nhi);
-        int fl = fluid[k] != 0;
-        double m = 0.0 + (uw ? X.m[xw] : 0.0);
-        m = m - (ue ? X.m[xe] : 0.0);
-        m = m + (us ? Y.m[ys] : 0.0);
-        m = m - (un ? Y.m[yn] : 0.0);
-        double nx1 = 0.0 + (uw ? X.gr[xw] : 0.0);
-        nx1 = nx1 - (ue ? X.gl[xe] : 0.0);
-        nx1 = nx1 + (us ? Y.t[ys] : 0.0);
-        nx1 = nx1 - (un ? Y.t[yn] : 0.0);
-        double ny1 = 0.0 + (uw ? X.t[xw] : 0.0);
-        ny1 = ny1 - (ue ? X.t[xe] : 0.0);
-        ny1 = ny1 + (us ? Y.gr[ys] : 0.0);
-        ny1 = ny1 - (un ? Y.gl[yn] : 0.0);
-        double r = 0.0 + (uw ? X.r[xw] : 0.0);
-        r = r + (ue ? X.r[xe] : 0.0);
-        r = r + (us ? Y.r[ys] : 0.0);
-        r = r + (un ? Y.r[yn] : 0.0);
-        rm[k] = fl ? m : 0.0;
-        rx[k] = fl ? nx1 : 0.0;
-        ry[k] = fl ? ny1 : 0.0;
-        rate[k] = fl ? r : 0.0;
+    for (int j = 0; j < s->ny; ++j) {
+        const int lo = st->lo[j], hi = st->hi[j];
+        int slo, shi, nlo, nhi;
+        yface_range(st, j, &slo, &shi);
+        yface_range(st, j + 1, &nlo, &nhi);
+#if defined(__GNUC__)
+        const fbSweM4 lo0 = {-(lo == 0), -(lo == 0), -(lo == 0), -(lo == 0)};
+        const fbSweM4 hin = {-(hi == nx - 1), -(hi == nx - 1), -(hi == nx - 1), -(hi == nx - 1)};
+        const fbSweV4 zero = {0.0, 0.0, 0.0, 0.0};
+        for (int i = lo; i <= hi; i += 4) {
+            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4;
+            const int k = i + nx * j, xw = i + (nx + 1) * j, xe = xw + 1, ys = k, yn = k + nx;
+            const fbSweM4 iv = {i, i + 1, i + 2, i + 3};
+            fbSweM4 uw = (iv > lo) | lo0, ue = (iv < hi) | hin;
+            fbSweM4 us = (iv >= slo) & (iv <= shi), un = (iv >= nlo) & (iv <= nhi);
+            fbSweM4 fl = vflag(s->fluid + k, m);
+            fbSweV4 vm = zero + vkeep(uw, vload(X.m + xw, m));
+            vm = vm - vkeep(ue, vload(X.m + xe, m));
+            vm = vm + vkeep(us, vload(Y.m + ys, m));
+            vm = vm - vkeep(un, vload(Y.m + yn, m));
+            fbSweV4 vx = zero + vkeep(uw, vload(X.gr + xw, m));
+            vx = vx - vkeep(ue, vload(X.gl + xe, m));
+            vx = vx + vkeep(us, vload(Y.t + ys, m));
+            vx = vx - vkeep(un, vload(Y.t + yn, m));
+            fbSweV4 vy = zero + vkeep(uw, vload(X.t + xw, m));
+            vy = vy - vkeep(ue, vload(X.t + xe, m));
+            vy = vy + vkeep(us, vload(Y.gr + ys, m));
+            vy = vy - vkeep(un, vload(Y.gl + yn, m));
+            fbSweV4 vr = zero + vkeep(uw, vload(X.r + xw, m));
+            vr = vr + vkeep(ue, vload(X.r + xe, m));
+            vr = vr + vkeep(us, vload(Y.r + ys, m));
+            vr = vr + vkeep(un, vload(Y.r + yn, m));
+            vstore(rm + k, vkeep(fl, vm), m);
+            vstore(rx + k, vkeep(fl, vx), m);
+            vstore(ry + k, vkeep(fl, vy), m);
+            vstore(rate + k, vkeep(fl, vr), m);
+        }
+#else
+        for (int i = lo; i <= hi; ++i) {
+            int k = i + nx * j, xw = i + (nx + 1) * j, xe = xw + 1, ys = k, yn = k + nx;
+            int uw = (i > lo) | (lo == 0), ue = (i < hi) | (hi == nx - 1);
+            int us = (i >= slo) & (i <= shi), un = (i >= nlo) & (i <= nhi);
+            int fl = s->fluid[k] != 0;
+            double m = 0.0 + (uw ? X.m[xw] : 0.0);
+            m = m - (ue ? X.m[xe] : 0.0);
+            m = m + (us ? Y.m[ys] : 0.0);
+            m = m - (un ? Y.m[yn] : 0.0);
+            double nx1 = 0.0 + (uw ? X.gr[xw] : 0.0);
+            nx1 = nx1 - (ue ? X.gl[xe] : 0.0);
+            nx1 = nx1 + (us ? Y.t[ys] : 0.0);
+            nx1 = nx1 - (un ? Y.t[yn] : 0.0);
+            double ny1 = 0.0 + (uw ? X.t[xw] : 0.0);
+            ny1 = ny1 - (ue ? X.t[xe] : 0.0);
+            ny1 = ny1 + (us ? Y.gr[ys] : 0.0);
+            ny1 = ny1 - (un ? Y.gl[yn] : 0.0);
+            double r = 0.0 + (uw ? X.r[xw] : 0.0);
+            r = r + (ue ? X.r[xe] : 0.0);
+            r = r + (us ? Y.r[ys] : 0.0);
+            r = r + (un ? Y.r[yn] : 0.0);
+            rm[k] = fl ? m : 0.0;
+            rx[k] = fl ? nx1 : 0.0;
+            ry[k] = fl ? ny1 : 0.0;
+            rate[k] = fl ? r : 0.0;
+        }
+#endif
+    }
+}
+
+/* The centred source of the second-order hydrostatic reconstruction: the in-plane body force
+ * -g h grad b over the whole cell, scaled with the cell's capacity, added to the rates of the
+ * active fluid cells (with GCC or Clang four cells at a time, +0 to the others). */
+FB_SWE_CLONES static void centred_source(const fbSwe* s, fbSweState* st, double g) {
+    const int nx = s->nx;
+    double* const* r = st->rp;
+    for (int j = 0; j < s->ny; ++j) {
+        const int hi = st->hi[j];
+#if defined(__GNUC__)
+        for (int i = st->lo[j]; i <= hi; i += 4) {
+            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
+            fbSweV4 r0 = vload(r[0] + k, m), r1 = vload(r[1] + k, m);
+            fbSweV4 r8 = vload(r[8] + k, m), r9 = vload(r[9] + k, m);
+            fbSweV4 bw = vload(r[2] + k, m) - r0, be = vload(r[3] + k, m) - r1;
+            fbSweV4 bs = vload(r[10] + k, m) - r8, bn = vload(r[11] + k, m) - r9;
+            fbSweV4 kk = vload(s->kappa + k, m);
+            fbSweM4 fl = vflag(s->fluid + k, m);
+            fbSweV4 sx = kk * s->dy * g * 0.5 * (r0 + r1) * (bw - be);
+            fbSweV4 sy = kk * s->dx * g * 0.5 * (r8 + r9) * (bs - bn);
+            vstore(st->rx1 + k, vload(st->rx1 + k, m) + vkeep(fl, sx), m);
+            vstore(st->ry1 + k, vload(st->ry1 + k, m) + vkeep(fl, sy), m);
+        }
+#else
+        for (int i = st->lo[j]; i <= hi; ++i) {
+            int k = i + nx * j;
+            if (!s->fluid[k]) {
+                continue;
+            }
+            double bw = r[2][k] - r[0][k], be = r[3][k] - r[1][k];
+            double bs = r[10][k] - r[8][k], bn = r[11][k] - r[9][k];
+            double kk = s->kappa[k];
+            st->rx1[k] += kk * s->dy * g * 0.5 * (r[0][k] + r[1][k]) * (bw - be);
+            st->ry1[k] += kk * s->dx * g * 0.5 * (r[8][k] + r[9][k]) * (bs - bn);
+        }
+#endif
     }
 }
 
@@ -1566,27 +1692,10 @@ static void rates(const fbSwe* s, fbSweState* st, const double* h, const double*
     }
 
     /* Each active cell's sums from its faces, then the walls of cut faces. */
-    for (int j = 0; j < ny; ++j) {
-        gather_row(s, st, j);
-    }
+    gather(s, st);
     cut_walls(s, st, f);
 
-    /* The centred source of the second-order hydrostatic reconstruction: the in-plane body
-     * force -g h grad b over the whole cell, scaled with the cell's capacity. */
-    double* const* r = st->rp;
-    for (int j = 0; j < ny; ++j) {
-        for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
-            int k = i + nx * j;
-            if (!s->fluid[k]) {
-                continue;
-            }
-            double bw = r[2][k] - r[0][k], be = r[3][k] - r[1][k];
-            double bs = r[10][k] - r[8][k], bn = r[11][k] - r[9][k];
-            double kk = s->kappa[k];
-            st->rx1[k] += kk * s->dy * g * 0.5 * (r[0][k] + r[1][k]) * (bw - be);
-            st->ry1[k] += kk * s->dx * g * 0.5 * (r[8][k] + r[9][k]) * (bs - bn);
-        }
-    }
+    centred_source(s, st, g);
 }
 
 /* Swaps the rate arrays of the two stages (the rates routine writes into the second set). */
@@ -2010,14 +2119,168 @@ static void symmetrise(double m[3][3]) {
     m[2][1] = m[1][2];
 }
 
+/* The water's sums over the fluid cells that hold water (see fb_swe_loads). */
+typedef struct WaterSums {
+    int wet, cut;
+    double hmax, mass, mx, my, mxx, myy, mxy, fzs, mxs, mys;
+    double I[3][3], K[3][3]; /* upper triangles */
+    double kw, kwy, kwx;
+} WaterSums;
+
+/* With GCC the sums that share a cell's factor are the lanes of a vector (the same products
+ * and sums, lane by lane, in the cells' order: the values are the scalar loop's bit for bit; the
+ * lever arms of each cell are stored as vectors, fbSwe.wet_r), built for AVX2 too; else the
+ * scalar loop. A lane that takes no term adds +0, which leaves a sum that starts at +0 as it
+ * is. */
+#if defined(__GNUC__) && !defined(__clang__)
+FB_SWE_CLONES static void water_sums(const fbSwe* s, const double* hh, double acc3, double acc4,
+                                     double acc5, WaterSums* ws) {
+    const double rho = s->rho, g = s->g, hdry = s->def.h_dry, hfilm = s->def.h_film;
+    const fbSweM4 low2 = {-1, -1, 0, 0};
+    const fbSweM4 s1020 = {1, 0, 1, 2}, s3010 = {3, 0, 1, 0}, s3124 = {3, 1, 2, 4};
+    const fbSweM4 s3123 = {3, 1, 2, 3}, s1246 = {1, 2, 4, 6};
+    const fbSweM4 lane3 = {0, 0, 0, -1};
+    fbSweV4 A1 = {0.0, 0.0, 0.0, 0.0}, A2 = A1, A3 = A1, A4 = A1, A5 = A1, A6 = A1;
+    int wet = 0, cut = 0;
+    double hmax = 0.0;
+    for (int k = 0; k < s->wet_count; ++k) {
+        double h = hh[s->wet_idx[k]];
+        if (h <= 0.0) {
+            continue;
+        }
+        double x = s->wet_x[k], y = s->wet_y[k];
+        double a = s->wet_cap[k], m = rho * h * a, geff = g + acc3 + y * acc4 - x * acc5;
+        fbSweV4 C1, C2;
+        memcpy(&C1, s->wet_r + 12 * (size_t)k, sizeof C1);     /* x, y, -x, 1 */
+        memcpy(&C2, s->wet_r + 12 * (size_t)k + 4, sizeof C2); /* y, y, -x, -x */
+        wet += h > hfilm;
+        hmax = h > hmax ? h : hmax;
+        /* P = m (x, y, -x, 1); Q = (m y y, m x y, m y (-x), m (-x) (-x)). */
+        fbSweV4 P = m * C1;
+        fbSweV4 Q = __builtin_shuffle(P, s1020) * C2;
+        /* mass, mx, my, mxx: (m, m x, m y, m x x), the ones exact. */
+        fbSweV4 C3;
+        memcpy(&C3, s->wet_r + 12 * (size_t)k + 8, sizeof C3); /* 1, 1, 1, x */
+        A1 += __builtin_shuffle(P, s3010) * C3;
+        if (geff >= 0.0) {
+            double fz = -m * geff;
+            A2 += Q;                              /* myy, mxy, I12, I22 */
+            A3 += __builtin_shuffle(P, Q, s3124); /* I00, I01, I02, I11 */
+            /* fzs, mxs, mys (x - y as x + (-y)); lane 3 takes fz 0 (+-0: K22 stays as it is). */
+            A4 += fz * (fbSweV4)((fbSweM4)__builtin_shuffle(C1, s3123) & ~lane3);
+            if (h > hdry) {
+                double w = rho * geff * a;
+                fbSweV4 W = w * C1;
+                fbSweV4 WQ = __builtin_shuffle(W, s1020) * C2;
+                A5 += __builtin_shuffle(W, s3123);     /* kw, kwy, kwx, K00 */
+                A6 += __builtin_shuffle(W, WQ, s1246); /* K01, K02, K11, K12 */
+                A4 += (fbSweV4)((fbSweM4)WQ & lane3);  /* K22 */
+            }
+        } else {
+            A2 += (fbSweV4)((fbSweM4)Q & low2); /* myy, mxy only */
+            cut += h > hfilm;
+        }
+    }
+    ws->wet = wet;
+    ws->cut = cut;
+    ws->hmax = hmax;
+    ws->mass = A1[0];
+    ws->mx = A1[1];
+    ws->my = A1[2];
+    ws->mxx = A1[3];
+    ws->myy = A2[0];
+    ws->mxy = A2[1];
+    ws->fzs = A4[0];
+    ws->mxs = A4[1];
+    ws->mys = A4[2];
+    memset(ws->I, 0, sizeof ws->I);
+    memset(ws->K, 0, sizeof ws->K);
+    ws->I[0][0] = A3[0];
+    ws->I[0][1] = A3[1];
+    ws->I[0][2] = A3[2];
+    ws->I[1][1] = A3[3];
+    ws->I[1][2] = A2[2];
+    ws->I[2][2] = A2[3];
+    ws->kw = A5[0];
+    ws->kwy = A5[1];
+    ws->kwx = A5[2];
+    ws->K[0][0] = A5[3];
+    ws->K[0][1] = A6[0];
+    ws->K[0][2] = A6[1];
+    ws->K[1][1] = A6[2];
+    ws->K[1][2] = A6[3];
+    ws->K[2][2] = A4[3];
+}
+#else
+static void water_sums(const fbSwe* s, const double* hh, double acc3, double acc4, double acc5,
+                       WaterSums* ws) {
+    const double rho = s->rho, g = s->g, hdry = s->def.h_dry, hfilm = s->def.h_film;
+    const int* restrict widx = s->wet_idx;
+    const double* restrict wx = s->wet_x;
+    const double* restrict wy = s->wet_y;
+    const double* restrict wcap = s->wet_cap;
+    int wet = 0, cut = 0;
+    double hmax = 0.0, mass = 0.0, mx = 0.0, my = 0.0, mxx = 0.0, myy = 0.0, mxy = 0.0;
+    double fzs = 0.0, mxs = 0.0, mys = 0.0, I[3][3] = {{0}}, K[3][3] = {{0}};
+    double kw = 0.0, kwy = 0.0, kwx = 0.0;
+    for (int k = 0; k < s->wet_count; ++k) {
+        double h = hh[widx[k]];
+        if (h <= 0.0) {
+            continue;
+        }
+        double x = wx[k], y = wy[k];
+        double a = wcap[k], m = rho * h * a, geff = g + acc3 + y * acc4 - x * acc5;
+        wet += h > hfilm;
+        hmax = h > hmax ? h : hmax;
+        mass += m;
+        mx += m * x;
+        my += m * y;
+        mxx += m * x * x;
+        myy += m * y * y;
+        mxy += m * x * y;
+        if (geff >= 0.0) {
+            double fz = -m * geff;
+            fzs += fz;
+            mxs += y * fz;
+            mys -= x * fz;
+            add_outer(I, m, y, -x);
+            if (h > hdry) {
+                double w = rho * geff * a;
+                kw += w;
+                kwy += w * y;
+                kwx -= w * x;
+                add_outer(K, w, y, -x);
+            }
+        } else {
+            cut += h > hfilm;
+        }
+    }
+    ws->wet = wet;
+    ws->cut = cut;
+    ws->hmax = hmax;
+    ws->mass = mass;
+    ws->mx = mx;
+    ws->my = my;
+    ws->mxx = mxx;
+    ws->myy = myy;
+    ws->mxy = mxy;
+    ws->fzs = fzs;
+    ws->mxs = mxs;
+    ws->mys = mys;
+    memcpy(ws->I, I, sizeof I);
+    memcpy(ws->K, K, sizeof K);
+    ws->kw = kw;
+    ws->kwy = kwy;
+    ws->kwx = kwx;
+}
+#endif
+
 void fb_swe_loads(const fbSwe* s, const fbSweState* st, const fbDeckInput* in, fbDeckLoads* out) {
     const double eta3 = in->eta[0], eta4 = in->eta[1], eta5 = in->eta[2];
     const double acc3 = in->acc[0], acc4 = in->acc[1], acc5 = in->acc[2];
-    const double rho = s->rho, g = s->g, hdry = s->def.h_dry, hfilm = s->def.h_film;
+    const double rho = s->rho, g = s->g;
     memset(out, 0, sizeof *out);
     double chi_max = -INFINITY, clearance_min = INFINITY;
-    double kw = 0.0, kwy = 0.0, kwx = 0.0; /* sums for the free-surface tangent */
-    double K[3][3] = {{0}};
 
     /* Geometry over the cells with bottom: deck clearance, bottom out of the water (eq. 12),
      * as fb_deck_loads. The clearances first (no branch); the emerged cells, which a pontoon
@@ -2052,59 +2315,24 @@ void fb_swe_loads(const fbSwe* s, const fbSweState* st, const fbDeckInput* in, f
 
     /* The water: pressure rho (g + zdd_p) h over the cell's capacity, eq. 6, over the fluid
      * cells that hold water. */
-    const double* restrict hh = st->h;
-    const int* restrict widx = s->wet_idx;
-    const double* restrict wx = s->wet_x;
-    const double* restrict wy = s->wet_y;
-    const double* restrict wcap = s->wet_cap;
-    int wet = 0, cut = 0;
-    double hmax = 0.0, mass = 0.0, mx = 0.0, my = 0.0, mxx = 0.0, myy = 0.0, mxy = 0.0;
-    double fzs = 0.0, mxs = 0.0, mys = 0.0, I[3][3] = {{0}};
-    for (int k = 0; k < s->wet_count; ++k) {
-        double h = hh[widx[k]];
-        if (h <= 0.0) {
-            continue;
-        }
-        double x = wx[k], y = wy[k];
-        double a = wcap[k], m = rho * h * a, geff = g + acc3 + y * acc4 - x * acc5;
-        wet += h > hfilm;
-        hmax = h > hmax ? h : hmax;
-        mass += m;
-        mx += m * x;
-        my += m * y;
-        mxx += m * x * x;
-        myy += m * y * y;
-        mxy += m * x * y;
-        if (geff >= 0.0) {
-            double fz = -m * geff;
-            fzs += fz;
-            mxs += y * fz;
-            mys -= x * fz;
-            add_outer(I, m, y, -x);
-            if (h > hdry) {
-                double w = rho * geff * a;
-                kw += w;
-                kwy += w * y;
-                kwx -= w * x;
-                add_outer(K, w, y, -x);
-            }
-        } else {
-            cut += h > hfilm;
-        }
-    }
-    out->wet_cells = wet;
-    out->cut_cells = cut;
-    out->H_max = hmax;
-    out->mass = mass;
-    out->mass_x = mx;
-    out->mass_y = my;
-    out->mass_xx = mxx;
-    out->mass_yy = myy;
-    out->mass_xy = mxy;
-    out->Fz = fzs;
-    out->Mx = mxs;
-    out->My = mys;
-    memcpy(out->inertia, I, sizeof I);
+    WaterSums ws;
+    water_sums(s, st->h, acc3, acc4, acc5, &ws);
+    out->wet_cells = ws.wet;
+    out->cut_cells = ws.cut;
+    out->H_max = ws.hmax;
+    out->mass = ws.mass;
+    out->mass_x = ws.mx;
+    out->mass_y = ws.my;
+    out->mass_xx = ws.mxx;
+    out->mass_yy = ws.myy;
+    out->mass_xy = ws.mxy;
+    out->Fz = ws.fzs;
+    out->Mx = ws.mxs;
+    out->My = ws.mys;
+    memcpy(out->inertia, ws.I, sizeof ws.I);
+    const double kw = ws.kw, kwy = ws.kwy, kwx = ws.kwx;
+    double K[3][3];
+    memcpy(K, ws.K, sizeof K);
 
     /* Upwell at the edge probes, eq. 3. */
     for (int k = 0; k < s->probe_count; ++k) {
