@@ -1198,10 +1198,36 @@ static inline int active(const fbSweState* st, int i, int j) {
     return j >= 0 && j < st->ny && i >= st->lo[j] && i <= st->hi[j];
 }
 
+#if defined(__GNUC__)
+/* predict's step of four cells' face values R (hk, uk, vk: depth and velocities; fl: the fluid
+ * cells): every value is kept or moved where the scalar form keeps or moves it. */
+static inline __attribute__((always_inline)) void vpredict(fbSweV4 R[REC], fbSweV4 hk, fbSweV4 uk,
+                                                           fbSweV4 vk, fbSweM4 fl, double ix,
+                                                           double iy, double g, double hfilm,
+                                                           double half) {
+    static const int dq[REC] = {0, 0, 0, 0, 1, 1, 2, 2, 0, 0, 0, 0, 2, 2, 1, 1}; /* dh du dv */
+    fbSweV4 hx = (R[1] - R[0]) * ix, ex = (R[3] - R[2]) * ix;
+    fbSweV4 ux = (R[5] - R[4]) * ix, vx = (R[7] - R[6]) * ix;
+    fbSweV4 hy = (R[9] - R[8]) * iy, ey = (R[11] - R[10]) * iy;
+    fbSweV4 vy = (R[13] - R[12]) * iy, uy = (R[15] - R[14]) * iy;
+    fbSweV4 d[3];
+    d[0] = -half * (uk * hx + hk * ux + vk * hy + hk * vy);
+    d[1] = -half * (uk * ux + vk * uy + g * ex);
+    d[2] = -half * (uk * vx + vk * vy + g * ey);
+    fbSweM4 neg =
+        (R[0] + d[0] < 0.0) | (R[1] + d[0] < 0.0) | (R[8] + d[0] < 0.0) | (R[9] + d[0] < 0.0);
+    fbSweM4 ok = fl & (hk > hfilm) & ~neg;
+    for (int q = 0; q < REC; ++q) {
+        R[q] = vsel(ok, R[q] + d[dq[q]], R[q]);
+    }
+}
+#endif
+
 /* Reconstructs the face values of the active cells of a state: for each direction the depth,
  * surface eta = h + b, normal and tangential velocity at the low and high face. */
 FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const double* h,
-                                      const double* hu, const double* hv, const Forcing* f) {
+                                      const double* hu, const double* hv, const Forcing* f,
+                                      double half) {
     const int nx = s->nx, ny = s->ny, second = s->def.reconstruction == FB_SWE_MUSCL_MINMOD;
     const double hdry = s->def.h_dry, bx = f->bx, by = f->by;
     const double* cx = s->cells->x;
@@ -1210,9 +1236,23 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
     double* restrict pv = st->pv;
     double* restrict pe = st->pe;
     double* const* r = st->rp;
+    const double ix = 1.0 / s->dx, iy = 1.0 / s->dy;
 
-    /* Primitive values of the active cells: velocities and surface eta = h + b. */
+    /* Primitive values of the active cells: velocities and surface eta = h + b (with GCC or
+     * Clang four cells at a time, the quotients of dry cells computed and not kept). */
     for (int j = 0; j < ny; ++j) {
+#if defined(__GNUC__)
+        const int hi = st->hi[j];
+        const fbSweV4 zero = {0.0, 0.0, 0.0, 0.0};
+        for (int i = st->lo[j]; i <= hi; i += 4) {
+            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
+            fbSweV4 hk = vload(h + k, m);
+            fbSweM4 wet = hk > hdry;
+            vstore(pu + k, vsel(wet, vload(hu + k, m) / hk, zero), m);
+            vstore(pv + k, vsel(wet, vload(hv + k, m) / hk, zero), m);
+            vstore(pe + k, hk + bx * vload(cx + k, m) + by * vload(cy + k, m), m);
+        }
+#else
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
             int k = i + nx * j;
             double hk = h[k];
@@ -1221,6 +1261,7 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
             pv[k] = wet ? hv[k] / hk : 0.0;
             pe[k] = hk + bx * cx[k] + by * cy[k];
         }
+#endif
     }
 
     /* Limited slopes from the neighbours joined by open faces and active in this sub-step. */
@@ -1244,25 +1285,34 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
             fbSweM4 w = ((bits & 1) != 0) & (iv > lo), e = ((bits & 2) != 0) & (iv < hi);
             fbSweM4 so = ((bits & 4) != 0) & (iv >= slo) & (iv <= shi);
             fbSweM4 no = ((bits & 8) != 0) & (iv >= nlo) & (iv <= nhi);
-            const double* q[4] = {h, pe, pu, pv};
+            const double* prim[4] = {h, pe, pu, pv};
             fbSweV4 c[4], sx[4], sy[4];
             for (int v = 0; v < 4; ++v) {
-                c[v] = vload(q[v] + k, m);
-                fbSweV4 vw = vsel(w, vload_in(q[v], k - 1, m, n), c[v]);
-                fbSweV4 ve = vsel(e, vload_in(q[v], k + 1, m, n), c[v]);
-                fbSweV4 vs = vsel(so, vload_in(q[v], k - nx, m, n), c[v]);
-                fbSweV4 vn = vsel(no, vload_in(q[v], k + nx, m, n), c[v]);
+                c[v] = vload(prim[v] + k, m);
+                fbSweV4 vw = vsel(w, vload_in(prim[v], k - 1, m, n), c[v]);
+                fbSweV4 ve = vsel(e, vload_in(prim[v], k + 1, m, n), c[v]);
+                fbSweV4 vs = vsel(so, vload_in(prim[v], k - nx, m, n), c[v]);
+                fbSweV4 vn = vsel(no, vload_in(prim[v], k + nx, m, n), c[v]);
                 sx[v] = vminmod(c[v] - vw, ve - c[v]);
                 sy[v] = vminmod(c[v] - vs, vn - c[v]);
             }
             /* x faces: r[0..7] = h, eta, u (normal), v (tangential) at west, east; y faces:
              * r[8..15] at south, north with v normal and u tangential. */
             const int xo[4] = {0, 2, 4, 6}, yo[4] = {8, 10, 14, 12};
+            fbSweV4 R[REC];
             for (int v = 0; v < 4; ++v) {
-                vstore(r[xo[v]] + k, c[v] - 0.5 * sx[v], m);
-                vstore(r[xo[v] + 1] + k, c[v] + 0.5 * sx[v], m);
-                vstore(r[yo[v]] + k, c[v] - 0.5 * sy[v], m);
-                vstore(r[yo[v] + 1] + k, c[v] + 0.5 * sy[v], m);
+                R[xo[v]] = c[v] - 0.5 * sx[v];
+                R[xo[v] + 1] = c[v] + 0.5 * sx[v];
+                R[yo[v]] = c[v] - 0.5 * sy[v];
+                R[yo[v] + 1] = c[v] + 0.5 * sy[v];
+            }
+            /* MUSCL-Hancock's predictor on the values in hand (predict's step). */
+            if (half > 0.0) {
+                vpredict(R, c[0], c[2], c[3], vflag(s->fluid + k, m), ix, iy, f->g, s->def.h_film,
+                         half);
+            }
+            for (int q = 0; q < REC; ++q) {
+                vstore(r[q] + k, R[q], m);
             }
         }
 #else
@@ -1322,42 +1372,14 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
  *   v_t = -(u v_x + v v_y + g eta_y).
  * The bed is held over the half step (eta moves with h). A cell whose predicted face depths
  * would turn negative keeps its unpredicted values (positivity), as do thinner cells. At rest
- * (u = v = 0, eta flat) nothing moves: the scheme stays well balanced. */
+ * (u = v = 0, eta flat) nothing moves: the scheme stays well balanced. With GCC or Clang
+ * reconstruct does this step on the values it has computed (vpredict). */
+#if !defined(__GNUC__)
 FB_SWE_CLONES static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forcing* f,
                                   double half) {
     const int nx = s->nx, ny = s->ny;
     const double ix = 1.0 / s->dx, iy = 1.0 / s->dy, g = f->g, hfilm = s->def.h_film;
     double* const* r = st->rp;
-#if defined(__GNUC__)
-    /* Four cells at a time: every active cell's values are written back, moved where the
-     * scalar form moves them. */
-    static const int dq[REC] = {0, 0, 0, 0, 1, 1, 2, 2, 0, 0, 0, 0, 2, 2, 1, 1}; /* dh du dv */
-    for (int j = 0; j < ny; ++j) {
-        const int hi = st->hi[j];
-        for (int i = st->lo[j]; i <= hi; i += 4) {
-            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
-            fbSweV4 R[REC];
-            for (int q = 0; q < REC; ++q) {
-                R[q] = vload(r[q] + k, m);
-            }
-            fbSweV4 hk = vload(h + k, m), uk = vload(st->pu + k, m), vk = vload(st->pv + k, m);
-            fbSweV4 hx = (R[1] - R[0]) * ix, ex = (R[3] - R[2]) * ix;
-            fbSweV4 ux = (R[5] - R[4]) * ix, vx = (R[7] - R[6]) * ix;
-            fbSweV4 hy = (R[9] - R[8]) * iy, ey = (R[11] - R[10]) * iy;
-            fbSweV4 vy = (R[13] - R[12]) * iy, uy = (R[15] - R[14]) * iy;
-            fbSweV4 d[3];
-            d[0] = -half * (uk * hx + hk * ux + vk * hy + hk * vy);
-            d[1] = -half * (uk * ux + vk * uy + g * ex);
-            d[2] = -half * (uk * vx + vk * vy + g * ey);
-            fbSweM4 neg = (R[0] + d[0] < 0.0) | (R[1] + d[0] < 0.0) | (R[8] + d[0] < 0.0) |
-                          (R[9] + d[0] < 0.0);
-            fbSweM4 ok = vflag(s->fluid + k, m) & (hk > hfilm) & ~neg;
-            for (int q = 0; q < REC; ++q) {
-                vstore(r[q] + k, vsel(ok, R[q] + d[dq[q]], R[q]), m);
-            }
-        }
-    }
-#else
     for (int j = 0; j < ny; ++j) {
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
             int k = i + nx * j;
@@ -1395,8 +1417,8 @@ FB_SWE_CLONES static void predict(const fbSwe* s, fbSweState* st, const double* 
             r[15][k] += du;
         }
     }
-#endif
 }
+#endif
 
 /* Accumulated edge volume rates of one stage [m^3/s]. */
 typedef struct EdgeRates {
@@ -1659,10 +1681,12 @@ static void rates(const fbSwe* s, fbSweState* st, const double* h, const double*
     er->in = er->out = 0.0;
 
     /* Reconstruct (and predict). */
-    reconstruct(s, st, h, hu, hv, f);
+    reconstruct(s, st, h, hu, hv, f, half);
+#if !defined(__GNUC__)
     if (half > 0.0) {
         predict(s, st, h, f, half);
     }
+#endif
 
     /* x faces of each row between the active cells and at the grid's ends (the inner ones
      * between columns 1 and nx - 1). */
