@@ -296,12 +296,17 @@ static inline double dmax(double a, double b) {
  * the scalar operations in the scalar order (the square roots lane by lane), so the values are
  * the scalar form's bit for bit; with GCC on Linux built for AVX2 too, the clone chosen when
  * the library loads (as in beam.c). Else the scalar form. */
+#if defined(__GNUC__) && !defined(FB_SWE_SCALAR)
+#define FB_SWE_VECTOR 1 /* -DFB_SWE_SCALAR builds the scalar forms (to compare them) */
+#else
+#define FB_SWE_VECTOR 0
+#endif
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) && !defined(__clang__)
 #define FB_SWE_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define FB_SWE_CLONES
 #endif
-#if defined(__GNUC__)
+#if FB_SWE_VECTOR
 typedef double fbSweV4 __attribute__((vector_size(32)));
 typedef long long fbSweM4 __attribute__((vector_size(32)));
 
@@ -1177,6 +1182,7 @@ void fb_swe_state_counters(const fbSweState* st, double* t, long* substeps, long
 
 /* ---- The scheme ------------------------------------------------------------------------ */
 
+#if !FB_SWE_VECTOR
 /* Without branches (the signs of film slopes are unpredictable): s is 1 or -1 when a and b have
  * one sign, 0 when they differ or one is zero; the result equals the branching form exactly. */
 static inline double minmod(double a, double b) {
@@ -1184,6 +1190,7 @@ static inline double minmod(double a, double b) {
     double s = copysign(0.5, a) + copysign(0.5, b);
     return s * (fa < fb ? fa : fb);
 }
+#endif
 
 /* Elevation of the water outside above the deck edge at probe k [m]: alpha nu zeta - z_p - s0
  * (eqs. 3-5 at the edge). */
@@ -1198,7 +1205,7 @@ static inline int active(const fbSweState* st, int i, int j) {
     return j >= 0 && j < st->ny && i >= st->lo[j] && i <= st->hi[j];
 }
 
-#if defined(__GNUC__)
+#if FB_SWE_VECTOR
 /* predict's step of four cells' face values R (hk, uk, vk: depth and velocities; fl: the fluid
  * cells): every value is kept or moved where the scalar form keeps or moves it. */
 static inline __attribute__((always_inline)) void vpredict(fbSweV4 R[REC], fbSweV4 hk, fbSweV4 uk,
@@ -1236,12 +1243,11 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
     double* restrict pv = st->pv;
     double* restrict pe = st->pe;
     double* const* r = st->rp;
-    const double ix = 1.0 / s->dx, iy = 1.0 / s->dy;
 
     /* Primitive values of the active cells: velocities and surface eta = h + b (with GCC or
      * Clang four cells at a time, the quotients of dry cells computed and not kept). */
     for (int j = 0; j < ny; ++j) {
-#if defined(__GNUC__)
+#if FB_SWE_VECTOR
         const int hi = st->hi[j];
         const fbSweV4 zero = {0.0, 0.0, 0.0, 0.0};
         for (int i = st->lo[j]; i <= hi; i += 4) {
@@ -1269,11 +1275,12 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
         const int lo = st->lo[j], hi = st->hi[j];
         const int slo = j > 0 ? st->lo[j - 1] : 1, shi = j > 0 ? st->hi[j - 1] : 0;
         const int nlo = j < ny - 1 ? st->lo[j + 1] : 1, nhi = j < ny - 1 ? st->hi[j + 1] : 0;
-#if defined(__GNUC__)
+#if FB_SWE_VECTOR
         /* Four cells at a time: a closed or inactive side takes the cell itself (a zero
          * difference), chosen lane by lane among the loaded neighbours; every active cell is
          * written (a cell without deck is never read: its faces are not inner). */
         const int n = s->n;
+        const double ix = 1.0 / s->dx, iy = 1.0 / s->dy;
         for (int i = lo; i <= hi; i += 4) {
             const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
             long long ib[4];
@@ -1316,6 +1323,7 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
             }
         }
 #else
+        (void)half; /* predict runs after reconstruct */
         for (int i = lo; i <= hi; ++i) {
             int k = i + nx * j;
             unsigned m = s->inner[k];
@@ -1374,7 +1382,7 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
  * would turn negative keeps its unpredicted values (positivity), as do thinner cells. At rest
  * (u = v = 0, eta flat) nothing moves: the scheme stays well balanced. With GCC or Clang
  * reconstruct does this step on the values it has computed (vpredict). */
-#if !defined(__GNUC__)
+#if !FB_SWE_VECTOR
 FB_SWE_CLONES static void predict(const fbSwe* s, fbSweState* st, const double* h, const Forcing* f,
                                   double half) {
     const int nx = s->nx, ny = s->ny;
@@ -1571,7 +1579,7 @@ FB_SWE_CLONES static void gather(const fbSwe* s, fbSweState* st) {
         int slo, shi, nlo, nhi;
         yface_range(st, j, &slo, &shi);
         yface_range(st, j + 1, &nlo, &nhi);
-#if defined(__GNUC__)
+#if FB_SWE_VECTOR
         const fbSweM4 lo0 = {-(lo == 0), -(lo == 0), -(lo == 0), -(lo == 0)};
         const fbSweM4 hin = {-(hi == nx - 1), -(hi == nx - 1), -(hi == nx - 1), -(hi == nx - 1)};
         const fbSweV4 zero = {0.0, 0.0, 0.0, 0.0};
@@ -1642,7 +1650,7 @@ FB_SWE_CLONES static void centred_source(const fbSwe* s, fbSweState* st, double 
     double* const* r = st->rp;
     for (int j = 0; j < s->ny; ++j) {
         const int hi = st->hi[j];
-#if defined(__GNUC__)
+#if FB_SWE_VECTOR
         for (int i = st->lo[j]; i <= hi; i += 4) {
             const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
             fbSweV4 r0 = vload(r[0] + k, m), r1 = vload(r[1] + k, m);
@@ -1682,7 +1690,7 @@ static void rates(const fbSwe* s, fbSweState* st, const double* h, const double*
 
     /* Reconstruct (and predict). */
     reconstruct(s, st, h, hu, hv, f, half);
-#if !defined(__GNUC__)
+#if !FB_SWE_VECTOR
     if (half > 0.0) {
         predict(s, st, h, f, half);
     }
@@ -1873,7 +1881,7 @@ static int stage_update(const fbSwe* s, const fbSweState* st, const double* h0, 
 /* The update u = u + dt r / cap of a single-stage sub-step over the active cells, in place: the
  * depths into h1 first (0 if one would turn negative beyond rounding; the state is then
  * untouched), then the state. The same arithmetic as stage_update followed by commit. */
-static int update_in_place(const fbSwe* s, fbSweState* st, double dt) {
+FB_SWE_CLONES static int update_in_place(const fbSwe* s, fbSweState* st, double dt) {
     const int nx = s->nx;
     const double* restrict rm = st->rm1;
     const double* restrict rx = st->rx1;
@@ -1883,6 +1891,35 @@ static int update_in_place(const fbSwe* s, fbSweState* st, double dt) {
     double* restrict hu = st->hu;
     double* restrict hv = st->hv;
     double* restrict h1 = st->h1;
+#if FB_SWE_VECTOR
+    /* Four cells at a time; a cell without deck keeps its values. */
+    for (int j = 0; j < s->ny; ++j) {
+        const int hi = st->hi[j];
+        for (int i = st->lo[j]; i <= hi; i += 4) {
+            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
+            fbSweM4 fl = vflag(s->fluid + k, m);
+            fbSweV4 h0 = vload(h + k, m);
+            fbSweV4 hn = h0 + vload(icap + k, m) * dt * vload(rm + k, m);
+            fbSweM4 bad = fl & (hn < 0.0) & (hn < -1e-12 * (1.0 + h0));
+            if (bad[0] | bad[1] | bad[2] | bad[3]) {
+                return 0;
+            }
+            vstore(h1 + k, vsel(fl, hn, vload(h1 + k, m)), m);
+        }
+    }
+    for (int j = 0; j < s->ny; ++j) {
+        const int hi = st->hi[j];
+        for (int i = st->lo[j]; i <= hi; i += 4) {
+            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
+            fbSweM4 fl = vflag(s->fluid + k, m);
+            fbSweV4 ic = vload(icap + k, m) * dt;
+            fbSweV4 u0 = vload(hu + k, m), v0 = vload(hv + k, m);
+            vstore(h + k, vsel(fl, vload(h1 + k, m), vload(h + k, m)), m);
+            vstore(hu + k, vsel(fl, u0 + ic * vload(rx + k, m), u0), m);
+            vstore(hv + k, vsel(fl, v0 + ic * vload(ry + k, m), v0), m);
+        }
+    }
+#else
     for (int j = 0; j < s->ny; ++j) {
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
             int k = i + nx * j;
@@ -1908,6 +1945,7 @@ static int update_in_place(const fbSwe* s, fbSweState* st, double dt) {
             hv[k] += ic * ry[k];
         }
     }
+#endif
     return 1;
 }
 
@@ -1969,14 +2007,29 @@ static int substep_done(const fbSwe* s, fbSweState* st, double h, const EdgeRate
 }
 
 /* The largest CFL rate of the active cells from the last rates evaluation [1/s]. */
-static double rate_max(const fbSwe* s, const fbSweState* st) {
+FB_SWE_CLONES static double rate_max(const fbSwe* s, const fbSweState* st) {
     double rmax = 0.0;
     for (int j = 0; j < s->ny; ++j) {
+#if FB_SWE_VECTOR
+        /* Four cells at a time, each lane its own maximum (a maximum of rates >= +0 does not
+         * depend on the order), then the lanes. */
+        const int hi = st->hi[j];
+        fbSweV4 vmx = {0.0, 0.0, 0.0, 0.0};
+        for (int i = st->lo[j]; i <= hi; i += 4) {
+            const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + s->nx * j;
+            fbSweV4 r = 0.5 * vload(st->rate + k, m) * vload(s->inv_cap + k, m);
+            vmx = vsel(r > vmx, r, vmx);
+        }
+        for (int l = 0; l < 4; ++l) {
+            rmax = vmx[l] > rmax ? vmx[l] : rmax;
+        }
+#else
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
             int k = i + s->nx * j;
             double r = 0.5 * st->rate[k] * s->inv_cap[k];
             rmax = r > rmax ? r : rmax;
         }
+#endif
     }
     return rmax;
 }
@@ -2143,6 +2196,47 @@ static void symmetrise(double m[3][3]) {
     m[2][1] = m[1][2];
 }
 
+/* The clearances of the cells with bottom (see fb_swe_loads): their least, the highest bottom
+ * point's rise zp_max, and the number below the water. A minimum, a maximum and a count do not
+ * depend on the order they are taken in (the clearance s0 + zp is never -0), so with GCC or
+ * Clang four cells at a time, each lane its own, then the lanes; the values are the scalar
+ * loop's. */
+FB_SWE_CLONES static int clearances(const fbSwe* s, double eta3, double eta4, double eta5,
+                                    double* clearance_min, double* zp_max) {
+    const double* restrict gx = s->geo_x;
+    const double* restrict gy = s->geo_y;
+    const double s0 = s->s0;
+    const int n = s->geo_count;
+    double cmin = INFINITY, zmax = -INFINITY;
+    int submerged = 0, k = 0;
+#if FB_SWE_VECTOR
+    fbSweV4 vcmin = {INFINITY, INFINITY, INFINITY, INFINITY}, vzmax = -vcmin;
+    fbSweM4 vsub = {0, 0, 0, 0};
+    for (; k + 4 <= n; k += 4) {
+        fbSweV4 zp = eta3 + vload(gy + k, 4) * eta4 - vload(gx + k, 4) * eta5;
+        fbSweV4 clearance = s0 + zp;
+        vcmin = vsel(clearance < vcmin, clearance, vcmin);
+        vsub -= clearance < 0.0; /* -1 where true */
+        vzmax = vsel(zp > vzmax, zp, vzmax);
+    }
+    for (int l = 0; l < 4; ++l) {
+        cmin = vcmin[l] < cmin ? vcmin[l] : cmin;
+        zmax = vzmax[l] > zmax ? vzmax[l] : zmax;
+        submerged += (int)vsub[l];
+    }
+#endif
+    for (; k < n; ++k) {
+        double zp = eta3 + gy[k] * eta4 - gx[k] * eta5;
+        double clearance = s0 + zp;
+        cmin = clearance < cmin ? clearance : cmin;
+        submerged += clearance < 0.0;
+        zmax = zp > zmax ? zp : zmax;
+    }
+    *clearance_min = cmin;
+    *zp_max = zmax;
+    return submerged;
+}
+
 /* The water's sums over the fluid cells that hold water (see fb_swe_loads). */
 typedef struct WaterSums {
     int wet, cut;
@@ -2156,7 +2250,7 @@ typedef struct WaterSums {
  * lever arms of each cell are stored as vectors, fbSwe.wet_r), built for AVX2 too; else the
  * scalar loop. A lane that takes no term adds +0, which leaves a sum that starts at +0 as it
  * is. */
-#if defined(__GNUC__) && !defined(__clang__)
+#if FB_SWE_VECTOR && !defined(__clang__)
 FB_SWE_CLONES static void water_sums(const fbSwe* s, const double* hh, double acc3, double acc4,
                                      double acc5, WaterSums* ws) {
     const double rho = s->rho, g = s->g, hdry = s->def.h_dry, hfilm = s->def.h_film;
@@ -2311,17 +2405,8 @@ void fb_swe_loads(const fbSwe* s, const fbSweState* st, const fbDeckInput* in, f
      * afloat rarely has, in a second pass only when the highest bottom point is out. */
     const double* restrict gx = s->geo_x;
     const double* restrict gy = s->geo_y;
-    int submerged = 0;
-    double zp_max = -INFINITY;
-    const double s0 = s->s0;
-    for (int k = 0; k < s->geo_count; ++k) {
-        double zp = eta3 + gy[k] * eta4 - gx[k] * eta5;
-        double clearance = s0 + zp;
-        clearance_min = clearance < clearance_min ? clearance : clearance_min;
-        submerged += clearance < 0.0;
-        zp_max = zp > zp_max ? zp : zp_max;
-    }
-    out->submerged_cells = submerged;
+    double zp_max;
+    out->submerged_cells = clearances(s, eta3, eta4, eta5, &clearance_min, &zp_max);
     if (zp_max - s->draft > 0.0) {
         for (int k = 0; k < s->geo_count; ++k) {
             double x = gx[k], y = gy[k];
