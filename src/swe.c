@@ -339,8 +339,13 @@ static inline fbSweV4 vload(const double* p, int m) {
         memcpy(&v, p, sizeof v);
         return v;
     }
-    /* Lane by lane in registers (not through memory, which would stall the vector load). */
-    fbSweV4 v = {p[0], m > 1 ? p[1] : 0.0, m > 2 ? p[2] : 0.0, 0.0};
+    /* A partial block (a row's last cells) through a zeroed buffer. */
+    double x[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int l = 0; l < m; ++l) {
+        x[l] = p[l];
+    }
+    fbSweV4 v;
+    memcpy(&v, x, sizeof v);
     return v;
 }
 static inline void vstore(double* p, fbSweV4 v, int m) {
@@ -362,7 +367,8 @@ static inline fbSweV4 vload_in(const double* base, int idx, int m, int n) {
     for (int l = 0; l < 4; ++l) {
         x[l] = l < m && idx + l >= 0 && idx + l < n ? base[idx + l] : 0.0;
     }
-    fbSweV4 v = {x[0], x[1], x[2], x[3]};
+    fbSweV4 v;
+    memcpy(&v, x, sizeof v);
     return v;
 }
 
