@@ -29,6 +29,10 @@ enum {
  * faces of each direction. */
 #define REC 16
 
+/* Zeroed doubles after the arrays the vector loops read four at a time, so that a row's last
+ * block reads whole vectors (its lanes beyond the row are not used). */
+#define PAD 4
+
 struct fbSwe {
     fbSweDef def;
     fbCells* cells;       /* the grid (owned) */
@@ -70,7 +74,8 @@ struct fbSwe {
     double *geo_x, *geo_y, *geo_area;
     int* wet_idx;
     double *wet_x, *wet_y, *wet_cap;
-    double* wet_r; /* per fluid cell (x, y, -x, 1), (y, y, -x, -x), (1, 1, 1, x): lever arms */
+    double *cx, *cy; /* the cells' centres (fbCells x, y), padded [m] */
+    double* wet_r;   /* per fluid cell (x, y, -x, 1), (y, y, -x, -x), (1, 1, 1, x): lever arms */
 };
 
 /* What a face gives the rates of its two cells, per face (x faces numbered as fbSwe.xtype, y
@@ -331,21 +336,11 @@ static inline fbSweV4 vsqrt(fbSweV4 a) {
     }
     return r;
 }
-/* The first m values at p (m <= 4); lanes m..3 of a partial block are zero (two dry cells:
- * finite, and not stored). */
-static inline fbSweV4 vload(const double* p, int m) {
-    if (m == 4) {
-        fbSweV4 v;
-        memcpy(&v, p, sizeof v);
-        return v;
-    }
-    /* A partial block (a row's last cells) through a zeroed buffer. */
-    double x[4] = {0.0, 0.0, 0.0, 0.0};
-    for (int l = 0; l < m; ++l) {
-        x[l] = p[l];
-    }
+/* The four values at p: a row's last block reads past the row, into the next cells or the
+ * arrays' zeroed padding (PAD); its lanes beyond the row are not stored or kept. */
+static inline fbSweV4 vload(const double* p) {
     fbSweV4 v;
-    memcpy(&v, x, sizeof v);
+    memcpy(&v, p, sizeof v);
     return v;
 }
 static inline void vstore(double* p, fbSweV4 v, int m) {
@@ -358,10 +353,11 @@ static inline void vstore(double* p, fbSweV4 v, int m) {
     }
 }
 
-/* base[idx .. idx + m - 1], lanes outside base[0 .. n - 1] zero. */
+/* base[idx .. idx + m - 1] in lanes 0 .. m - 1 (the others as vload), an index outside
+ * base[0 .. n - 1] giving zero. */
 static inline fbSweV4 vload_in(const double* base, int idx, int m, int n) {
     if (idx >= 0 && idx + m <= n) {
-        return vload(base + idx, m);
+        return vload(base + idx);
     }
     double x[4];
     for (int l = 0; l < 4; ++l) {
@@ -405,11 +401,11 @@ static inline __attribute__((always_inline)) void face_block(const double* const
     const fbSweV4 zero = {0.0, 0.0, 0.0, 0.0};
     {
         /* The depths at the face over the higher of the two beds. */
-        fbSweV4 hl = vload(P[1] + a, m), hr = vload(P[0] + b, m);
-        fbSweV4 bl = vload(P[3] + a, m) - hl, br = vload(P[2] + b, m) - hr;
-        fbSweV4 ul = vload(P[5] + a, m), ur = vload(P[4] + b, m);
-        fbSweV4 vl = vload(P[7] + a, m), vr = vload(P[6] + b, m);
-        fbSweV4 ap = vload(aperture + fi, m);
+        fbSweV4 hl = vload(P[1] + a), hr = vload(P[0] + b);
+        fbSweV4 bl = vload(P[3] + a) - hl, br = vload(P[2] + b) - hr;
+        fbSweV4 ul = vload(P[5] + a), ur = vload(P[4] + b);
+        fbSweV4 vl = vload(P[7] + a), vr = vload(P[6] + b);
+        fbSweV4 ap = vload(aperture + fi);
         fbSweV4 bm = vmax(bl, br);
         fbSweV4 hls = vmax(zero, hl + bl - bm), hrs = vmax(zero, hr + br - bm);
 
@@ -436,7 +432,7 @@ static inline __attribute__((always_inline)) void face_block(const double* const
         sm = vsel(both, zero, sm);
 
         /* The normal momentum each side takes; nothing at all when both cells are dry. */
-        fbSweV4 ka = vload(kappa + a, m), kb = vload(kappa + b, m);
+        fbSweV4 ka = vload(kappa + a), kb = vload(kappa + b);
         fbSweV4 gl = ka * len * 0.5 * g * hl * hl + ap * (fn - 0.5 * g * hls * hls);
         fbSweV4 gr = kb * len * 0.5 * g * hr * hr + ap * (fn - 0.5 * g * hrs * hrs);
         fbSweM4 dry = (hl <= 0.0) & (hr <= 0.0);
@@ -572,6 +568,8 @@ void fb_swe_destroy(fbSwe* s) {
     free(s->wet_y);
     free(s->wet_cap);
     free(s->wet_r);
+    free(s->cx);
+    free(s->cy);
     free(s);
 }
 
@@ -583,13 +581,13 @@ static fbStatus alloc_grid(fbSwe* s) {
     s->fluid = calloc((size_t)n, 1);
     s->inner = calloc((size_t)n, 1);
     s->cap = calloc((size_t)n, sizeof *s->cap);
-    s->inv_cap = calloc((size_t)n, sizeof *s->inv_cap);
-    s->kappa = calloc((size_t)n, sizeof *s->kappa);
+    s->inv_cap = calloc((size_t)n + PAD, sizeof *s->inv_cap);
+    s->kappa = calloc((size_t)n + PAD, sizeof *s->kappa);
     s->xtype = calloc(nxf, 1);
-    s->xap = calloc(nxf, sizeof *s->xap);
+    s->xap = calloc(nxf + PAD, sizeof *s->xap);
     s->xprobe = malloc(nxf * sizeof *s->xprobe);
     s->ytype = calloc(nyf, 1);
-    s->yap = calloc(nyf, sizeof *s->yap);
+    s->yap = calloc(nyf + PAD, sizeof *s->yap);
     s->yprobe = malloc(nyf * sizeof *s->yprobe);
     /* At most one probe per face. */
     s->px = malloc((nxf + nyf) * sizeof *s->px);
@@ -605,10 +603,12 @@ static fbStatus alloc_grid(fbSwe* s) {
     s->wet_y = malloc((size_t)n * sizeof *s->wet_y);
     s->wet_cap = malloc((size_t)n * sizeof *s->wet_cap);
     s->wet_r = malloc((size_t)n * 12 * sizeof *s->wet_r);
+    s->cx = calloc((size_t)n + PAD, sizeof *s->cx);
+    s->cy = calloc((size_t)n + PAD, sizeof *s->cy);
     if (!s->fluid || !s->inner || !s->cap || !s->inv_cap || !s->kappa || !s->xtype || !s->xap ||
         !s->xprobe || !s->ytype || !s->yap || !s->yprobe || !s->px || !s->py || !s->pan ||
         !s->probe_ci || !s->probe_cj || !s->geo_x || !s->geo_y || !s->geo_area || !s->wet_idx ||
-        !s->wet_x || !s->wet_y || !s->wet_cap || !s->wet_r) {
+        !s->wet_x || !s->wet_y || !s->wet_cap || !s->wet_r || !s->cx || !s->cy) {
         return FB_ERR_NOMEM;
     }
     for (size_t f = 0; f < nxf; ++f) {
@@ -829,6 +829,8 @@ static void build_capacities(fbSwe* s) {
         s->deck_area += s->cap[i];
         s->fluid_count += s->fluid[i];
     }
+    memcpy(s->cx, c->x, (size_t)s->n * sizeof *s->cx);
+    memcpy(s->cy, c->y, (size_t)s->n * sizeof *s->cy);
     s->geo_count = s->wet_count = 0;
     for (int i = 0; i < s->n; ++i) {
         if (c->bottom_area[i] <= 0.0) {
@@ -1066,10 +1068,10 @@ fbSweState* fb_swe_state_create(const fbSwe* s) {
                          &st->rate, &st->pu,  &st->pv,  &st->pe};
     int ok = 1;
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; ++k) {
-        *arrays[k] = calloc(n, sizeof(double));
+        *arrays[k] = calloc(n + PAD, sizeof(double));
         ok = ok && *arrays[k];
     }
-    st->rec = calloc(n * REC, sizeof(double));
+    st->rec = calloc(n * REC + PAD, sizeof(double));
     if (st->rec) {
         for (int q = 0; q < REC; ++q) {
             st->rp[q] = st->rec + (size_t)q * n;
@@ -1080,7 +1082,7 @@ fbSweState* fb_swe_state_create(const fbSwe* s) {
     for (int d = 0; d < 2; ++d) {
         double** faces[] = {&fx[d]->m, &fx[d]->gl, &fx[d]->gr, &fx[d]->t, &fx[d]->r};
         for (size_t k = 0; k < sizeof faces / sizeof faces[0]; ++k) {
-            *faces[k] = calloc(d == 0 ? nxf : nyf, sizeof(double));
+            *faces[k] = calloc((d == 0 ? nxf : nyf) + PAD, sizeof(double));
             ok = ok && *faces[k];
         }
     }
@@ -1243,8 +1245,8 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
                                       double half) {
     const int nx = s->nx, ny = s->ny, second = s->def.reconstruction == FB_SWE_MUSCL_MINMOD;
     const double hdry = s->def.h_dry, bx = f->bx, by = f->by;
-    const double* cx = s->cells->x;
-    const double* cy = s->cells->y;
+    const double* cx = s->cx;
+    const double* cy = s->cy;
     double* restrict pu = st->pu;
     double* restrict pv = st->pv;
     double* restrict pe = st->pe;
@@ -1258,11 +1260,11 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
         const fbSweV4 zero = {0.0, 0.0, 0.0, 0.0};
         for (int i = st->lo[j]; i <= hi; i += 4) {
             const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
-            fbSweV4 hk = vload(h + k, m);
+            fbSweV4 hk = vload(h + k);
             fbSweM4 wet = hk > hdry;
-            vstore(pu + k, vsel(wet, vload(hu + k, m) / hk, zero), m);
-            vstore(pv + k, vsel(wet, vload(hv + k, m) / hk, zero), m);
-            vstore(pe + k, hk + bx * vload(cx + k, m) + by * vload(cy + k, m), m);
+            vstore(pu + k, vsel(wet, vload(hu + k) / hk, zero), m);
+            vstore(pv + k, vsel(wet, vload(hv + k) / hk, zero), m);
+            vstore(pe + k, hk + bx * vload(cx + k) + by * vload(cy + k), m);
         }
 #else
         for (int i = st->lo[j]; i <= st->hi[j]; ++i) {
@@ -1301,7 +1303,7 @@ FB_SWE_CLONES static void reconstruct(const fbSwe* s, fbSweState* st, const doub
             const double* prim[4] = {h, pe, pu, pv};
             fbSweV4 c[4], sx[4], sy[4];
             for (int v = 0; v < 4; ++v) {
-                c[v] = vload(prim[v] + k, m);
+                c[v] = vload(prim[v] + k);
                 fbSweV4 vw = vsel(w, vload_in(prim[v], k - 1, m, n), c[v]);
                 fbSweV4 ve = vsel(e, vload_in(prim[v], k + 1, m, n), c[v]);
                 fbSweV4 vs = vsel(so, vload_in(prim[v], k - nx, m, n), c[v]);
@@ -1596,22 +1598,22 @@ FB_SWE_CLONES static void gather(const fbSwe* s, fbSweState* st) {
             fbSweM4 uw = (iv > lo) | lo0, ue = (iv < hi) | hin;
             fbSweM4 us = (iv >= slo) & (iv <= shi), un = (iv >= nlo) & (iv <= nhi);
             fbSweM4 fl = vflag(s->fluid + k, m);
-            fbSweV4 vm = zero + vkeep(uw, vload(X.m + xw, m));
-            vm = vm - vkeep(ue, vload(X.m + xe, m));
-            vm = vm + vkeep(us, vload(Y.m + ys, m));
-            vm = vm - vkeep(un, vload(Y.m + yn, m));
-            fbSweV4 vx = zero + vkeep(uw, vload(X.gr + xw, m));
-            vx = vx - vkeep(ue, vload(X.gl + xe, m));
-            vx = vx + vkeep(us, vload(Y.t + ys, m));
-            vx = vx - vkeep(un, vload(Y.t + yn, m));
-            fbSweV4 vy = zero + vkeep(uw, vload(X.t + xw, m));
-            vy = vy - vkeep(ue, vload(X.t + xe, m));
-            vy = vy + vkeep(us, vload(Y.gr + ys, m));
-            vy = vy - vkeep(un, vload(Y.gl + yn, m));
-            fbSweV4 vr = zero + vkeep(uw, vload(X.r + xw, m));
-            vr = vr + vkeep(ue, vload(X.r + xe, m));
-            vr = vr + vkeep(us, vload(Y.r + ys, m));
-            vr = vr + vkeep(un, vload(Y.r + yn, m));
+            fbSweV4 vm = zero + vkeep(uw, vload(X.m + xw));
+            vm = vm - vkeep(ue, vload(X.m + xe));
+            vm = vm + vkeep(us, vload(Y.m + ys));
+            vm = vm - vkeep(un, vload(Y.m + yn));
+            fbSweV4 vx = zero + vkeep(uw, vload(X.gr + xw));
+            vx = vx - vkeep(ue, vload(X.gl + xe));
+            vx = vx + vkeep(us, vload(Y.t + ys));
+            vx = vx - vkeep(un, vload(Y.t + yn));
+            fbSweV4 vy = zero + vkeep(uw, vload(X.t + xw));
+            vy = vy - vkeep(ue, vload(X.t + xe));
+            vy = vy + vkeep(us, vload(Y.gr + ys));
+            vy = vy - vkeep(un, vload(Y.gl + yn));
+            fbSweV4 vr = zero + vkeep(uw, vload(X.r + xw));
+            vr = vr + vkeep(ue, vload(X.r + xe));
+            vr = vr + vkeep(us, vload(Y.r + ys));
+            vr = vr + vkeep(un, vload(Y.r + yn));
             vstore(rm + k, vkeep(fl, vm), m);
             vstore(rx + k, vkeep(fl, vx), m);
             vstore(ry + k, vkeep(fl, vy), m);
@@ -1659,16 +1661,16 @@ FB_SWE_CLONES static void centred_source(const fbSwe* s, fbSweState* st, double 
 #if FB_SWE_VECTOR
         for (int i = st->lo[j]; i <= hi; i += 4) {
             const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
-            fbSweV4 r0 = vload(r[0] + k, m), r1 = vload(r[1] + k, m);
-            fbSweV4 r8 = vload(r[8] + k, m), r9 = vload(r[9] + k, m);
-            fbSweV4 bw = vload(r[2] + k, m) - r0, be = vload(r[3] + k, m) - r1;
-            fbSweV4 bs = vload(r[10] + k, m) - r8, bn = vload(r[11] + k, m) - r9;
-            fbSweV4 kk = vload(s->kappa + k, m);
+            fbSweV4 r0 = vload(r[0] + k), r1 = vload(r[1] + k);
+            fbSweV4 r8 = vload(r[8] + k), r9 = vload(r[9] + k);
+            fbSweV4 bw = vload(r[2] + k) - r0, be = vload(r[3] + k) - r1;
+            fbSweV4 bs = vload(r[10] + k) - r8, bn = vload(r[11] + k) - r9;
+            fbSweV4 kk = vload(s->kappa + k);
             fbSweM4 fl = vflag(s->fluid + k, m);
             fbSweV4 sx = kk * s->dy * g * 0.5 * (r0 + r1) * (bw - be);
             fbSweV4 sy = kk * s->dx * g * 0.5 * (r8 + r9) * (bs - bn);
-            vstore(st->rx1 + k, vload(st->rx1 + k, m) + vkeep(fl, sx), m);
-            vstore(st->ry1 + k, vload(st->ry1 + k, m) + vkeep(fl, sy), m);
+            vstore(st->rx1 + k, vload(st->rx1 + k) + vkeep(fl, sx), m);
+            vstore(st->ry1 + k, vload(st->ry1 + k) + vkeep(fl, sy), m);
         }
 #else
         for (int i = st->lo[j]; i <= hi; ++i) {
@@ -1904,13 +1906,13 @@ FB_SWE_CLONES static int update_in_place(const fbSwe* s, fbSweState* st, double 
         for (int i = st->lo[j]; i <= hi; i += 4) {
             const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
             fbSweM4 fl = vflag(s->fluid + k, m);
-            fbSweV4 h0 = vload(h + k, m);
-            fbSweV4 hn = h0 + vload(icap + k, m) * dt * vload(rm + k, m);
+            fbSweV4 h0 = vload(h + k);
+            fbSweV4 hn = h0 + vload(icap + k) * dt * vload(rm + k);
             fbSweM4 bad = fl & (hn < 0.0) & (hn < -1e-12 * (1.0 + h0));
             if (bad[0] | bad[1] | bad[2] | bad[3]) {
                 return 0;
             }
-            vstore(h1 + k, vsel(fl, hn, vload(h1 + k, m)), m);
+            vstore(h1 + k, vsel(fl, hn, vload(h1 + k)), m);
         }
     }
     for (int j = 0; j < s->ny; ++j) {
@@ -1918,11 +1920,11 @@ FB_SWE_CLONES static int update_in_place(const fbSwe* s, fbSweState* st, double 
         for (int i = st->lo[j]; i <= hi; i += 4) {
             const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + nx * j;
             fbSweM4 fl = vflag(s->fluid + k, m);
-            fbSweV4 ic = vload(icap + k, m) * dt;
-            fbSweV4 u0 = vload(hu + k, m), v0 = vload(hv + k, m);
-            vstore(h + k, vsel(fl, vload(h1 + k, m), vload(h + k, m)), m);
-            vstore(hu + k, vsel(fl, u0 + ic * vload(rx + k, m), u0), m);
-            vstore(hv + k, vsel(fl, v0 + ic * vload(ry + k, m), v0), m);
+            fbSweV4 ic = vload(icap + k) * dt;
+            fbSweV4 u0 = vload(hu + k), v0 = vload(hv + k);
+            vstore(h + k, vsel(fl, vload(h1 + k), vload(h + k)), m);
+            vstore(hu + k, vsel(fl, u0 + ic * vload(rx + k), u0), m);
+            vstore(hv + k, vsel(fl, v0 + ic * vload(ry + k), v0), m);
         }
     }
 #else
@@ -2023,7 +2025,8 @@ FB_SWE_CLONES static double rate_max(const fbSwe* s, const fbSweState* st) {
         fbSweV4 vmx = {0.0, 0.0, 0.0, 0.0};
         for (int i = st->lo[j]; i <= hi; i += 4) {
             const int m = hi + 1 - i < 4 ? hi + 1 - i : 4, k = i + s->nx * j;
-            fbSweV4 r = 0.5 * vload(st->rate + k, m) * vload(s->inv_cap + k, m);
+            const fbSweM4 lane = {0, 1, 2, 3};
+            fbSweV4 r = vkeep(lane < m, 0.5 * vload(st->rate + k) * vload(s->inv_cap + k));
             vmx = vsel(r > vmx, r, vmx);
         }
         for (int l = 0; l < 4; ++l) {
@@ -2219,7 +2222,7 @@ FB_SWE_CLONES static int clearances(const fbSwe* s, double eta3, double eta4, do
     fbSweV4 vcmin = {INFINITY, INFINITY, INFINITY, INFINITY}, vzmax = -vcmin;
     fbSweM4 vsub = {0, 0, 0, 0};
     for (; k + 4 <= n; k += 4) {
-        fbSweV4 zp = eta3 + vload(gy + k, 4) * eta4 - vload(gx + k, 4) * eta5;
+        fbSweV4 zp = eta3 + vload(gy + k) * eta4 - vload(gx + k) * eta5;
         fbSweV4 clearance = s0 + zp;
         vcmin = vsel(clearance < vcmin, clearance, vcmin);
         vsub -= clearance < 0.0; /* -1 where true */
