@@ -100,9 +100,11 @@ if [ "$which" = swe ]; then
     if [ "${BENCH_CALLGRIND:-0}" = 1 ]; then
         valgrind --tool=callgrind --callgrind-out-file=cg.out "$fb" simulate swe.yml --duration 600 \
             --no-baseline --threads 1 --out out-cg > /dev/null 2>&1
-        callgrind_annotate cg.out 2> /dev/null | awk '
+        callgrind_annotate --inclusive=yes cg.out 2> /dev/null | awk '
             /PROGRAM TOTALS/ { gsub(",", "", $1); total = $1 }
-            /src\/swe.c:/ { gsub(",", "", $1); swe += $1 }
-            END { printf "  callgrind, 600 s of the pontoon with swe, no baseline: %.3f G instructions in all, %.3f G in src/swe.c\n", total / 1e9, swe / 1e9 }'
+            /:fb_swe_advance_ex / { gsub(",", "", $1); swe = $1 }
+            /:rates / { gsub(",", "", $1); rates = $1 }
+            /:fb_swe_loads / { gsub(",", "", $1); loads = $1 }
+            END { printf "  callgrind, 600 s of the pontoon with swe, no baseline: %.3f G instructions in all, %.3f G in the flow model'"'"'s steps (fb_swe_advance_ex with all it calls), of them %.3f G in rates and %.3f G in fb_swe_loads\n", total / 1e9, swe / 1e9, rates / 1e9, loads / 1e9 }'
     fi
 fi
