@@ -130,6 +130,30 @@ check "... says so" grep -q "interrupted while drawing the figures" fig_err.txt
 check "... leaves the old set" cmp -s fig/timeseries.csv fig1.csv
 check "... and no folder beside" [ -z "$(ls | grep '^fig\.')" ]
 
+# A gnuplot that hangs (idle, as one was seen to in a futex wait writing a PNG) is stopped after
+# FREEBOARD_PLOT_TIMEOUT seconds and the figure drawn once more: the command finishes, with the
+# figure. The stand-in hangs on its first call only, then runs the real gnuplot.
+mkdir hangbin
+real_gnuplot=$(command -v gnuplot || true)
+if [ -n "$real_gnuplot" ]; then
+    cat > hangbin/gnuplot <<SH
+#!/bin/sh
+if [ ! -e "$PWD/hung_once" ]; then : > "$PWD/hung_once"; exec sleep 600; fi
+exec "$real_gnuplot" "\$@"
+SH
+    chmod +x hangbin/gnuplot
+    start=$(date +%s)
+    FREEBOARD_PLOT_TIMEOUT=2 PATH="$PWD/hangbin:$PATH" "$fb" simulate --duration 20 --format csv --seed 3 --out hang > /dev/null 2> hang_err.txt
+    rc=$?
+    took=$(( $(date +%s) - start ))
+    check "a hung gnuplot: exits 0" [ $rc -eq 0 ]
+    check "... it did hang once" [ -e hung_once ]
+    check "... stopped, not waited for (${took} s)" [ "$took" -lt 60 ]
+    check "... the figure drawn the second time" sh -c '[ -s hang/window.png ] && [ -s hang/window.svg ]'
+else
+    echo "SKIP: no gnuplot: the hung-gnuplot check is not run"
+fi
+
 # A bridge: quantities over pontoon and station, with their arc lengths.
 "$fb" simulate "$src/tests/data/bridge_tiny/case.yml" --duration 20 --format both --out br > /dev/null 2>&1
 check "bridge: exits 0" [ $? -eq 0 ]

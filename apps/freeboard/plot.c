@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 #ifdef __linux__
 #include <sched.h>
@@ -175,21 +176,66 @@ static pid_t spawn_gnuplot(const char* dir, char* const* argv, const char* log) 
     return pid;
 }
 
-/* Waits for a gnuplot started by spawn_gnuplot; on success removes dir/LOG. Returns 0 when it
- * exited with status 0, else -1 (the log is kept). */
+/* How long a gnuplot may take before it is stopped [s]: FREEBOARD_PLOT_TIMEOUT, default 120 (a
+ * figure takes well under a second; gnuplot has been seen to hang, idle, in a futex wait while
+ * writing a PNG, which must not hang the command with it). */
+static double plot_timeout(void) {
+    const char* text = getenv("FREEBOARD_PLOT_TIMEOUT");
+    char* end = NULL;
+    double t = text ? strtod(text, &end) : 0.0;
+    return text && end != text && *end == '\0' && t > 0.0 ? t : 120.0;
+}
+
+/* What wait_gnuplot reports: drawn, failed (its log kept), stopped after the timeout. */
+enum { GNUPLOT_OK = 0, GNUPLOT_FAILED = -1, GNUPLOT_TIMED_OUT = -2 };
+
+/* Waits for a gnuplot started by spawn_gnuplot, at most plot_timeout() seconds (then it is
+ * killed and the log says so); on success removes dir/LOG. Returns GNUPLOT_OK when it exited
+ * with status 0, GNUPLOT_TIMED_OUT, else GNUPLOT_FAILED (the log is kept). */
 static int wait_gnuplot(pid_t pid, const char* dir, const char* log) {
-    int status = 0;
+    if (pid <= 0) {
+        return GNUPLOT_FAILED;
+    }
+    const double limit = plot_timeout();
+    struct timespec start, now, nap = {0, 5000000}; /* 5 ms between looks */
+    clock_gettime(CLOCK_MONOTONIC, &start);
+    int status = 0, timed_out = 0;
     pid_t got;
-    do {
-        got = waitpid(pid, &status, 0);
-    } while (got < 0 && errno == EINTR);
-    if (pid <= 0 || got != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        return -1;
+    for (;;) {
+        got = waitpid(pid, &status, WNOHANG);
+        if (got == pid || (got < 0 && errno != EINTR)) {
+            break;
+        }
+        clock_gettime(CLOCK_MONOTONIC, &now);
+        if ((double)(now.tv_sec - start.tv_sec) + 1e-9 * (double)(now.tv_nsec - start.tv_nsec) >
+            limit) {
+            kill(pid, SIGKILL);
+            do {
+                got = waitpid(pid, &status, 0);
+            } while (got < 0 && errno == EINTR);
+            timed_out = 1;
+            break;
+        }
+        nanosleep(&nap, NULL);
     }
     char path[4200];
     snprintf(path, sizeof path, "%s/%s", dir, log);
+    if (timed_out) {
+        FILE* f = fopen(path, "a");
+        if (f) {
+            fprintf(f,
+                    "freeboard: gnuplot did not finish in %g s and was stopped "
+                    "(FREEBOARD_PLOT_TIMEOUT)\n",
+                    limit);
+            fclose(f);
+        }
+        return GNUPLOT_TIMED_OUT;
+    }
+    if (got != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        return GNUPLOT_FAILED;
+    }
     remove(path);
-    return 0;
+    return GNUPLOT_OK;
 }
 
 /* The caller's interruption flag (plot_stop_on), NULL: never stopped. */
@@ -225,8 +271,14 @@ static int run_one(const char* dir, const char* name) {
     snprintf(log, sizeof log, "%s.log", name);
     snprintf(suffix, sizeof suffix, "fb_output_suffix='%s'", figure_suffix());
     char* argv[] = {"gnuplot", "-e", suffix, script, NULL};
-    pid_t pid = spawn_gnuplot(dir, argv, log);
-    return pid > 0 ? wait_gnuplot(pid, dir, log) : -1;
+    /* A gnuplot that hung is stopped and the figure drawn once more (the hang is not the
+     * figure's: the same script draws the next time). */
+    int rc = GNUPLOT_TIMED_OUT;
+    for (int attempt = 0; attempt < 2 && rc == GNUPLOT_TIMED_OUT && !plot_stopped(); ++attempt) {
+        pid_t pid = spawn_gnuplot(dir, argv, log);
+        rc = pid > 0 ? wait_gnuplot(pid, dir, log) : GNUPLOT_FAILED;
+    }
+    return rc == GNUPLOT_OK ? 0 : -1;
 }
 
 int plot_run(const char* dir, const char* name) {
@@ -364,7 +416,7 @@ int plot_batch_wait(void) {
     for (int p = 0; p < batch.procs; ++p) {
         char plog[32];
         snprintf(plog, sizeof plog, "plots%d.log", p);
-        if (batch.pid[p] > 0 && wait_gnuplot(batch.pid[p], batch.dir, plog) == 0) {
+        if (batch.pid[p] > 0 && wait_gnuplot(batch.pid[p], batch.dir, plog) == GNUPLOT_OK) {
             continue;
         }
         /* This process failed: each of its figures on its own, so that a failing one keeps
