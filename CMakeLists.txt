@@ -186,7 +186,7 @@ endif()
 # The shallow-water deck (src/physics/swe.c): -O3's vectoriser and sqrt without errno (neither changes
 # a result); its face fluxes are in four-lane vectors, built for AVX2 too and chosen at load time,
 # whose inline helpers pass 32-byte vectors (-Wno-psabi: no function of another file takes one).
-if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(src/physics/swe.c PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-Wno-psabi")
 endif()
 

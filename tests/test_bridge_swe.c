@@ -319,8 +319,18 @@ static void test_case_keys(void** state) {
         fail_msg("%s\n%s", msg, text);
     }
     assert_int_equal(back.bridge.deck_model_count, 2);
-    assert_memory_equal(back.bridge.deck_models, def.bridge.deck_models,
-                        2 * sizeof def.bridge.deck_models[0]);
+    for (int m = 0; m < 2; ++m) {
+        /* Field by field: the structs' padding is not part of the definition. */
+        const fbBridgeDeckModel *a = back.bridge.deck_models + m, *b = def.bridge.deck_models + m;
+        assert_int_equal(a->all, b->all);
+        assert_int_equal(a->pontoon_count, b->pontoon_count);
+        assert_memory_equal(a->pontoons, b->pontoons,
+                            (size_t)b->pontoon_count * sizeof b->pontoons[0]);
+        assert_int_equal(a->flow, b->flow);
+        assert_true(a->swe.dx == b->swe.dx && a->swe.cfl == b->swe.cfl &&
+                    a->swe.h_film == b->swe.h_film);
+        assert_int_equal(a->swe.scheme, b->swe.scheme);
+    }
     free(text);
 
     /* Set by its dotted path, as a sweep sets it. */

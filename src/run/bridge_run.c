@@ -281,8 +281,7 @@ static const char* const pontoon_long_names[FB_BRIDGE_PONTOON_CHANNELS] = {
 static const char* const station_units[FB_BRIDGE_STATION_CHANNELS] = {"N", "N m", "N m", "N m"};
 static const char* const station_long_names[FB_BRIDGE_STATION_CHANNELS] = {
     "girder axial force", "girder torsional moment",
-    "girder bending moment about the "
-    "section's horizontal axis",
+    "girder bending moment about the section's horizontal axis",
     "girder bending moment about the section's vertical axis"};
 
 fbStatus fb_bridge_run_layout(const fbBridgeRun* run, fbSeriesLayout** out) {
