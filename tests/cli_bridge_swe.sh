@@ -57,5 +57,22 @@ check "both: nothing written" [ ! -e Rboth ]
 check "spectral refuses a swe pontoon" [ $? -ne 0 ] && grep -q 'pontoon 2 has swe' err.txt
 check "  ... and writes nothing" [ ! -e SP ]
 
+# Two swe pontoons, with one thread (the baseline's model replaces the other's once that run has
+# ended: deck_depth_pNN.csv takes the grids kept from the run, it crashed before) and with two
+# (side by side): the same results bit for bit, and the depth files either way.
+sed 's/^name: tiny-bridge/name: two-swe/; s/^  radius: 0$/  radius: 0\
+  deck_models:\
+    - {pontoons: [1, 3], deck: swe, swe: {dx: 1.0}}/' "$src/tests/data/bridge_tiny/case.yml" > two.yml
+for t in 1 2; do
+    "$fb" simulate two.yml --threads $t --format csv --out T$t > /dev/null 2> err$t.txt
+    check "two swe pontoons, --threads $t: runs" [ $? -eq 0 ] || sed 's/^/    /' err$t.txt
+done
+"$fb" simulate two.yml --threads 2 --no-baseline --format csv --out N2 > /dev/null 2> errn.txt
+"$fb" simulate two.yml --threads 1 --no-baseline --format csv --out N1 > /dev/null 2>> errn.txt
+check "  ... the same time series with 1 and 2 threads" cmp -s T1/timeseries.csv T2/timeseries.csv
+check "  ... the same summary" cmp -s T1/summary.json T2/summary.json
+check "  ... the same deck depths" sh -c 'cmp -s T1/deck_depth_p01.csv T2/deck_depth_p01.csv && cmp -s T1/deck_depth_p03.csv T2/deck_depth_p03.csv'
+check "  ... and without the baseline" cmp -s N1/timeseries.csv N2/timeseries.csv
+
 echo "$pass passed, $failures failed"
 [ $failures -eq 0 ]

@@ -319,11 +319,18 @@ static int main_loop_init(MainLoop* ml, const fbRunner* runner, const fbSeriesLa
         const fbCells* flow = fb_runner_deck_flow_cells(runner, p);
         ev->depth[p].fz_col = fz_cols[p];
         if (flow) {
-            ev->depth[p].h = calloc((size_t)flow->count, sizeof *ev->depth[p].h);
-            if (!ev->depth[p].h) {
+            DeckDepth* d = ev->depth + p;
+            const size_t n = (size_t)flow->count;
+            d->h = calloc(n, sizeof *d->h);
+            d->x = malloc(n * sizeof *d->x);
+            d->y = malloc(n * sizeof *d->y);
+            if (!d->h || !d->x || !d->y) {
                 free(fz_cols);
                 return -1;
             }
+            memcpy(d->x, flow->x, n * sizeof *d->x);
+            memcpy(d->y, flow->y, n * sizeof *d->y);
+            d->count = flow->count;
         }
     }
     free(fz_cols);
@@ -479,6 +486,8 @@ done:
     row_window_free(&ev.dry);
     for (int p = 0; ev.depth && p < ev.pontoons; ++p) {
         free(ev.depth[p].h);
+        free(ev.depth[p].x);
+        free(ev.depth[p].y);
     }
     free(ev.depth);
     free(ml.wet_cols);

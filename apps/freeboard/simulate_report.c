@@ -110,7 +110,6 @@ static const char* deck_depth_name(const fbRunner* runner, int p, char* buf, siz
  * with the reason in msg when the file cannot be written whole. */
 static int write_deck_depth(const ResultSet* rs, const fbRunner* runner, int p, const DeckDepth* d,
                             char* msg, size_t msg_size) {
-    const fbCells* flow = fb_runner_deck_flow_cells(runner, p);
     char name[32], csv[40], path[1200];
     deck_depth_name(runner, p, name, sizeof name);
     snprintf(csv, sizeof csv, "%s.csv", name);
@@ -119,8 +118,8 @@ static int write_deck_depth(const ResultSet* rs, const fbRunner* runner, int p, 
         return -1;
     }
     fprintf(f, "t,x,y,h\n");
-    for (int i = 0; i < flow->count; ++i) {
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", d->t, flow->x[i], flow->y[i], d->h[i]);
+    for (int i = 0; i < d->count; ++i) {
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", d->t, d->x[i], d->y[i], d->h[i]);
     }
     if (runout_close(f, path, msg, msg_size) != 0) {
         return -1;

@@ -11,10 +11,13 @@
 
 /* A shallow-water deck's depth field at its pontoon's largest event. */
 typedef struct DeckDepth {
-    double* h;  /* the depth on each flow cell at the most negative Fz, or NULL (cell model) */
-    double Fz;  /* that Fz [N] (0: none yet) */
-    double t;   /* its time [s] */
-    int fz_col; /* the pontoon's Fz_deck channel in a row */
+    double* h;     /* the depth on each flow cell at the most negative Fz, or NULL (cell model) */
+    double *x, *y; /* the flow cells' centres, copied when the run starts: a bridge run in one
+                      thread holds only its baseline's model (no flow grid) at the end [m] */
+    int count;     /* flow cells */
+    double Fz;     /* that Fz [N] (0: none yet) */
+    double t;      /* its time [s] */
+    int fz_col;    /* the pontoon's Fz_deck channel in a row */
 } DeckDepth;
 
 /* What the run with deck loads keeps for the figures as it goes. */
